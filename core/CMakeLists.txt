@@ -1,0 +1,20 @@
+# dodge_core: the static-allocation, deterministic onboard core. Links nothing but Eigen.
+add_library(dodge_core STATIC
+  dodge/status.cpp
+  dodge/validate.cpp
+  dodge/math/erfinv.cpp
+  dodge/math/rotation.cpp
+)
+add_library(dodge::core ALIAS dodge_core)
+target_include_directories(dodge_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dodge_core PUBLIC Eigen3::Eigen)
+target_compile_options(dodge_core PRIVATE
+  -Wall -Wextra -Wpedantic -Werror -fno-exceptions -fno-rtti)
+# Eigen must never report errors by throwing in core (it does not, with -fno-exceptions).
+
+# Each component adds its own sources with target_sources(dodge_core PRIVATE ...).
+foreach(component detect track qp plan pipeline)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dodge/${component}/CMakeLists.txt)
+    add_subdirectory(dodge/${component})
+  endif()
+endforeach()

@@ -1,0 +1,54 @@
+# Catch2 v2 (Debian's catch2 package, header only).
+find_package(Catch2 2 REQUIRED)
+
+# One compiled Catch2 main for every test executable (it is slow to compile).
+add_library(dodge_catch_main STATIC support/catch_main.cpp)
+target_link_libraries(dodge_catch_main PUBLIC Catch2::Catch2)
+
+# Allocation counter and determinism helper. An OBJECT library, so the replacement global
+# operator new and the malloc wrappers are always linked, whether or not a test names them.
+add_library(dodge_test_support OBJECT support/allocation_counter.cpp)
+target_include_directories(dodge_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dodge_test_support PUBLIC Catch2::Catch2 Eigen3::Eigen)
+target_link_options(dodge_test_support INTERFACE
+  -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc -Wl,--wrap=free
+  -Wl,--wrap=aligned_alloc -Wl,--wrap=posix_memalign)
+
+# dodge_add_catch_test(NAME <exe> SOURCES <files...> [LIBS <targets...>]
+#                      [LABELS <unit|property|golden|slow ...>] [TIMEOUT <s>])
+# Builds one test executable and registers one ctest entry per label: each entry runs the test
+# cases carrying that Catch2 tag ([unit] is every case without [property], [golden] or [slow]),
+# so every case runs exactly once and `ctest -L property` selects what it says.
+function(dodge_add_catch_test)
+  cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(NOT T_LABELS)
+    set(T_LABELS unit)
+  endif()
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 900)
+  endif()
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE dodge_test_support dodge_catch_main dodge::core ${T_LIBS})
+  target_compile_options(${T_NAME} PRIVATE -Wall -Wextra -Werror)
+  dodge_static_link(${T_NAME})
+  foreach(label IN LISTS T_LABELS)
+    if(label STREQUAL "unit")
+      set(spec "~[property]~[golden]~[slow]")
+    elseif(label STREQUAL "property")
+      set(spec "[property]~[slow]")
+    else()
+      set(spec "[${label}]")
+    endif()
+    add_test(NAME ${T_NAME}.${label} COMMAND ${T_NAME} "${spec}")
+    set_tests_properties(${T_NAME}.${label} PROPERTIES LABELS ${label} TIMEOUT ${T_TIMEOUT}
+      ENVIRONMENT "DODGE_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endforeach()
+endfunction()
+
+add_subdirectory(core)
+# Each component's suite, as it lands.
+foreach(area detect track qp plan pipeline sim harness jetson golden bench)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()

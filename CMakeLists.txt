@@ -51,6 +51,8 @@ add_subdirectory(core)
 # The renderer and the sim world (port_host/sim) are pure C++ without OpenCV: tests and
 # benchmarks use them on the Jetson build too. The rest of port_host and harness need OpenCV.
 add_optional_subdirectory(port_host/sim)
+# Parameter and scenario YAML (yaml-cpp, no OpenCV): shared by the host tools and the Jetson port.
+add_optional_subdirectory(port_host/params)
 if(DODGE_BUILD_HOST_TOOLS)
   add_optional_subdirectory(port_host)
   add_optional_subdirectory(harness)

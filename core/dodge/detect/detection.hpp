@@ -1,0 +1,32 @@
+#pragma once
+// One obstacle found in one depth frame (paper §III-A, eqs. 2-4): the detector's output and
+// the tracker's measurement. World-frame quantities follow eq. 4 with erratum 1.
+#include "dodge/fixed_vector.hpp"
+#include "dodge/types.hpp"
+
+namespace dodge {
+
+struct Detection {
+  double t_s = 0.0;            // frame time
+  Vec3 p_w = Vec3::Zero();     // box centre in W (eq. 4)
+  Vec3 size_w = Vec3::Zero();  // (l, w, h): thickness along the line of sight, width, height
+  Mat3 sigma_p_w = Mat3::Identity();  // R Σ_B Rᵀ + Σ^W (erratum 1)
+  Mat3 sigma_s = Mat3::Identity();    // size covariance, after the pitch/roll compensation
+  double yaw_w = 0.0;          // yaw of the box in W: its l axis points along the camera's
+                               // line of sight to the box centre ("facing the camera")
+  Vec3 p_b = Vec3::Zero();     // centre in the body (camera) frame (eqs. 2, 3)
+  Vec3 size_b = Vec3::Zero();  // (l, w, h) in the body frame
+
+  // Where it was found: image box (pixels, inclusive) and U-map depth range (metres).
+  int u_left = 0, u_right = 0, v_top = 0, v_bottom = 0;
+  double d_top_m = 0.0, d_bottom_m = 0.0;
+  int pixel_count = 0;
+
+  bool touches_image_border = false;  // the box reaches the image's edge: size may be cut
+  bool touches_range_limit = false;   // the box reaches the near or far depth limit
+  bool structure = false;             // larger than a person-scale obstacle (a wall): not tracked
+};
+
+using DetectionList = FixedVector<Detection, kMaxDetections>;
+
+}  // namespace dodge

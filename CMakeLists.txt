@@ -53,6 +53,8 @@ add_subdirectory(core)
 add_optional_subdirectory(port_host/sim)
 # Parameter and scenario YAML (yaml-cpp, no OpenCV): shared by the host tools and the Jetson port.
 add_optional_subdirectory(port_host/params)
+# The simulated world: scenarios, walkers, the 1 kHz plant, the estimator's noise (no OpenCV).
+add_optional_subdirectory(port_host/world)
 if(DODGE_BUILD_HOST_TOOLS)
   add_optional_subdirectory(port_host)
   add_optional_subdirectory(harness)

@@ -1,0 +1,153 @@
+#pragma once
+// The factorisation of Goldfarb and Idnani's dual active-set method (Math. Programming 27, 1983):
+// with H = L Lᵀ and the normals N of the q active constraints,
+//   J = L⁻ᵀ Q,   Jᵀ N = [R; 0],   R upper triangular (q x q),
+// so that H⁻¹ = J Jᵀ, the primal step along a new normal n is z = J₂ J₂ᵀ n and the dual step is
+// r = R⁻¹ J₁ᵀ n (J₁ = first q columns of J, J₂ the rest). Adding or dropping a constraint is a
+// sequence of Givens rotations on J and R: O(n²) work, never a refactorisation.
+#include <cmath>
+
+#include <Eigen/Core>
+
+#include "dodge/qp/inline_matrix.hpp"
+
+namespace dodge::qp {
+
+template <int NMax>
+class GiFactor {
+ public:
+  using Vec = Eigen::Matrix<double, NMax, 1>;
+  using Mat = InlineMatrix<NMax, NMax>;
+
+  // Cholesky H = L Lᵀ of the top-left n x n and J = L⁻ᵀ; no constraint active. False when a
+  // pivot is not positive or lost all but ~14 digits (H not numerically positive definite).
+  bool factorise(const Mat& H, int n) {
+    n_ = n;
+    q_ = 0;
+    for (int j = 0; j < n; ++j) L_.col(j).segment(j, n - j) = H.col(j).segment(j, n - j);
+    for (int k = 0; k < n; ++k) {
+      const double pivot = L_(k, k);
+      if (!(pivot > kPivotFloor * std::abs(H(k, k))) || !(pivot > 0.0)) return false;
+      const double lkk = std::sqrt(pivot);
+      L_(k, k) = lkk;
+      L_.col(k).segment(k + 1, n - k - 1) /= lkk;
+      // Right-looking update, one contiguous column at a time.
+      for (int j = k + 1; j < n; ++j)
+        L_.col(j).segment(j, n - j) -= L_(j, k) * L_.col(k).segment(j, n - j);
+    }
+    // Column j of J = L⁻ᵀ solves Lᵀ x = e_j; it is zero below row j (J is upper triangular).
+    for (int j = 0; j < n; ++j) {
+      J_.col(j).segment(j + 1, n - j - 1).setZero();
+      J_(j, j) = 1.0 / L_(j, j);
+      for (int k = j - 1; k >= 0; --k)
+        J_(k, j) = -L_.col(k).segment(k + 1, j - k).dot(J_.col(j).segment(k + 1, j - k)) / L_(k, k);
+    }
+    return true;
+  }
+
+  int n() const { return n_; }
+  int q() const { return q_; }
+  const Mat& J() const { return J_; }
+  const Mat& R() const { return R_; }
+
+  // x = -H⁻¹ g, by the triangular factor (more accurate than J Jᵀ after rotations).
+  void unconstrained_minimiser(const Vec& g, Vec& x) const {
+    x.head(n_) = -g.head(n_);
+    L_.topLeftCorner(n_, n_).template triangularView<Eigen::Lower>().solveInPlace(x.head(n_));
+    L_.topLeftCorner(n_, n_).transpose().template triangularView<Eigen::Upper>().solveInPlace(
+        x.head(n_));
+  }
+
+  // d = Jᵀ a for a dense normal a.
+  void project_dense(const Vec& a, Vec& d) const {
+    d.head(n_).noalias() = J_.topLeftCorner(n_, n_).transpose() * a.head(n_);
+  }
+  // d = Jᵀ (sign · e_i): row i of J, for a bound.
+  void project_unit(int i, double sign, Vec& d) const {
+    d.head(n_) = sign * J_.row(i).head(n_).transpose();
+  }
+  // ‖d₂‖ and ‖d‖ decide linear dependence of the new normal on the active ones.
+  double tail_norm(const Vec& d) const { return d.segment(q_, n_ - q_).norm(); }
+
+  // z = J₂ d₂ (primal step direction) and r = R⁻¹ d₁ (dual step direction).
+  void primal_direction(const Vec& d, Vec& z) const {
+    z.head(n_).noalias() = J_.block(0, q_, n_, n_ - q_) * d.segment(q_, n_ - q_);
+  }
+  void dual_direction(const Vec& d, Vec& r) const {
+    r.head(q_) = d.head(q_);
+    R_.topLeftCorner(q_, q_).template triangularView<Eigen::Upper>().solveInPlace(r.head(q_));
+  }
+
+  // Appends the constraint whose projected normal is d (destroyed): rotations zero d below
+  // entry q, and d's head becomes R's new column. The caller has checked independence.
+  void add(Vec& d) {
+    for (int j = n_ - 1; j > q_; --j) {
+      if (d(j) == 0.0) continue;
+      double c, s;
+      const double h = givens(d(j - 1), d(j), c, s);
+      d(j - 1) = h;
+      d(j) = 0.0;
+      rotate_columns(j - 1, j, c, s);
+    }
+    R_.col(q_).head(q_ + 1) = d.head(q_ + 1);
+    ++q_;
+  }
+
+  // Removes active constraint l (0 <= l < q): R loses column l, and rotations of rows l.. bring
+  // the Hessenberg remainder back to triangular form.
+  void drop(int l) {
+    for (int k = l; k < q_ - 1; ++k) R_.col(k).head(k + 2) = R_.col(k + 1).head(k + 2);
+    for (int j = l; j < q_ - 1; ++j) {
+      double c, s;
+      const double h = givens(R_(j, j), R_(j + 1, j), c, s);
+      R_(j, j) = h;
+      R_(j + 1, j) = 0.0;
+      for (int k = j + 1; k < q_ - 1; ++k) {
+        const double a = R_(j, k), b = R_(j + 1, k);
+        R_(j, k) = c * a + s * b;
+        R_(j + 1, k) = c * b - s * a;
+      }
+      rotate_columns(j, j + 1, c, s);
+    }
+    --q_;
+  }
+
+ private:
+  static constexpr double kPivotFloor = 1e-14;
+
+  // c, s with [c s; -s c] [a; b] = [h; 0]; h = hypot(a, b) without overflow.
+  static double givens(double a, double b, double& c, double& s) {
+    const double aa = std::abs(a), ab = std::abs(b);
+    if (ab == 0.0 && aa == 0.0) {
+      c = 1.0;
+      s = 0.0;
+      return 0.0;
+    }
+    double h;
+    if (aa >= ab) {
+      const double t = b / a;
+      h = aa * std::sqrt(1.0 + t * t);
+    } else {
+      const double t = a / b;
+      h = ab * std::sqrt(1.0 + t * t);
+    }
+    c = a / h;
+    s = b / h;
+    return h;
+  }
+
+  // (J_a, J_b) <- (c J_a + s J_b, c J_b - s J_a), on contiguous columns.
+  void rotate_columns(int a, int b, double c, double s) {
+    auto ja = J_.col(a).head(n_);
+    auto jb = J_.col(b).head(n_);
+    tmp_.head(n_) = c * ja + s * jb;
+    jb = c * jb - s * ja;
+    ja = tmp_.head(n_);
+  }
+
+  int n_ = 0, q_ = 0;
+  Mat L_, J_, R_;
+  Vec tmp_ = Vec::Zero();
+};
+
+}  // namespace dodge::qp

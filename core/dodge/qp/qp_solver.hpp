@@ -1,0 +1,391 @@
+#pragma once
+// Dense QP solver: Goldfarb–Idnani's dual active-set method.
+//
+// Why this method: the MPC's condensed QPs are small and dense (n ≈ 100, a few hundred rows) with
+// a positive definite H, which is exactly the dual method's home ground. It starts from the
+// unconstrained minimiser (no phase 1), every iterate is dual feasible, each full step strictly
+// increases the dual objective so no active set repeats (finite termination, no cycling even on
+// degenerate problems: zero-length steps only happen while dropping, and at most q in a row),
+// and infeasibility shows as an unbounded dual step. The factorisation J = L⁻ᵀQ (gi_factor.hpp)
+// is updated by Givens rotations on add/drop, as in quadprog and eiquadprog.
+//
+// Bounds are handled as bounds: their normal is a unit vector, so the projection Jᵀe_i is a row
+// of J (O(n), not O(n²)) and their slacks are read off x directly.
+//
+// Warm start: the equalities and then the warm-start constraints enter the factorisation while
+// linearly independent; x and the multipliers then solve the equality-constrained QP on that set,
+// and inequalities whose multipliers have the wrong sign are dropped (most negative first) until
+// the pair is dual feasible — the state the main loop needs.
+//
+// Determinism: ties (most violated constraint, blocking constraint) go to the lowest constraint
+// index (bounds 0..n-1, then rows n..n+m-1). No clocks, no randomness, no allocation.
+#include <cmath>
+
+#include "dodge/qp/gi_factor.hpp"
+#include "dodge/qp/qp_types.hpp"
+#include "dodge/qp/qp_validate.hpp"
+
+namespace dodge::qp {
+
+template <int NMax, int MMax>
+class QpSolver {
+ public:
+  using Data = QpData<NMax, MMax>;
+  using ActiveSet = QpActiveSet<NMax, MMax>;
+  using Solution = QpSolution<NMax, MMax>;
+
+  explicit QpSolver(const QpSettings& settings = QpSettings{}) : settings_(settings) {}
+
+  // Solves data; warm_start = nullptr (or a cleared set) is a cold start. Returns info().status.
+  // InvalidInput leaves solution() as it was.
+  QpStatus solve(const Data& data, const ActiveSet* warm_start = nullptr) {
+    if (!valid_qp_data(data) || (warm_start && !valid_active_set(*warm_start, data.n, data.m)) ||
+        settings_.max_iterations < 0) {
+      info_ = QpInfo{};
+      info_.status = QpStatus::InvalidInput;
+      return info_.status;
+    }
+    data_ = &data;
+    n_ = data.n;
+    m_ = data.m;
+    info_ = QpInfo{};
+    pending_ = -1;
+    if (!factor_.factorise(data.H, n_)) {
+      solution_.x.head(n_).setZero();
+      solution_.y_bounds.head(n_).setZero();
+      if (m_ > 0) solution_.y_rows.head(m_).setZero();
+      solution_.active.clear();
+      info_.status = QpStatus::NumericalFailure;
+      info_.primal_residual = info_.dual_residual = INFINITY;
+      return info_.status;
+    }
+    for (int i = 0; i < m_; ++i) row_norm_(i) = data.C.row(i).head(n_).norm();
+    for (int k = 0; k < n_ + m_; ++k) position_[k] = -1;
+    factor_.unconstrained_minimiser(data.g, x_unconstrained_);
+
+    start_working_set(warm_start);
+    QpStatus status = main_loop();
+    if (status == QpStatus::Solved) refine();
+    finish(status);
+    return status;
+  }
+
+  const Solution& solution() const { return solution_; }
+  const QpInfo& info() const { return info_; }
+  QpSettings& settings() { return settings_; }
+  const QpSettings& settings() const { return settings_; }
+
+ private:
+  using VecN = Eigen::Matrix<double, NMax, 1>;
+  using VecM = Eigen::Matrix<double, MMax, 1>;
+  static constexpr int kConstraints = NMax + MMax;
+
+  // --- constraints: k < n is the bound on x_k, k >= n is row k - n of C. side +1 is the lower
+  // limit (aᵀx >= lo), -1 the upper (-aᵀx >= -hi); the GI normal is side · a.
+  double lower(int k) const { return k < n_ ? data_->lb(k) : data_->l(k - n_); }
+  double upper(int k) const { return k < n_ ? data_->ub(k) : data_->u(k - n_); }
+  double limit(int k, int side) const { return side > 0 ? lower(k) : upper(k); }
+  bool is_equality(int k) const { return lower(k) == upper(k); }
+  double norm(int k) const { return k < n_ ? 1.0 : row_norm_(k - n_); }
+  // aᵀv for constraint k.
+  double dot(int k, const VecN& v) const {
+    return k < n_ ? v(k) : data_->C.row(k - n_).head(n_).dot(v.head(n_).transpose());
+  }
+  // d = Jᵀ (side · a_k)
+  void project(int k, int side, VecN& d) {
+    if (k < n_) {
+      factor_.project_unit(k, double(side), d);
+    } else {
+      normal_.head(n_) = double(side) * data_->C.row(k - n_).head(n_).transpose();
+      factor_.project_dense(normal_, d);
+    }
+  }
+  // Adds k with projected normal d to the factorisation and the active list.
+  void push_active(int k, int side, VecN& d, double multiplier) {
+    const int q = factor_.q();
+    factor_.add(d);
+    active_[q] = k;
+    side_[q] = static_cast<signed char>(side);
+    equality_[q] = is_equality(k);
+    u_(q) = multiplier;
+    position_[k] = q;
+  }
+  void drop_active(int l) {
+    const int q = factor_.q();
+    position_[active_[l]] = -1;
+    for (int i = l; i + 1 < q; ++i) {
+      active_[i] = active_[i + 1];
+      side_[i] = side_[i + 1];
+      equality_[i] = equality_[i + 1];
+      u_(i) = u_(i + 1);
+      position_[active_[i]] = i;
+    }
+    factor_.drop(l);
+  }
+  bool independent(const VecN& d) const {
+    return factor_.tail_norm(d) > settings_.dependence_tolerance * d.head(n_).norm();
+  }
+
+  // --- initial working set: equalities, then the warm start; then the equality-constrained
+  // solution and a dual-feasible set.
+  void start_working_set(const ActiveSet* warm) {
+    for (int k = 0; k < n_ + m_; ++k)
+      if (is_equality(k)) try_add_initial(k, 1, false);
+    if (warm) {
+      for (int k = 0; k < n_ + m_; ++k) {
+        const ActiveState s = k < n_ ? warm->bounds[k] : warm->rows[k - n_];
+        if (s == ActiveState::Inactive || is_equality(k)) continue;
+        const int side = s == ActiveState::AtLower ? 1 : -1;
+        if (!std::isfinite(limit(k, side))) {
+          ++info_.warm_start_dropped;
+          continue;
+        }
+        if (try_add_initial(k, side, true)) ++info_.warm_start_kept;
+      }
+    }
+    for (;;) {
+      solve_on_working_set();
+      // Inequalities with a wrong-sign multiplier leave, the most negative first.
+      const double floor = -settings_.dual_tolerance * (1.0 + max_abs_multiplier());
+      int worst = -1;
+      for (int i = 0; i < factor_.q(); ++i)
+        if (!equality_[i] && u_(i) < floor && (worst < 0 || u_(i) < u_(worst) ||
+                                                (u_(i) == u_(worst) && active_[i] < active_[worst])))
+          worst = i;
+      if (worst < 0) break;
+      drop_active(worst);
+      ++info_.warm_start_dropped;
+      --info_.warm_start_kept;
+    }
+    for (int i = 0; i < factor_.q(); ++i)
+      if (!equality_[i] && u_(i) < 0.0) u_(i) = 0.0;
+  }
+  bool try_add_initial(int k, int side, bool from_warm_start) {
+    project(k, side, d_);
+    if (!independent(d_)) {
+      if (from_warm_start) ++info_.warm_start_dropped;
+      return false;  // a dependent equality is checked (and may be infeasible) in the main loop
+    }
+    push_active(k, side, d_, 0.0);
+    return true;
+  }
+  // x and u of min ½xᵀHx + gᵀx s.t. the active constraints hold with equality:
+  //   w = b - Nᵀx₀, t = R⁻ᵀw, x = x₀ + J₁t, u = R⁻¹t.
+  void solve_on_working_set() {
+    const int q = factor_.q();
+    x_.head(n_) = x_unconstrained_.head(n_);
+    if (q == 0) return;
+    for (int i = 0; i < q; ++i)
+      work_(i) = side_[i] * (limit(active_[i], side_[i]) - dot(active_[i], x_unconstrained_));
+    const auto R = factor_.R().topLeftCorner(q, q);
+    R.transpose().template triangularView<Eigen::Lower>().solveInPlace(work_.head(q));
+    x_.head(n_).noalias() += factor_.J().topLeftCorner(n_, q) * work_.head(q);
+    u_.head(q) = work_.head(q);
+    R.template triangularView<Eigen::Upper>().solveInPlace(u_.head(q));
+  }
+  double max_abs_multiplier() const {
+    const int q = factor_.q();
+    return q > 0 ? u_.head(q).cwiseAbs().maxCoeff() : 0.0;
+  }
+
+  // --- the main loop of Goldfarb–Idnani.
+  void compute_row_values() {
+    if (m_ > 0) cx_.head(m_).noalias() = data_->C.topLeftCorner(m_, n_) * x_.head(n_);
+  }
+  double value(int k) const { return k < n_ ? x_(k) : cx_(k - n_); }
+  double tolerance(double bound) const {
+    return settings_.primal_tolerance * std::fmax(1.0, std::abs(bound));
+  }
+  // The most violated inactive constraint (violation scaled by its normal's norm), lowest index
+  // on ties; false when all hold to tolerance.
+  bool most_violated(int& k_out, int& side_out) const {
+    double best = 0.0;
+    k_out = -1;
+    for (int k = 0; k < n_ + m_; ++k) {
+      if (position_[k] >= 0) continue;
+      const double v = value(k), lo = lower(k), hi = upper(k);
+      const double scale = 1.0 / std::fmax(norm(k), 1e-300);
+      if (lo > -INFINITY && lo - v > tolerance(lo) && (lo - v) * scale > best) {
+        best = (lo - v) * scale;
+        k_out = k;
+        side_out = 1;
+      }
+      if (hi < INFINITY && v - hi > tolerance(hi) && (v - hi) * scale > best) {
+        best = (v - hi) * scale;
+        k_out = k;
+        side_out = -1;
+      }
+    }
+    return k_out >= 0;
+  }
+
+  QpStatus main_loop() {
+    const int max_it = settings_.max_iterations;
+    for (;;) {
+      compute_row_values();
+      int p = -1, side = 1;
+      if (!most_violated(p, side)) return QpStatus::Solved;
+      if (info_.iterations >= max_it) return QpStatus::MaxIterations;
+      double u_p = 0.0;
+      // Steps towards satisfying p: partial steps drop a blocking constraint, a full step adds p.
+      for (;;) {
+        project(p, side, d_);
+        const double tail = factor_.tail_norm(d_);
+        const bool dependent = !(tail > settings_.dependence_tolerance * d_.head(n_).norm());
+        factor_.dual_direction(d_, r_);
+        const int q = factor_.q();
+        // Dual step: the first inequality multiplier to reach zero.
+        double t1 = INFINITY;
+        int block = -1;
+        const double r_floor = 1e-13 * (q > 0 ? r_.head(q).cwiseAbs().maxCoeff() : 0.0);
+        for (int i = 0; i < q; ++i) {
+          if (equality_[i] || !(r_(i) > r_floor)) continue;
+          const double t = std::fmax(u_(i), 0.0) / r_(i);
+          if (t < t1 || (t == t1 && block >= 0 && active_[i] < active_[block])) {
+            t1 = t;
+            block = i;
+          }
+        }
+        // Primal step: to p's boundary along z (zᵀn_p = ‖d₂‖²).
+        const double s_p = side * (value_now(p) - limit(p, side));
+        const double t2 = dependent ? INFINITY : -s_p / (tail * tail);
+        if (t1 == INFINITY && t2 == INFINITY) return QpStatus::PrimalInfeasible;
+        const double t = std::fmin(t1, t2);
+        u_.head(q) -= t * r_.head(q);
+        u_p += t;
+        if (!dependent) {
+          factor_.primal_direction(d_, z_);
+          x_.head(n_) += t * z_.head(n_);
+        }
+        ++info_.iterations;
+        if (t2 <= t1) {
+          push_active(p, side, d_, u_p);
+          ++info_.adds;
+          break;
+        }
+        drop_active(block);
+        ++info_.drops;
+        if (info_.iterations >= max_it) {
+          pending_ = p;
+          pending_side_ = side;
+          pending_u_ = u_p;
+          return QpStatus::MaxIterations;
+        }
+      }
+    }
+  }
+  // aᵀx at the current x (rows recomputed: x moved since compute_row_values()).
+  double value_now(int k) const { return dot(k, x_); }
+
+  // --- final refinement: Newton steps on the KKT system of the final active set,
+  //   δx = -J₂J₂ᵀr_d - J₁R⁻ᵀr_p,  δu = R⁻¹(J₁ᵀr_d - R⁻ᵀr_p),
+  // with r_d = Hx + g - Nu and r_p = Nᵀx - b; kept only when they reduce the residuals.
+  void refine() {
+    const int q = factor_.q();
+    for (int step = 0; step < settings_.refinement_steps; ++step) {
+      const double before = kkt_error();
+      x_backup_.head(n_) = x_.head(n_);
+      u_backup_.head(q) = u_.head(q);
+      for (int i = 0; i < q; ++i) work_(i) = side_[i] * (value_now(active_[i]) - limit(active_[i], side_[i]));
+      const auto R = factor_.R().topLeftCorner(q, q);
+      const auto J = factor_.J().topLeftCorner(n_, n_);
+      R.transpose().template triangularView<Eigen::Lower>().solveInPlace(work_.head(q));
+      // d_ = Jᵀ r_d
+      d_.head(n_).noalias() = J.transpose() * rd_.head(n_);
+      x_.head(n_).noalias() -= J.rightCols(n_ - q) * d_.segment(q, n_ - q);
+      x_.head(n_).noalias() -= J.leftCols(q) * work_.head(q);
+      r_.head(q) = d_.head(q) - work_.head(q);
+      R.template triangularView<Eigen::Upper>().solveInPlace(r_.head(q));
+      u_.head(q) += r_.head(q);
+      const double floor = -settings_.dual_tolerance * (1.0 + max_abs_multiplier());
+      bool signs_ok = true;
+      for (int i = 0; i < q; ++i) {
+        if (equality_[i]) continue;
+        if (u_(i) < floor) signs_ok = false;
+        if (u_(i) < 0.0) u_(i) = 0.0;
+      }
+      if (!signs_ok || !(kkt_error() < before)) {
+        x_.head(n_) = x_backup_.head(n_);
+        u_.head(q) = u_backup_.head(q);
+        kkt_error();
+        return;
+      }
+    }
+  }
+  // Writes the multipliers into y, r_d = Hx + g + y_b + Cᵀy_r into rd_, and returns the larger of
+  // ‖r_d‖∞ and the active constraints' largest |residual|.
+  double kkt_error() {
+    write_multipliers();
+    const Data& d = *data_;
+    rd_.head(n_).noalias() = d.H.topLeftCorner(n_, n_) * x_.head(n_);
+    rd_.head(n_) += d.g.head(n_) + solution_.y_bounds.head(n_);
+    if (m_ > 0)
+      rd_.head(n_).noalias() += d.C.topLeftCorner(m_, n_).transpose() * solution_.y_rows.head(m_);
+    double e = rd_.head(n_).cwiseAbs().maxCoeff();
+    for (int i = 0; i < factor_.q(); ++i)
+      e = std::fmax(e, std::abs(value_now(active_[i]) - limit(active_[i], side_[i])));
+    return e;
+  }
+  // y = -side · u for the active constraints (and the pending one at an iteration cap).
+  void write_multipliers() {
+    solution_.y_bounds.head(n_).setZero();
+    if (m_ > 0) solution_.y_rows.head(m_).setZero();
+    for (int i = 0; i < factor_.q(); ++i) set_multiplier(active_[i], -side_[i] * u_(i));
+    if (pending_ >= 0) set_multiplier(pending_, -pending_side_ * pending_u_);
+  }
+  void set_multiplier(int k, double y) {
+    if (k < n_) solution_.y_bounds(k) = y;
+    else solution_.y_rows(k - n_) = y;
+  }
+
+  void finish(QpStatus status) {
+    info_.status = status;
+    solution_.x.head(n_) = x_.head(n_);
+    info_.dual_residual = status == QpStatus::PrimalInfeasible ? INFINITY : 0.0;
+    kkt_error();
+    info_.dual_residual = rd_.head(n_).cwiseAbs().maxCoeff();
+    solution_.active.clear();
+    for (int i = 0; i < factor_.q(); ++i) {
+      const int k = active_[i];
+      ActiveState s = side_[i] > 0 ? ActiveState::AtLower : ActiveState::AtUpper;
+      if (equality_[i]) s = (-side_[i] * u_(i)) > 0.0 ? ActiveState::AtUpper : ActiveState::AtLower;
+      if (k < n_) {
+        solution_.active.bounds[k] = s;
+        ++info_.active_bounds;
+      } else {
+        solution_.active.rows[k - n_] = s;
+        ++info_.active_rows;
+      }
+    }
+    compute_row_values();
+    double viol = 0.0;
+    for (int k = 0; k < n_ + m_; ++k)
+      viol = std::fmax(viol, std::fmax(lower(k) - value(k), value(k) - upper(k)));
+    info_.primal_residual = viol;
+    const auto x = x_.head(n_);
+    info_.objective =
+        0.5 * x.dot(data_->H.topLeftCorner(n_, n_) * x) + data_->g.head(n_).dot(x);
+  }
+
+  QpSettings settings_;
+  Solution solution_;
+  QpInfo info_;
+  GiFactor<NMax> factor_;
+  const Data* data_ = nullptr;
+  int n_ = 0, m_ = 0;
+  // Active list in factorisation order: constraint index, side, equality flag, multiplier.
+  int active_[NMax] = {};
+  signed char side_[NMax] = {};
+  bool equality_[NMax] = {};
+  VecN u_ = VecN::Zero();
+  int position_[kConstraints] = {};  // position in the active list, -1 when inactive
+  int pending_ = -1, pending_side_ = 1;
+  double pending_u_ = 0.0;
+  VecN x_ = VecN::Zero(), x_unconstrained_ = VecN::Zero(), x_backup_ = VecN::Zero();
+  VecN u_backup_ = VecN::Zero();
+  VecN d_ = VecN::Zero(), z_ = VecN::Zero(), r_ = VecN::Zero(), normal_ = VecN::Zero();
+  VecN work_ = VecN::Zero(), rd_ = VecN::Zero();
+  VecM cx_ = VecM::Zero(), row_norm_ = VecM::Zero();
+};
+
+}  // namespace dodge::qp

@@ -1,0 +1,47 @@
+#pragma once
+// Validation of a QP before the solver touches its workspace (InvalidInput, no side effect).
+#include <cmath>
+
+#include "dodge/qp/qp_types.hpp"
+
+namespace dodge::qp {
+
+// A lower and upper limit pair is valid when neither is NaN, lo <= hi, lo < +inf and hi > -inf.
+inline bool valid_limits(double lo, double hi) {
+  if (std::isnan(lo) || std::isnan(hi)) return false;
+  if (lo > hi) return false;
+  return lo < INFINITY && hi > -INFINITY;
+}
+
+// Sizes within capacity; H, g and C finite; H symmetric to 1e-9 of its largest entry; limits
+// valid. Positive definiteness is checked by the factorisation (NumericalFailure).
+template <int NMax, int MMax>
+bool valid_qp_data(const QpData<NMax, MMax>& d) {
+  if (d.n < 1 || d.n > NMax || d.m < 0 || d.m > MMax) return false;
+  const int n = d.n, m = d.m;
+  if (!d.H.topLeftCorner(n, n).allFinite() || !d.g.head(n).allFinite()) return false;
+  if (m > 0 && !d.C.topLeftCorner(m, n).allFinite()) return false;
+  const double scale = d.H.topLeftCorner(n, n).cwiseAbs().maxCoeff();
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < j; ++i)
+      if (std::abs(d.H(i, j) - d.H(j, i)) > 1e-9 * scale) return false;
+  for (int i = 0; i < n; ++i)
+    if (!valid_limits(d.lb(i), d.ub(i))) return false;
+  for (int i = 0; i < m; ++i)
+    if (!valid_limits(d.l(i), d.u(i))) return false;
+  return true;
+}
+
+template <int NMax, int MMax>
+bool valid_active_set(const QpActiveSet<NMax, MMax>& a, int n, int m) {
+  auto ok = [](ActiveState s) {
+    return s == ActiveState::Inactive || s == ActiveState::AtLower || s == ActiveState::AtUpper;
+  };
+  for (int i = 0; i < n; ++i)
+    if (!ok(a.bounds[i])) return false;
+  for (int i = 0; i < m; ++i)
+    if (!ok(a.rows[i])) return false;
+  return true;
+}
+
+}  // namespace dodge::qp

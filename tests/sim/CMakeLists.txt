@@ -1,0 +1,6 @@
+if(TARGET dodge_sim)
+  dodge_add_catch_test(NAME test_sim_renderer
+    SOURCES test_depth_renderer.cpp test_depth_noise.cpp
+    LIBS dodge_sim
+    LABELS unit property)
+endif()

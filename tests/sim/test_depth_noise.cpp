@@ -1,0 +1,105 @@
+// The D435-like noise model: sigma_z = z^2 * subpixel / (f * B), dropouts, edge bands, and a
+// seeded generator that reproduces an image exactly.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+
+#include "sim/depth_renderer.hpp"
+
+using namespace dodge;
+using namespace dodge::sim;
+
+namespace {
+
+const CameraIntrinsics kK{430.0, 430.0, 424.0, 240.0};
+
+PoseEstimate level_camera() {
+  PoseEstimate pose;
+  pose.p_w = Vec3(0, 0, 1.2);
+  return pose;
+}
+
+}  // namespace
+
+TEST_CASE("noise: a wall's depth scatter follows sigma_z = z^2 * 0.08 / (f * B)", "[property]") {
+  auto z = GENERATE(1.0, 3.0, 5.0);
+  auto seed = GENERATE(11u, 12u);
+  Scene scene;
+  scene.add_plane(Vec3(z, 0, 0), Vec3::UnitX());
+  DepthImage image(848, 480);
+  std::mt19937_64 rng(seed);
+  DepthNoise noise;
+  noise.enabled = true;
+  noise.dropout_prob = 0.05;
+  REQUIRE(render(scene, kK, level_camera(), noise, rng, image) == Status::Ok);
+  double sum = 0.0, sum2 = 0.0;
+  int n = 0, zeros = 0;
+  for (int v = 0; v < 480; ++v)
+    for (int u = 0; u < 848; ++u) {
+      const int mm = image.depth_mm(u, v);
+      if (mm == 0) {
+        ++zeros;
+        continue;
+      }
+      const double e = mm / 1000.0 - z;
+      sum += e;
+      sum2 += e * e;
+      ++n;
+    }
+  const double mean = sum / n, sd = std::sqrt(sum2 / n - mean * mean);
+  const double expected = noise.sigma_m(z, kK.fx);
+  INFO("z " << z << " mean " << mean << " sd " << sd << " expected " << expected);
+  CHECK(std::abs(mean) < 0.001 + 0.05 * expected);
+  // mm rounding adds 1/12 mm^2 of variance
+  CHECK(std::abs(sd - std::sqrt(expected * expected + 1e-6 / 12.0)) < 0.03 * expected + 1e-4);
+  CHECK(std::abs(zeros / (848.0 * 480.0) - 0.05) < 0.003);
+}
+
+TEST_CASE("noise: the same seed renders the same image, another seed another one") {
+  Scene scene;
+  scene.add_room(-1, 8, -4, 4, 3);
+  scene.add_person(3.0, 0.5);
+  DepthNoise noise;
+  noise.enabled = true;
+  DepthImage a(848, 480), b(848, 480), c(848, 480);
+  std::mt19937_64 ra(42), rb(42), rc(43);
+  REQUIRE(render(scene, kK, level_camera(), noise, ra, a) == Status::Ok);
+  REQUIRE(render(scene, kK, level_camera(), noise, rb, b) == Status::Ok);
+  REQUIRE(render(scene, kK, level_camera(), noise, rc, c) == Status::Ok);
+  int same_ab = 0, same_ac = 0;
+  for (int v = 0; v < 480; ++v)
+    for (int u = 0; u < 848; ++u) {
+      same_ab += a.depth_mm(u, v) == b.depth_mm(u, v);
+      same_ac += a.depth_mm(u, v) == c.depth_mm(u, v);
+    }
+  CHECK(same_ab == 848 * 480);
+  CHECK(same_ac < 848 * 480 / 2);
+}
+
+TEST_CASE("noise: data goes missing beside depth edges and beyond the range limits") {
+  Scene scene;
+  scene.add_plane(Vec3(6.0, 0, 0), Vec3::UnitX());
+  scene.add_box(Vec3(2.0, 0.0, 1.2), Vec3(0.2, 1.0, 3.0));  // a post: edges at u = 424 -+ 107
+  DepthNoise noise;
+  noise.enabled = true;
+  noise.dropout_prob = 0.0;
+  noise.edge_dropout_prob = 1.0;
+  noise.edge_band_px = 2;
+  DepthImage image(848, 480);
+  std::mt19937_64 rng(7);
+  REQUIRE(render(scene, kK, level_camera(), noise, rng, image) == Status::Ok);
+  // Find the left edge of the post in the exact depth, then check the band on the wall side.
+  int edge = -1;
+  for (int u = 0; u + 1 < 848; ++u)
+    if (image.exact_depth_m(u, 240) > 5.0 && image.exact_depth_m(u + 1, 240) < 3.0) edge = u;
+  REQUIRE(edge > 0);
+  CHECK(image.depth_mm(edge, 240) == 0);
+  CHECK(image.depth_mm(edge - 1, 240) == 0);
+  CHECK(image.depth_mm(edge - 2, 240) > 0);
+  CHECK(image.depth_mm(edge + 1, 240) > 0);  // the post itself keeps its depth
+
+  noise.max_range_m = 5.0;
+  REQUIRE(render(scene, kK, level_camera(), noise, rng, image) == Status::Ok);
+  CHECK(image.depth_mm(10, 240) == 0);  // the wall at 6 m is beyond range
+  CHECK(image.depth_mm(424, 240) > 0);
+}

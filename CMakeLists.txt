@@ -55,6 +55,8 @@ add_optional_subdirectory(port_host/sim)
 add_optional_subdirectory(port_host/params)
 # The simulated world: scenarios, walkers, the 1 kHz plant, the estimator's noise (no OpenCV).
 add_optional_subdirectory(port_host/world)
+# 16-bit PNG depth frames through libpng (no OpenCV): golden inputs and the Jetson replay source.
+add_optional_subdirectory(port_host/png16)
 if(DODGE_BUILD_HOST_TOOLS)
   add_optional_subdirectory(port_host)
   add_optional_subdirectory(harness)

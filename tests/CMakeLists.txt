@@ -47,7 +47,7 @@ endfunction()
 
 add_subdirectory(core)
 # Each component's suite, as it lands.
-foreach(area detect track qp plan pipeline sim harness jetson golden bench)
+foreach(area detect track qp plan pipeline sim png16 harness jetson golden bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "dodge/math/angles.hpp"
+#include "dodge/world/random.hpp"
 
 namespace dodge::world {
 namespace {
@@ -35,7 +36,7 @@ Plant::Plant(const PlantParams& params, const StateVector& x0, std::uint64_t see
     throw std::invalid_argument("plant: gust correlation time must be finite");
   x_[kPsi] = wrap_to_pi(x_[kPsi]);
   // Start the gust process in its stationary distribution so a run has no calm first second.
-  for (int i = 0; i < 3; ++i) gust_[i] = params_.gusts.accel_sigma_mps2[i] * normal_(rng_);
+  for (int i = 0; i < 3; ++i) gust_[i] = params_.gusts.accel_sigma_mps2[i] * standard_normal(rng_);
 }
 
 CommandResult Plant::set_command(const InputVector& u) {
@@ -78,7 +79,7 @@ void Plant::step() {
   const double a = tau > 0.0 ? std::exp(-h / tau) : 0.0;
   const double b = std::sqrt(1.0 - a * a);
   for (int i = 0; i < 3; ++i)
-    gust_[i] = a * gust_[i] + b * params_.gusts.accel_sigma_mps2[i] * normal_(rng_);
+    gust_[i] = a * gust_[i] + b * params_.gusts.accel_sigma_mps2[i] * standard_normal(rng_);
 }
 
 void Plant::advance_to(double t_s) {

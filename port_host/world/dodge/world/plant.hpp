@@ -69,7 +69,6 @@ class Plant {
   Vec3 gust_ = Vec3::Zero();
   PlantCounters counters_;
   std::mt19937_64 rng_;
-  std::normal_distribution<double> normal_{0.0, 1.0};
 };
 
 }  // namespace dodge::world

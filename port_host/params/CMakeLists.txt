@@ -1,0 +1,9 @@
+# dodge_params: strict YAML reading and writing of the parameter structs and the shared YAML
+# reader the scenario files use. No OpenCV: the Jetson port reads the same files through it.
+include(cmake/yaml_cpp.cmake)
+add_library(dodge_params STATIC
+  dodge/params/yaml_reader.cpp
+)
+target_include_directories(dodge_params PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dodge_params PUBLIC dodge::core dodge::yaml_cpp)
+target_compile_options(dodge_params PRIVATE -Wall -Wextra -Wpedantic -Werror)

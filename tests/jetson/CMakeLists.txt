@@ -1,0 +1,14 @@
+# port_jetson suites. The socket tests use 127.0.0.1 only and stop by themselves.
+dodge_add_catch_test(NAME test_bebop_codec
+  SOURCES test_bebop_codec.cpp
+  LIBS dodge_bebop)
+dodge_add_catch_test(NAME test_bebop_link
+  SOURCES test_bebop_link.cpp
+  LIBS dodge_fake_bebop
+  LABELS unit slow
+  TIMEOUT 120)
+if(CMAKE_CROSSCOMPILING)
+  foreach(label unit slow)
+    set_property(TEST test_bebop_link.${label} APPEND PROPERTY ENVIRONMENT DODGE_UNDER_EMULATOR=1)
+  endforeach()
+endif()

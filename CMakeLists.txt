@@ -30,6 +30,12 @@ if(DODGE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(DODGE_STATIC_EXECUTABLES)
+  # Static executables: find_library must pick the .a archives (libpng, zlib), not the .so.
+  # (Set here, not in the toolchain file: the platform module resets it after the toolchain.)
+  set(CMAKE_FIND_LIBRARY_SUFFIXES .a)
+endif()
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # dodge_executable(NAME SOURCES...): an executable that is statically linked where the

@@ -14,8 +14,6 @@ set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
 set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY BOTH)
 set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE BOTH)
 set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE BOTH)
-# Static executables: find_library must pick the .a archives (libpng, zlib), not the .so.
-set(CMAKE_FIND_LIBRARY_SUFFIXES .a)
 
 set(DODGE_JETSON_CPU "cortex-a57" CACHE STRING "Jetson CPU: cortex-a57 (TX2/Nano) or cortex-a78ae (Orin)")
 set_property(CACHE DODGE_JETSON_CPU PROPERTY STRINGS cortex-a57 cortex-a78ae)

@@ -14,10 +14,19 @@ struct PredictedObstacle {
   Vec3 v_w = Vec3::Zero();         // velocity estimate
   int num_stages = 0;              // N
   double dt_s = 0.0;               // stage spacing
+  double t0_s = 0.0;               // time of stage 0
+  bool coasting = false;           // unmatched in the latest frame (e.g. out of the view)
+  double last_matched_t_s = 0.0;   // when a detection last confirmed it
   Vec3 p_w[kMaxHorizon + 1];       // predicted mean position per stage
   Mat3 sigma_p_w[kMaxHorizon + 1]; // predicted position covariance per stage (eq. 8, erratum 2)
 };
 
+// The K most relevant obstacles, for the MPC.
 using PredictedObstacleList = FixedVector<PredictedObstacle, kMaxMpcObstacles>;
+// Every confirmed track, for logging and display.
+using PredictedTrackList = FixedVector<PredictedObstacle, kMaxTracks>;
+// The MAV's positions to rank obstacles against: one (held over the horizon) or one per stage
+// k = 0..N (the last plan).
+using MavPath = FixedVector<Vec3, kMaxHorizon + 1>;
 
 }  // namespace dodge

@@ -1,0 +1,114 @@
+#include "dodge/track/kalman.hpp"
+
+#include <cmath>
+
+namespace dodge {
+
+MeasurementVector measurement_of(const Detection& d) {
+  MeasurementVector z;
+  z << d.p_w, d.size_w;
+  return z;
+}
+
+MeasurementCovariance measurement_covariance_of(const Detection& d, const TrackerParams& params) {
+  MeasurementCovariance r = MeasurementCovariance::Zero();
+  r.block<3, 3>(0, 0) = d.sigma_p_w;
+  r.block<3, 3>(3, 3) = d.sigma_s;
+  if (d.touches_image_border || d.touches_range_limit) {
+    const double extra = params.cut_box_size_sigma_m * params.cut_box_size_sigma_m;
+    for (int i = 3; i < 6; ++i) r(i, i) += extra;
+  }
+  return r;
+}
+
+TrackCovariance process_noise(double dt, const TrackerParams& params) {
+  TrackCovariance q = TrackCovariance::Zero();
+  const double dt2 = dt * dt;
+  const double dt3 = dt2 * dt;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double sa = axis < 2 ? params.sigma_accel_xy_mps2 : params.sigma_accel_z_mps2;
+    const double qa = sa * sa;
+    const int ip = kTrackP + axis;
+    const int iv = kTrackV + axis;
+    q(ip, ip) = qa * dt3 / 3.0;
+    q(ip, iv) = qa * dt2 / 2.0;
+    q(iv, ip) = qa * dt2 / 2.0;
+    q(iv, iv) = qa * dt;
+    const int is = kTrackS + axis;
+    q(is, is) = params.sigma_size_rate_mps * params.sigma_size_rate_mps * dt;
+  }
+  return q;
+}
+
+void kalman_predict(double dt, const TrackerParams& params, TrackVector& x, TrackCovariance& P) {
+  if (dt == 0.0) return;  // a repeated time changes nothing (and keeps P bit-identical)
+  x.segment<3>(kTrackP) += dt * x.segment<3>(kTrackV);
+  // F P Fᵀ by blocks: only the p rows and columns change.
+  const Eigen::Matrix<double, 3, kTrackStateDim> v_rows = P.block<3, kTrackStateDim>(kTrackV, 0);
+  P.block<3, kTrackStateDim>(kTrackP, 0) += dt * v_rows;
+  const Eigen::Matrix<double, kTrackStateDim, 3> v_cols = P.block<kTrackStateDim, 3>(0, kTrackV);
+  P.block<kTrackStateDim, 3>(0, kTrackP) += dt * v_cols;
+  P += process_noise(dt, params);
+  P = 0.5 * (P + P.transpose()).eval();
+}
+
+bool compute_innovation(const TrackVector& x, const TrackCovariance& P, const MeasurementVector& z,
+                        const MeasurementCovariance& R, Innovation& out) {
+  // H picks p and s: HPHᵀ is the (p, s) sub-block of P.
+  MeasurementCovariance s;
+  s.block<3, 3>(0, 0) = P.block<3, 3>(kTrackP, kTrackP);
+  s.block<3, 3>(0, 3) = P.block<3, 3>(kTrackP, kTrackS);
+  s.block<3, 3>(3, 0) = P.block<3, 3>(kTrackS, kTrackP);
+  s.block<3, 3>(3, 3) = P.block<3, 3>(kTrackS, kTrackS);
+  s += R;
+  out.nu.head<3>() = z.head<3>() - x.segment<3>(kTrackP);
+  out.nu.tail<3>() = z.tail<3>() - x.segment<3>(kTrackS);
+  out.s_llt.compute(s);
+  if (out.s_llt.info() != Eigen::Success) return false;
+  const MeasurementVector w = out.s_llt.matrixL().solve(out.nu);
+  out.d2 = w.squaredNorm();
+  double log_det = 0.0;
+  for (int i = 0; i < kTrackMeasurementDim; ++i) {
+    const double l = out.s_llt.matrixLLT()(i, i);
+    if (!(l > 0.0)) return false;
+    log_det += 2.0 * std::log(l);
+  }
+  out.log_det_s = log_det;
+  return std::isfinite(out.d2);
+}
+
+void kalman_update(const Innovation& in, const MeasurementCovariance& R, TrackVector& x,
+                   TrackCovariance& P) {
+  // PHᵀ: the p and s columns of P.
+  Eigen::Matrix<double, kTrackStateDim, kTrackMeasurementDim> pht;
+  pht.leftCols<3>() = P.block<kTrackStateDim, 3>(0, kTrackP);
+  pht.rightCols<3>() = P.block<kTrackStateDim, 3>(0, kTrackS);
+  // K = PHᵀ S⁻¹, solved as S Kᵀ = H P.
+  const Eigen::Matrix<double, kTrackMeasurementDim, kTrackStateDim> kt =
+      in.s_llt.solve(pht.transpose());
+  const Eigen::Matrix<double, kTrackStateDim, kTrackMeasurementDim> k = kt.transpose();
+  x += k * in.nu;
+  // Joseph form: P = (I − KH) P (I − KH)ᵀ + K R Kᵀ.
+  TrackCovariance a = TrackCovariance::Identity();
+  a.block<kTrackStateDim, 3>(0, kTrackP) -= k.leftCols<3>();
+  a.block<kTrackStateDim, 3>(0, kTrackS) -= k.rightCols<3>();
+  const TrackCovariance joseph = a * P * a.transpose() + k * R * k.transpose();
+  P = 0.5 * (joseph + joseph.transpose());
+}
+
+void kalman_initialise(const MeasurementVector& z, const MeasurementCovariance& R,
+                       const TrackerParams& params, TrackVector& x, TrackCovariance& P) {
+  x.setZero();
+  x.segment<3>(kTrackP) = z.head<3>();
+  x.segment<3>(kTrackS) = z.tail<3>();
+  P.setZero();
+  P.block<3, 3>(kTrackP, kTrackP) = R.block<3, 3>(0, 0);
+  P.block<3, 3>(kTrackS, kTrackS) = R.block<3, 3>(3, 3);
+  const double vxy = params.initial_sigma_v_xy_mps * params.initial_sigma_v_xy_mps;
+  const double vz = params.initial_sigma_v_z_mps * params.initial_sigma_v_z_mps;
+  P(kTrackV + 0, kTrackV + 0) = vxy;
+  P(kTrackV + 1, kTrackV + 1) = vxy;
+  P(kTrackV + 2, kTrackV + 2) = vz;
+}
+
+}  // namespace dodge

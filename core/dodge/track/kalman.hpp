@@ -1,0 +1,47 @@
+#pragma once
+// The Kalman filter of one track (paper §III-B): state x = [p v s] (9) in the world frame,
+// constant-velocity motion with white acceleration, a random walk on size, and the
+// measurement z = [p_W, s] with R = blockdiag(Σp_W, Σs) from the detector (eq. 4, erratum 1).
+#include <Eigen/Cholesky>
+
+#include "dodge/detect/detection.hpp"
+#include "dodge/track/track.hpp"
+#include "dodge/track/tracker_params.hpp"
+
+namespace dodge {
+
+// z = [p_W, (l, w, h)] of one detection.
+MeasurementVector measurement_of(const Detection& detection);
+// R = blockdiag(Σp_W, Σs); a box cut by the image border or the range limit gets
+// params.cut_box_size_sigma_m² added to its size variances.
+MeasurementCovariance measurement_covariance_of(const Detection& detection,
+                                                const TrackerParams& params);
+
+// Q(Δt): per axis the continuous white-acceleration block σ_a² [Δt³/3 Δt²/2; Δt²/2 Δt] for
+// (p, v), and σ_s² Δt for the size.
+TrackCovariance process_noise(double dt_s, const TrackerParams& params);
+
+// x ← F x, P ← F P Fᵀ + Q with F = [I ΔtI 0; 0 I 0; 0 0 I]. Δt ≥ 0.
+void kalman_predict(double dt_s, const TrackerParams& params, TrackVector& x, TrackCovariance& P);
+
+// The innovation ν = z − Hx and S = HPHᵀ + R of one (track, detection) pair, factorised.
+struct Innovation {
+  MeasurementVector nu = MeasurementVector::Zero();
+  Eigen::LLT<MeasurementCovariance> s_llt;
+  double d2 = 0.0;        // νᵀS⁻¹ν, the Mahalanobis distance² (the exponent of eq. 5)
+  double log_det_s = 0.0; // ln det S (the normaliser of eq. 5)
+};
+// False when S is not positive definite (it always is for validated inputs).
+bool compute_innovation(const TrackVector& x, const TrackCovariance& P,
+                        const MeasurementVector& z, const MeasurementCovariance& R,
+                        Innovation& out);
+
+// The update with gain K = PHᵀS⁻¹, P in Joseph form (stays symmetric positive definite).
+void kalman_update(const Innovation& innovation, const MeasurementCovariance& R, TrackVector& x,
+                   TrackCovariance& P);
+
+// A new track from one detection: p and s measured, v = 0 with the initial velocity σ.
+void kalman_initialise(const MeasurementVector& z, const MeasurementCovariance& R,
+                       const TrackerParams& params, TrackVector& x, TrackCovariance& P);
+
+}  // namespace dodge

@@ -1,0 +1,35 @@
+#include "dodge/track/selection.hpp"
+
+#include <cmath>
+
+namespace dodge {
+
+double predicted_clearance(const PredictedObstacle& o, const MavPath& mav) {
+  const double extent = o.semi_axes.maxCoeff();
+  double best = INFINITY;
+  for (int k = 0; k <= o.num_stages; ++k) {
+    const int m = k < mav.size() ? k : mav.size() - 1;
+    const double d = (o.p_w[k] - mav[m]).norm();
+    if (d < best) best = d;
+  }
+  return best - extent;
+}
+
+void offer_ranked(const PredictedObstacle& o, double clearance, int k, PredictedObstacleList& list,
+                  double (&clearances)[kMaxMpcObstacles]) {
+  auto before = [&](int i) {  // does the offered obstacle rank before list[i]?
+    return clearance < clearances[i] || (clearance == clearances[i] && o.id < list[i].id);
+  };
+  int pos = list.size();
+  while (pos > 0 && before(pos - 1)) --pos;
+  if (pos >= k) return;
+  if (list.size() < k) list.resize(list.size() + 1);
+  for (int i = list.size() - 1; i > pos; --i) {
+    list[i] = list[i - 1];
+    clearances[i] = clearances[i - 1];
+  }
+  list[pos] = o;
+  clearances[pos] = clearance;
+}
+
+}  // namespace dodge

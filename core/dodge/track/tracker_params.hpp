@@ -1,0 +1,71 @@
+#pragma once
+// Parameters of the obstacle tracker and predictor, with documented defaults (paper §III-B,
+// §IV-B; DESIGN.md). Defaults suit walking people seen by a D435 at 60 Hz.
+#include "dodge/status.hpp"
+
+namespace dodge {
+
+// How predict() propagates the position covariance over the MPC horizon.
+enum class PredictionCovariance : unsigned char {
+  // Eq. 8 with erratum 2: Σ_o^{k+1} = Σ_o^k + Σ_{o,v} Δt², Σ_{o,v} constant and bounded (§IV-B).
+  // Grows linearly in k. The paper's planner is tuned to this; it is the default.
+  PaperEq8 = 0,
+  // Exact Kalman propagation of the position block under constant velocity and white
+  // acceleration: Σ_p(t) = Σ_p + t(Σ_pv + Σ_vp) + t² Σ_v + Q_pp(t), with Σ_v bounded the same way.
+  // Grows with t² to t³: honest but conservative (σ ≈ 0.8 m at 1.5 s for σ_v = 0.5 m/s).
+  ExactKalman,
+};
+
+struct TrackerParams {
+  // --- Motion model: constant velocity, white acceleration; random walk on size -------------
+  double sigma_accel_xy_mps2 = 0.7;   // √ of the white-acceleration density, horizontal (people)
+  double sigma_accel_z_mps2 = 0.2;    // people hardly move vertically
+  double sigma_size_rate_mps = 0.1;   // size random walk, m/√s (boxes change as people turn)
+  double initial_sigma_v_xy_mps = 1.5;  // new tracks: v = 0 with this σ (people walk ≤ ~2 m/s)
+  double initial_sigma_v_z_mps = 0.3;
+
+  // --- Association (eq. 5) ------------------------------------------------------------------
+  // Gate on the Mahalanobis distance² of the 6-D innovation [p s] with S = HPHᵀ + R:
+  // 22.46 is the χ²(6) 99.9 % quantile, so a true match is rejected once in a thousand frames.
+  double gate_chi2 = 22.458;
+  // Size σ added to detections whose box touches the image border or the depth-range limit:
+  // their size is cut, so it must not pull the estimate or break the gate.
+  double cut_box_size_sigma_m = 0.5;
+
+  // --- Life cycle ---------------------------------------------------------------------------
+  // Tentative -> confirmed after M matched frames of the last N. 8 of 10 at 60 Hz confirms a
+  // person after 8 frames (0.12 s) and keeps a clutter point (~5 % gate hit rate per frame at
+  // 2 false detections per frame) from ever being confirmed (p ≈ 1e-7 per birth).
+  int confirm_hits = 8;     // M
+  int confirm_window = 10;  // N (≤ 32)
+  // A tentative track is deleted after more consecutive misses than N − M (it cannot reach
+  // M of N any more), or when it is older than 3 N frames without being confirmed.
+  // A confirmed track is deleted when unmatched for longer than this (it may be outside the
+  // camera's view and still there: people walk out of the view, §III-B).
+  double max_coast_s = 1.0;
+  // ... or, sooner, when unmatched for this long while predicted inside the FOV and range,
+  // where the detector should have seen it. Longer than a crossing occlusion (~0.4 s).
+  double max_coast_in_fov_s = 0.5;
+  double fov_max_range_m = 5.0;   // D435 usable depth range (paper §V-A)
+  double fov_min_range_m = 0.3;   // closer than this the D435 sees nothing
+  double fov_margin_px = 10.0;    // the centre must be this far inside the image to count
+
+  // --- Static/dynamic label (hysteresis on the horizontal speed estimate) -------------------
+  double dynamic_speed_on_mps = 0.4;
+  double dynamic_speed_off_mps = 0.2;
+
+  // --- Prediction (eqs. 8, 9) ---------------------------------------------------------------
+  // §IV-B: the velocity covariance used in prediction is bounded; its eigenvalues are clamped
+  // to this σ² (the paper measured velocity errors up to ~0.5 m/s).
+  double max_sigma_v_mps = 0.5;
+  PredictionCovariance prediction_covariance = PredictionCovariance::PaperEq8;
+  double min_size_m = 0.05;  // smallest box side handed to the planner (a size estimate ≥ 0)
+
+  // --- Selection -----------------------------------------------------------------------------
+  int num_relevant = 2;  // K obstacles fed to the MPC (paper: 2; at most kMaxMpcObstacles)
+};
+
+// Finite positive values, 1 ≤ M ≤ N ≤ 32, off < on speeds, min < max range, 1 ≤ K ≤ 8.
+Status validate(const TrackerParams& params);
+
+}  // namespace dodge

@@ -1,0 +1,12 @@
+# The chance-constrained MPC (issue 6): model discretisation, cost, constraints, condensing, RTI.
+target_sources(dodge_core PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/discretization.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/chance_constraint.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/fov.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/uncertainty.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/stage_cost.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/linearization.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/condensing.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/fallback.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/cc_mpc.cpp
+)

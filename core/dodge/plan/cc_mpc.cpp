@@ -1,0 +1,395 @@
+#include "dodge/plan/cc_mpc.hpp"
+
+#include <cmath>
+
+#include "dodge/math/angles.hpp"
+#include "dodge/math/erfinv.hpp"
+#include "dodge/math/rotation.hpp"
+#include "dodge/math/symmetric.hpp"
+#include "dodge/plan/chance_constraint.hpp"
+#include "dodge/plan/fallback.hpp"
+#include "dodge/plan/fov.hpp"
+#include "dodge/plan/stage_cost.hpp"
+#include "dodge/plan/uncertainty.hpp"
+#include "dodge/validate.hpp"
+
+namespace dodge::plan {
+
+const char* to_string(FallbackKind kind) {
+  switch (kind) {
+    case FallbackKind::None: return "none";
+    case FallbackKind::ShiftedPlan: return "shifted_plan";
+    case FallbackKind::Brake: return "brake";
+  }
+  return "unknown";
+}
+
+namespace {
+bool positive_finite(double v) { return std::isfinite(v) && v > 0.0; }
+bool nonnegative_finite(double v) { return std::isfinite(v) && v >= 0.0; }
+
+Status status_from_qp(qp::QpStatus s) {
+  switch (s) {
+    case qp::QpStatus::Solved: return Status::Ok;
+    case qp::QpStatus::MaxIterations: return Status::MaxIterations;
+    case qp::QpStatus::PrimalInfeasible: return Status::Infeasible;
+    case qp::QpStatus::InvalidInput: return Status::InvalidInput;
+    case qp::QpStatus::NumericalFailure: return Status::NumericalFailure;
+  }
+  return Status::NumericalFailure;
+}
+}  // namespace
+
+Status validate(const MpcParams& p) {
+  if (p.num_stages < 1 || p.num_stages > kMaxHorizon) return Status::InvalidInput;
+  if (!positive_finite(p.dt_s) || p.rk4_substeps < 1 || p.rk4_substeps > 16)
+    return Status::InvalidInput;
+  if (!nonnegative_finite(p.mav_radius_m)) return Status::InvalidInput;
+  if (!(p.collision_probability > 0.0 && p.collision_probability < 0.5))
+    return Status::InvalidInput;
+  const BebopLimits& l = p.limits;
+  if (!positive_finite(l.max_tilt_rad) || l.max_tilt_rad > deg_to_rad(30.0) + 1e-12 ||
+      !positive_finite(l.max_vz_cmd_mps) || !positive_finite(l.max_yaw_rate_rad_s) ||
+      !positive_finite(l.max_vxy_mps) || !positive_finite(l.max_vz_mps))
+    return Status::InvalidInput;
+  const BebopModelParams& m = p.model;
+  if (!positive_finite(m.gravity) || !nonnegative_finite(m.k_drag_x) ||
+      !nonnegative_finite(m.k_drag_y) || !positive_finite(m.tau_vz) ||
+      !positive_finite(m.tau_phi) || !positive_finite(m.tau_theta) || !std::isfinite(m.k_vz) ||
+      !std::isfinite(m.k_phi) || !std::isfinite(m.k_theta))
+    return Status::InvalidInput;
+  for (int i = 0; i < 3; ++i)
+    if (std::isnan(p.workspace.min_w[i]) || std::isnan(p.workspace.max_w[i]) ||
+        !(p.workspace.min_w[i] < p.workspace.max_w[i]))
+      return Status::InvalidInput;
+  const FovParams& f = p.fov;
+  if (!(f.half_angle_horizontal_rad > 0.0 && f.half_angle_horizontal_rad < kPi / 2) ||
+      !(f.half_angle_vertical_rad > 0.0 && f.half_angle_vertical_rad < kPi / 2) ||
+      !positive_finite(f.range_m))
+    return Status::InvalidInput;
+  const MpcWeights& w = p.weights;
+  // Positive input weights keep the condensed Hessian positive definite.
+  if (!positive_finite(w.input_tilt) || !positive_finite(w.input_vz) ||
+      !positive_finite(w.input_yaw_rate) || !positive_finite(w.slack_quadratic))
+    return Status::InvalidInput;
+  const double nonneg[] = {w.goal_terminal, w.goal_stage, w.velocity_terminal, w.rate_tilt,
+                           w.rate_vz, w.rate_yaw_rate, w.yaw, w.collision, w.collision_lambda,
+                           w.collision_margin_m, w.slack_l1};
+  for (double v : nonneg)
+    if (!nonnegative_finite(v)) return Status::InvalidInput;
+  if (!nonnegative_finite(p.process_noise_p_m) || !nonnegative_finite(p.process_noise_v_mps) ||
+      !nonnegative_finite(p.process_noise_att_rad))
+    return Status::InvalidInput;
+  if (!nonnegative_finite(p.yaw_reference_min_speed_mps) ||
+      !nonnegative_finite(p.yaw_reference_min_goal_distance_m))
+    return Status::InvalidInput;
+  if (p.max_sqp_iterations < 1 || !nonnegative_finite(p.sqp_step_tolerance) ||
+      p.qp_max_iterations < 1)
+    return Status::InvalidInput;
+  return Status::Ok;
+}
+
+Status validate_obstacles(const PredictedObstacleList& obstacles, const MpcParams& params) {
+  const int n = params.num_stages;
+  for (const PredictedObstacle& o : obstacles) {
+    if (o.num_stages < n || o.num_stages > kMaxHorizon) return Status::InvalidInput;
+    if (!(std::fabs(o.dt_s - params.dt_s) <= 1e-9 * (1.0 + params.dt_s)))
+      return Status::InvalidInput;
+    if (!all_finite(o.semi_axes) || !(o.semi_axes.minCoeff() > 0.0) ||
+        !(o.semi_axes.maxCoeff() < 1e3) || !std::isfinite(o.yaw_w) || !all_finite(o.v_w))
+      return Status::InvalidInput;
+    for (int k = 0; k <= n; ++k)
+      if (!all_finite(o.p_w[k]) || !is_covariance(o.sigma_p_w[k])) return Status::InvalidInput;
+  }
+  return Status::Ok;
+}
+
+CcMpc::CcMpc(const MpcParams& params) : params_(params) {
+  params_status_ = validate(params_);
+  if (params_status_ != Status::Ok) {
+    // Keep a usable configuration so that the braking fallback has sane limits.
+    params_ = MpcParams{};
+  }
+  chance_c_ = erfinv(1.0 - 2.0 * params_.collision_probability);
+  process_noise_ = process_noise(params_);
+  solver_.settings().max_iterations = params_.qp_max_iterations;
+  reset();
+}
+
+void CcMpc::reset() {
+  plan_valid_ = false;
+  plan_age_ = 0;
+  psi_bar_valid_ = false;
+  last_active_valid_ = false;
+  u_applied_.setZero();
+  prepared_ = false;
+  prepare_status_ = Status::NotReady;
+  plan_.num_stages = params_.num_stages;
+  plan_.dt_s = params_.dt_s;
+  for (auto& x : plan_.x) x.setZero();
+  for (auto& u : plan_.u) u.setZero();
+  info_ = MpcInfo{};
+}
+
+void CcMpc::setup_problem(const MavState& latest, const Goal& goal,
+                          const PredictedObstacleList& obstacles) {
+  const int n = params_.num_stages;
+  MpcProblem& pb = problem_;
+  pb.num_stages = n;
+  pb.num_obstacles = obstacles.size();
+  pb.goal_w = goal.p_w;
+  pb.u_prev = u_applied_;
+  pb.chance_c = chance_c_;
+  pb.fov_enabled = params_.fov.enabled;
+  for (int o = 0; o < pb.num_obstacles; ++o) {
+    const PredictedObstacle& src = obstacles[o];
+    MpcObstacleStages& dst = pb.obstacles[o];
+    obstacle_ids_[o] = src.id;
+    const Mat3 shape = ellipsoid_sqrt_shape(src.semi_axes, src.yaw_w, params_.mav_radius_m);
+    for (int k = 0; k <= n; ++k) {
+      dst.sqrt_shape[k] = shape;
+      dst.p_w[k] = src.p_w[k];
+      dst.sigma_p_w[k] = src.sigma_p_w[k];
+    }
+    dst.logistic_radius_m =
+        src.semi_axes.maxCoeff() + params_.mav_radius_m + params_.weights.collision_margin_m;
+  }
+  // Eq. 18 along the shifted last plan, from the estimator's Gamma0.
+  StateCovariance gamma = latest.gamma;
+  pb.sigma_mav[0] = gamma.block<3, 3>(kPx, kPx);
+  for (int k = 0; k < n; ++k) {
+    gamma = propagate_covariance(lin_.a[k], gamma, process_noise_);
+    pb.sigma_mav[k + 1] = gamma.block<3, 3>(kPx, kPx);
+  }
+  // psi_bar (eq. 17, erratum 4, DESIGN.md): the plan's direction of motion when it moves, else
+  // the bearing to the goal when it is far, else the goal's yaw or the previous reference.
+  for (int k = 0; k <= n; ++k) {
+    const StateVector& x = lin_.x[k];
+    const double vx = x[kVx], vy = x[kVy];
+    const Vec3 to_goal = goal.p_w - x.segment<3>(kPx);
+    const double d_goal = std::hypot(to_goal.x(), to_goal.y());
+    double ref;
+    if (std::hypot(vx, vy) > params_.yaw_reference_min_speed_mps) {
+      ref = std::atan2(vy, vx);
+    } else if (d_goal > params_.yaw_reference_min_goal_distance_m) {
+      ref = std::atan2(to_goal.y(), to_goal.x());
+    } else if (goal.has_yaw) {
+      ref = goal.yaw;
+    } else if (psi_bar_valid_) {
+      ref = psi_bar_prev_[k < n ? k + 1 : n];
+    } else {
+      ref = latest.x[kPsi];
+    }
+    pb.psi_bar[k] = wrap_to_pi(ref);
+  }
+}
+
+Status CcMpc::prepare(const MavState& latest, const Goal& goal,
+                      const PredictedObstacleList& obstacles) {
+  prepared_ = false;
+  if (plan_valid_ && ++plan_age_ >= params_.num_stages) plan_valid_ = false;
+  if (params_status_ != Status::Ok) return prepare_status_ = params_status_;
+  if (validate(latest) != Status::Ok || validate(goal) != Status::Ok ||
+      validate_obstacles(obstacles, params_) != Status::Ok)
+    return prepare_status_ = Status::InvalidInput;
+
+  const int n = params_.num_stages;
+  lin_.num_stages = n;
+  // Shift the last plan by its age (DESIGN.md warm start): repeat its last input at the end.
+  if (plan_valid_) {
+    for (int k = 0; k < n; ++k) lin_.u[k] = plan_.u[k + plan_age_ < n ? k + plan_age_ : n - 1];
+    lin_.x[0] = plan_.x[plan_age_];
+  } else {
+    for (int k = 0; k < n; ++k) lin_.u[k].setZero();  // hover
+    lin_.x[0] = latest.x;
+  }
+  linearize(params_, &lin_);
+  setup_problem(latest, goal, obstacles);
+  condense(problem_, params_, lin_, &cqp_);
+  shift_warm_start();
+  prepared_ = true;
+  return prepare_status_ = Status::Ok;
+}
+
+void CcMpc::shift_warm_start() {
+  warm_.clear();
+  if (!last_active_valid_ || !plan_valid_ || plan_age_ != 1) return;
+  const QpLayout& old = last_layout_;
+  const QpLayout& now = cqp_.layout;
+  if (old.num_stages != now.num_stages || old.state_rows_per_stage != now.state_rows_per_stage)
+    return;
+  const int n = now.num_stages;
+  auto from_stage = [n](int k) { return k + 1 < n ? k + 1 : n - 1; };  // 0-based stage index
+  for (int k = 0; k < n; ++k)
+    for (int i = 0; i < kInputDim; ++i)
+      warm_.bounds[kInputDim * k + i] = last_active_.bounds[kInputDim * from_stage(k) + i];
+  for (int o = 0; o < now.num_obstacles; ++o) {
+    int match = -1;
+    for (int p = 0; p < old.num_obstacles; ++p)
+      if (last_obstacle_ids_[p] == obstacle_ids_[o]) match = p;
+    if (match < 0) continue;
+    warm_.bounds[now.slack_obstacle + o] = last_active_.bounds[old.slack_obstacle + match];
+    for (int k = 0; k < n; ++k)
+      warm_.rows[now.chance_row + k * now.num_obstacles + o] =
+          last_active_.rows[old.chance_row + from_stage(k) * old.num_obstacles + match];
+  }
+  warm_.bounds[now.slack_fov] = last_active_.bounds[old.slack_fov];
+  for (int k = 0; k < n; ++k)
+    for (int s = 0; s < now.state_rows_per_stage; ++s)
+      warm_.rows[now.state_row + k * now.state_rows_per_stage + s] =
+          last_active_.rows[old.state_row + from_stage(k) * old.state_rows_per_stage + s];
+  if (now.num_rows > now.fov_row && old.num_rows > old.fov_row)
+    for (int k = 0; k < n; ++k)
+      for (int j = 0; j < kNumFovPlanes; ++j)
+        warm_.rows[now.fov_row + k * kNumFovPlanes + j] =
+            last_active_.rows[old.fov_row + from_stage(k) * kNumFovPlanes + j];
+}
+
+bool CcMpc::solve_iteration(const MavState& state) {
+  StateVector dx0 = state.x - lin_.x[0];
+  dx0[kPsi] = angle_difference(state.x[kPsi], lin_.x[0][kPsi]);
+  embed_initial_state(problem_, lin_, dx0, &cqp_);
+  const qp::QpStatus qs = solver_.solve(cqp_.qp, &warm_);
+  ++info_.sqp_iterations;
+  info_.qp_iterations += solver_.info().iterations;
+  info_.qp_status = qs;
+  if (qs != qp::QpStatus::Solved) return false;
+  const QpLayout& layout = cqp_.layout;
+  const auto& z = solver_.solution().x;
+  for (int i = 0; i < layout.num_vars; ++i)
+    if (!std::isfinite(z(i))) return false;
+  const int n = layout.num_stages;
+  double step = 0.0;
+  candidate_.num_stages = n;
+  candidate_.dt_s = params_.dt_s;
+  candidate_.t0_s = state.t_s;
+  for (int k = 0; k < n; ++k) {
+    const InputVector du = z.segment<kInputDim>(kInputDim * k);
+    step = std::fmax(step, du.cwiseAbs().maxCoeff());
+    // The QP keeps u within bounds up to its tolerance; the clamp makes it exact.
+    candidate_.u[k] = clamp_command(lin_.u[k] + du, params_.limits);
+  }
+  for (int s = 0; s <= layout.num_obstacles; ++s)
+    candidate_slack_[s] = std::fmax(0.0, z(layout.slack_obstacle + s));
+  candidate_.x[0] = state.x;
+  roll_out(params_, n, candidate_.u, candidate_.x);
+  info_.step_inf_norm = step;
+  last_active_ = solver_.solution().active;
+  warm_ = last_active_;  // an extra SQP iteration starts from this active set
+  return true;
+}
+
+void CcMpc::finish_success(const MavState& state) {
+  const QpLayout& layout = cqp_.layout;
+  const int n = layout.num_stages;
+  plan_ = candidate_;
+  plan_valid_ = true;
+  plan_age_ = 0;
+  last_active_valid_ = true;
+  last_layout_ = layout;
+  for (int o = 0; o < layout.num_obstacles; ++o) last_obstacle_ids_[o] = obstacle_ids_[o];
+  for (int k = 0; k <= n; ++k) psi_bar_prev_[k] = problem_.psi_bar[k];
+  psi_bar_valid_ = true;
+
+  info_.status = Status::Ok;
+  info_.fallback = false;
+  info_.fallback_kind = FallbackKind::None;
+  info_.plan_age = 0;
+  info_.relaxed_state_rows = cqp_.relaxed_state_rows;
+  info_.objective = mpc_objective(problem_, params_, plan_.x, plan_.u, candidate_slack_,
+                                  layout.num_obstacles + 1);
+  info_.max_obstacle_slack = 0.0;
+  for (int o = 0; o < layout.num_obstacles; ++o)
+    info_.max_obstacle_slack = std::fmax(info_.max_obstacle_slack, candidate_slack_[o]);
+  info_.fov_slack = candidate_slack_[layout.num_obstacles];
+  // Margins of the nonlinear constraints along the plan actually returned.
+  double chance = INFINITY, fov = INFINITY, state_violation = 0.0;
+  for (int k = 1; k <= n; ++k) {
+    const Vec3 p = plan_.x[k].segment<3>(kPx);
+    for (int o = 0; o < layout.num_obstacles; ++o) {
+      const MpcObstacleStages& ob = problem_.obstacles[o];
+      chance = std::fmin(chance, evaluate_chance_constraint(p, ob.p_w[k], ob.sqrt_shape[k],
+                                                            problem_.sigma_mav[k] + ob.sigma_p_w[k],
+                                                            chance_c_)
+                                     .g);
+    }
+    if (problem_.fov_enabled) fov = std::fmin(fov, fov_margin(problem_.fov, p));
+    for (int s = 0; s < layout.state_rows_per_stage; ++s) {
+      const double v = plan_.x[k][layout.state_index[s]];
+      state_violation = std::fmax(state_violation, std::fmax(layout.state_min[s] - v,
+                                                             v - layout.state_max[s]));
+    }
+  }
+  info_.min_chance_margin = layout.num_obstacles > 0 ? chance : INFINITY;
+  info_.min_fov_margin = fov;
+  info_.max_state_violation = state_violation;
+  (void)state;
+}
+
+Status CcMpc::feedback(const MavState& state, InputVector* command) {
+  info_ = MpcInfo{};
+  info_.num_obstacles = problem_.num_obstacles;
+  const bool state_ok = validate(state) == Status::Ok;
+  if (!prepared_ || !state_ok) {
+    const Status s = !state_ok ? Status::InvalidInput
+                               : (prepare_status_ == Status::Ok ? Status::NotReady : prepare_status_);
+    apply_fallback(state_ok ? &state : nullptr, s, command);
+    return s;
+  }
+  prepared_ = false;  // one feedback per preparation
+  info_.qp_variables = cqp_.layout.num_vars;
+  info_.qp_rows = cqp_.layout.num_rows;
+  for (int o = 0; o < problem_.num_obstacles; ++o) {
+    const MpcObstacleStages& ob = problem_.obstacles[o];
+    if ((ob.sqrt_shape[0] * (state.x.segment<3>(kPx) - ob.p_w[0])).norm() < 1.0)
+      info_.inside_obstacle = true;
+  }
+  // FOV half-spaces from the pose at planning time (eq. 16).
+  if (problem_.fov_enabled) {
+    const Mat3 r_wb = rotation_from_euler(EulerZyx{state.x[kPhi], state.x[kTheta], state.x[kPsi]});
+    problem_.fov = fov_half_spaces(state.x.segment<3>(kPx), r_wb, params_.fov);
+  }
+  if (!solve_iteration(state)) {
+    apply_fallback(&state, status_from_qp(info_.qp_status), command);
+    return info_.status;
+  }
+  // Optional extra SQP iterations: relinearise about the new iterate, same fixed data.
+  for (int it = 1; it < params_.max_sqp_iterations; ++it) {
+    if (info_.step_inf_norm <= params_.sqp_step_tolerance) break;
+    lin_.x[0] = state.x;
+    for (int k = 0; k < lin_.num_stages; ++k) lin_.u[k] = candidate_.u[k];
+    linearize(params_, &lin_);
+    condense(problem_, params_, lin_, &cqp_);
+    if (!solve_iteration(state)) break;  // keep the last good iterate
+  }
+  finish_success(state);
+  *command = plan_.u[0];
+  u_applied_ = *command;
+  return info_.status;
+}
+
+Status CcMpc::step(const MavState& state, const Goal& goal,
+                   const PredictedObstacleList& obstacles, InputVector* command) {
+  prepare(state, goal, obstacles);
+  return feedback(state, command);
+}
+
+void CcMpc::apply_fallback(const MavState* state, Status status, InputVector* command) {
+  info_.status = status;
+  info_.fallback = true;
+  info_.plan_age = plan_age_;
+  last_active_valid_ = false;
+  InputVector u;
+  if (plan_valid_ && plan_age_ < params_.num_stages) {
+    u = plan_.u[plan_age_];
+    info_.fallback_kind = FallbackKind::ShiftedPlan;
+  } else {
+    plan_valid_ = false;
+    u = state ? braking_command(state->x, params_.limits) : InputVector::Zero();
+    info_.fallback_kind = FallbackKind::Brake;
+  }
+  *command = clamp_command(u, params_.limits);
+  u_applied_ = *command;
+}
+
+}  // namespace dodge::plan

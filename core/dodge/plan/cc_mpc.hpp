@@ -1,0 +1,136 @@
+#pragma once
+// CcMpc: the chance-constrained MPC of the paper's §IV solved by a real-time-iteration SQP
+// (Gauss-Newton, condensed, one active-set QP per iteration).
+//
+//   prepare(latest, goal, obstacles)  before the state arrives: shift the last plan, linearise
+//                                     the dynamics and constraints along it, propagate Gamma
+//                                     (eq. 18), fix psi_bar, condense.
+//   feedback(state, &u)               when it arrives: embed x0, build the FOV rows from the
+//                                     pose, solve the warm-started QP, output u0 (and run the
+//                                     optional extra SQP iterations).
+//   step(state, goal, obstacles, &u)  both, for callers that have everything at once.
+//
+// Every call reports status, QP iterations, slacks, constraint margins and whether a fallback
+// was used (info()). Commands are always finite and inside the input bounds: when the QP fails
+// or an input is invalid, the last plan is followed while it lasts, then a braking command
+// brings the MAV to hover. The object is ~2 MB (fixed-size workspace): place it in static
+// storage or on the heap.
+#include "dodge/plan/condensing.hpp"
+#include "dodge/plan/linearization.hpp"
+#include "dodge/plan/mpc_params.hpp"
+#include "dodge/plan/mpc_problem.hpp"
+#include "dodge/prediction.hpp"
+#include "dodge/qp/qp_solver.hpp"
+#include "dodge/status.hpp"
+#include "dodge/types.hpp"
+
+namespace dodge::plan {
+
+enum class FallbackKind : unsigned char {
+  None = 0,     // the command is the new plan's u0
+  ShiftedPlan,  // the previous plan's input for this time
+  Brake,        // no plan left: braking toward hover
+};
+const char* to_string(FallbackKind kind);
+
+struct MpcPlan {
+  int num_stages = 0;
+  double dt_s = 0.0;
+  double t0_s = 0.0;                 // time of x[0]
+  StateVector x[kMaxHorizon + 1];    // planned states, x[0] = the state estimate
+  InputVector u[kMaxHorizon];        // planned inputs
+};
+
+struct MpcInfo {
+  Status status = Status::NotReady;
+  qp::QpStatus qp_status = qp::QpStatus::InvalidInput;
+  int qp_iterations = 0;       // active-set changes, summed over the SQP iterations
+  int sqp_iterations = 0;      // QPs solved in this step
+  bool fallback = false;
+  FallbackKind fallback_kind = FallbackKind::None;
+  int plan_age = 0;            // steps since the plan in plan() was computed
+  int num_obstacles = 0;
+  int qp_variables = 0, qp_rows = 0;
+  double objective = 0.0;      // the NLP objective along the new plan
+  double step_inf_norm = 0.0;  // |dU|_inf of the last SQP iteration
+  double max_obstacle_slack = 0.0;  // slack used by the chance rows (q-space units)
+  double fov_slack = 0.0;           // slack used by the FOV rows, metres
+  double min_chance_margin = 0.0;   // min over obstacles and stages of g (erratum 3) on the plan
+  double min_fov_margin = 0.0;      // min over stages of the FOV margin on the plan, metres
+  double max_state_violation = 0.0; // of the velocity / workspace bounds on the plan
+  int relaxed_state_rows = 0;       // state rows widened to the free response (disturbance)
+  bool inside_obstacle = false;     // x0 is inside an obstacle's inflated ellipsoid
+};
+
+// Validates the parameters CcMpc accepts: stages within capacity, positive dt, input weights
+// > 0 (strict convexity), 0 < delta < 0.5, positive limits, tilt <= 30 deg, FOV angles in (0, 90).
+Status validate(const MpcParams& params);
+// Finite values, num_stages >= N and dt equal to the MPC's, positive semi-axes, SPD covariances.
+Status validate_obstacles(const PredictedObstacleList& obstacles, const MpcParams& params);
+
+class CcMpc {
+ public:
+  using QpSolverType = qp::QpSolver<kMaxQpVars, kMaxQpRows>;
+
+  explicit CcMpc(const MpcParams& params = MpcParams{});
+  CcMpc(const CcMpc&) = delete;
+  CcMpc& operator=(const CcMpc&) = delete;
+
+  // InvalidInput when the constructor's parameters failed validate(); every call then brakes.
+  Status init_status() const { return params_status_; }
+  const MpcParams& params() const { return params_; }
+
+  Status prepare(const MavState& latest, const Goal& goal, const PredictedObstacleList& obstacles);
+  Status feedback(const MavState& state, InputVector* command);
+  Status step(const MavState& state, const Goal& goal, const PredictedObstacleList& obstacles,
+              InputVector* command);
+
+  // Forgets the plan, the warm start and the last command (e.g. after landing).
+  void reset();
+
+  const MpcPlan& plan() const { return plan_; }
+  bool has_plan() const { return plan_valid_; }
+  const MpcInfo& info() const { return info_; }
+  // The step's fixed data and the last QP, for tests and logs.
+  const MpcProblem& problem() const { return problem_; }
+  const CondensedQp& condensed_qp() const { return cqp_; }
+  const QpSolverType& qp_solver() const { return solver_; }
+
+ private:
+  void setup_problem(const MavState& latest, const Goal& goal,
+                     const PredictedObstacleList& obstacles);
+  void shift_warm_start();
+  bool solve_iteration(const MavState& state);
+  void finish_success(const MavState& state);
+  void apply_fallback(const MavState* state, Status status, InputVector* command);
+
+  MpcParams params_;
+  Status params_status_ = Status::Ok;
+  double chance_c_ = 0.0;
+  StateCovariance process_noise_ = StateCovariance::Zero();
+
+  QpSolverType solver_;
+  Linearization lin_;
+  MpcProblem problem_;
+  CondensedQp cqp_;
+  MpcActiveSet warm_;          // the warm start handed to the next solve
+  MpcActiveSet last_active_;   // the last solved QP's active set
+  bool last_active_valid_ = false;
+  QpLayout last_layout_;
+  int last_obstacle_ids_[kMaxMpcObstacles] = {};
+  int obstacle_ids_[kMaxMpcObstacles] = {};
+
+  MpcPlan plan_;
+  MpcPlan candidate_;          // the SQP's iterate
+  double candidate_slack_[kMaxMpcObstacles + 1] = {};
+  bool plan_valid_ = false;
+  int plan_age_ = 0;
+  double psi_bar_prev_[kMaxHorizon + 1] = {};
+  bool psi_bar_valid_ = false;
+  InputVector u_applied_ = InputVector::Zero();
+  bool prepared_ = false;
+  Status prepare_status_ = Status::NotReady;
+  MpcInfo info_;
+};
+
+}  // namespace dodge::plan

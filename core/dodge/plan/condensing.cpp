@@ -1,0 +1,216 @@
+#include "dodge/plan/condensing.hpp"
+
+#include <cmath>
+
+#include "dodge/plan/chance_constraint.hpp"
+#include "dodge/plan/stage_cost.hpp"
+
+namespace dodge::plan {
+
+namespace {
+constexpr double kInfinity = INFINITY;
+// Workspace sides at or beyond this are "no wall": no row is built.
+constexpr double kNoWall = 1e8;
+}  // namespace
+
+QpLayout make_layout(const MpcParams& params, int num_stages, int num_obstacles) {
+  QpLayout l;
+  l.num_stages = num_stages;
+  l.num_obstacles = num_obstacles;
+  l.num_inputs = kInputDim * num_stages;
+  l.slack_obstacle = l.num_inputs;
+  l.slack_fov = l.num_inputs + num_obstacles;
+  l.num_vars = l.slack_fov + 1;
+  int s = 0;
+  const double vmax[3] = {params.limits.max_vxy_mps, params.limits.max_vxy_mps,
+                          params.limits.max_vz_mps};
+  for (int i = 0; i < 3; ++i, ++s) {
+    l.state_index[s] = kVx + i;
+    l.state_min[s] = -vmax[i];
+    l.state_max[s] = vmax[i];
+  }
+  for (int i = 0; i < 3; ++i) {
+    const double lo = params.workspace.min_w[i], hi = params.workspace.max_w[i];
+    if (!(std::fabs(lo) < kNoWall) && !(std::fabs(hi) < kNoWall)) continue;
+    l.state_index[s] = kPx + i;
+    l.state_min[s] = std::fabs(lo) < kNoWall ? lo : -kInfinity;
+    l.state_max[s] = std::fabs(hi) < kNoWall ? hi : kInfinity;
+    ++s;
+  }
+  l.state_rows_per_stage = s;
+  l.chance_row = 0;
+  l.state_row = num_obstacles * num_stages;
+  l.fov_row = l.state_row + s * num_stages;
+  l.num_rows = l.fov_row + (params.fov.enabled ? kNumFovPlanes * num_stages : 0);
+  return l;
+}
+
+void condense(const MpcProblem& problem, const MpcParams& params, const Linearization& lin,
+              CondensedQp* out) {
+  const QpLayout layout = make_layout(params, problem.num_stages, problem.num_obstacles);
+  out->layout = layout;
+  const int n_stages = layout.num_stages;
+  const int nv = layout.num_vars;
+  MpcQpData& qp = out->qp;
+  qp.n = nv;
+  qp.m = layout.num_rows;
+  auto h = qp.H.topLeftCorner(nv, nv);
+  h.setZero();
+  auto g = out->g_base.head(nv);
+  g.setZero();
+  out->g_dx0.topRows(nv).setZero();
+
+  // State costs, stage by stage: H += Y^T Q Y, g += Y^T q, dg/dx0 += Y^T Q dx_k/dx0 with Y the
+  // rows of dx_k/dU the cost reads (position and yaw; velocity at N), over its 4k live columns.
+  int rows_used[kStateDim];
+  for (int k = 1; k <= n_stages; ++k) {
+    StateGradient q;
+    StateHessian qh;
+    stage_state_cost(problem, params, k, lin.x[k], &q, &qh);
+    int ny = 0;
+    for (int i = 0; i < 3; ++i) rows_used[ny++] = kPx + i;
+    if (k == n_stages)
+      for (int i = 0; i < 3; ++i) rows_used[ny++] = kVx + i;
+    rows_used[ny++] = kPsi;
+    const int cols = kInputDim * k;
+    out->y.resize(ny, cols);
+    for (int r = 0; r < ny; ++r) out->y.row(r) = lin.dx_du[k].row(rows_used[r]).head(cols);
+    Eigen::Matrix<double, kStateDim, kStateDim> qy;
+    Eigen::Matrix<double, kStateDim, kStateDim> ey;  // rows of dx_k/dx0
+    Eigen::Matrix<double, kStateDim, 1> gy;
+    for (int r = 0; r < ny; ++r) {
+      gy(r) = q(rows_used[r]);
+      ey.row(r) = lin.dx_dx0[k].row(rows_used[r]);
+      for (int c = 0; c < ny; ++c) qy(r, c) = qh(rows_used[r], rows_used[c]);
+    }
+    out->t.resize(ny, cols);
+    out->t.noalias() = qy.topLeftCorner(ny, ny) * out->y;
+    h.topLeftCorner(cols, cols).noalias() += out->y.transpose() * out->t;
+    g.head(cols).noalias() += out->y.transpose() * gy.head(ny);
+    out->g_dx0.topRows(cols).noalias() += out->t.transpose() * ey.topRows(ny);
+  }
+
+  // Input cost u^T Q_u u and rate cost (u_k - u_{k-1})^T Q_r (...) with u_{-1} the last command.
+  const InputVector qu = input_weights(params.weights);
+  const InputVector qr = input_rate_weights(params.weights);
+  for (int k = 0; k < n_stages; ++k) {
+    const InputVector prev = k == 0 ? problem.u_prev : lin.u[k - 1];
+    const InputVector du = lin.u[k] - prev;
+    for (int i = 0; i < kInputDim; ++i) {
+      const int c = kInputDim * k + i;
+      h(c, c) += 2.0 * (qu[i] + qr[i]);
+      g(c) += 2.0 * qu[i] * lin.u[k][i] + 2.0 * qr[i] * du[i];
+      if (k > 0) {
+        const int p = c - kInputDim;
+        h(p, p) += 2.0 * qr[i];
+        h(c, p) -= 2.0 * qr[i];
+        h(p, c) -= 2.0 * qr[i];
+        g(p) -= 2.0 * qr[i] * du[i];
+      }
+    }
+  }
+  // Round-off of the products must not break the symmetry the solver relies on.
+  for (int j = 0; j < layout.num_inputs; ++j)
+    for (int i = j + 1; i < layout.num_inputs; ++i) {
+      const double s = 0.5 * (h(i, j) + h(j, i));
+      h(i, j) = s;
+      h(j, i) = s;
+    }
+  // Slacks: rho_1 s + rho_2 s^2, s >= 0.
+  for (int s = layout.slack_obstacle; s < nv; ++s) {
+    h(s, s) = 2.0 * params.weights.slack_quadratic;
+    g(s) = params.weights.slack_l1;
+    qp.lb(s) = 0.0;
+    qp.ub(s) = kInfinity;
+  }
+  // Input bounds as bounds on du.
+  const double umax[kInputDim] = {params.limits.max_tilt_rad, params.limits.max_tilt_rad,
+                                  params.limits.max_vz_cmd_mps, params.limits.max_yaw_rate_rad_s};
+  for (int k = 0; k < n_stages; ++k)
+    for (int i = 0; i < kInputDim; ++i) {
+      qp.lb(kInputDim * k + i) = -umax[i] - lin.u[k][i];
+      qp.ub(kInputDim * k + i) = umax[i] - lin.u[k][i];
+    }
+
+  // Chance rows (eq. 12, erratum 3) linearised about the nominal p_k:
+  //   g(p_k) + dg/dp (dp_k/dU dU + dp_k/dx0 dx0) + s_o >= 0.
+  for (int k = 1; k <= n_stages; ++k) {
+    const int cols = kInputDim * k;
+    const Vec3 p = lin.x[k].segment<3>(kPx);
+    for (int o = 0; o < layout.num_obstacles; ++o) {
+      const MpcObstacleStages& ob = problem.obstacles[o];
+      const ChanceConstraintValue cc = evaluate_chance_constraint(
+          p, ob.p_w[k], ob.sqrt_shape[k], problem.sigma_mav[k] + ob.sigma_p_w[k], problem.chance_c);
+      const int r = layout.chance_row + (k - 1) * layout.num_obstacles + o;
+      auto row = qp.C.row(r);
+      row.head(cols).noalias() = cc.gradient.transpose() * lin.dx_du[k].topRows<3>().leftCols(cols);
+      row.segment(cols, nv - cols).setZero();
+      row(layout.slack_obstacle + o) = 1.0;
+      out->row_dx0.row(r).noalias() = cc.gradient.transpose() * lin.dx_dx0[k].topRows<3>();
+      out->l_base(r) = -cc.g;
+      out->u_base(r) = kInfinity;
+    }
+  }
+  // State rows: velocity, altitude and the workspace box, l <= x_k <= u.
+  for (int k = 1; k <= n_stages; ++k) {
+    const int cols = kInputDim * k;
+    for (int s = 0; s < layout.state_rows_per_stage; ++s) {
+      const int r = layout.state_row + (k - 1) * layout.state_rows_per_stage + s;
+      const int xi = layout.state_index[s];
+      auto row = qp.C.row(r);
+      row.head(cols) = lin.dx_du[k].row(xi).head(cols);
+      row.segment(cols, nv - cols).setZero();
+      out->row_dx0.row(r) = lin.dx_dx0[k].row(xi);
+      out->l_base(r) = layout.state_min[s] - lin.x[k][xi];
+      out->u_base(r) = layout.state_max[s] - lin.x[k][xi];
+    }
+  }
+}
+
+void embed_initial_state(const MpcProblem& problem, const Linearization& lin,
+                         const StateVector& dx0, CondensedQp* out) {
+  const QpLayout& layout = out->layout;
+  const int nv = layout.num_vars;
+  MpcQpData& qp = out->qp;
+  qp.g.head(nv).noalias() = out->g_base.head(nv) + out->g_dx0.topRows(nv) * dx0;
+  const int n_lin_rows = layout.fov_row;  // chance + state rows
+  if (n_lin_rows > 0) {
+    Eigen::Matrix<double, kMaxQpRows, 1>& l = qp.l;
+    Eigen::Matrix<double, kMaxQpRows, 1>& u = qp.u;
+    for (int r = 0; r < n_lin_rows; ++r) {
+      const double shift = out->row_dx0.row(r).dot(dx0);
+      l(r) = out->l_base(r) - shift;
+      u(r) = out->u_base(r) - shift;
+    }
+  }
+  int relaxed = 0;
+  for (int r = layout.state_row; r < layout.fov_row; ++r) {
+    if (qp.l(r) > 0.0) {
+      qp.l(r) = 0.0;
+      ++relaxed;
+    }
+    if (qp.u(r) < 0.0) {
+      qp.u(r) = 0.0;
+      ++relaxed;
+    }
+  }
+  out->relaxed_state_rows = relaxed;
+  if (layout.num_rows == layout.fov_row) return;
+  // FOV rows (eq. 16): n_j^T (p_k + dp_k/dU dU + dp_k/dx0 dx0) - s_fov <= m_j.
+  for (int k = 1; k <= layout.num_stages; ++k) {
+    const int cols = kInputDim * k;
+    const Vec3 p = lin.x[k].segment<3>(kPx) + lin.dx_dx0[k].topRows<3>() * dx0;
+    for (int j = 0; j < kNumFovPlanes; ++j) {
+      const int r = layout.fov_row + (k - 1) * kNumFovPlanes + j;
+      const Vec3& nj = problem.fov.normal_w[j];
+      auto row = qp.C.row(r);
+      row.head(cols).noalias() = nj.transpose() * lin.dx_du[k].topRows<3>().leftCols(cols);
+      row.segment(cols, nv - cols).setZero();
+      row(layout.slack_fov) = -1.0;
+      qp.l(r) = -kInfinity;
+      qp.u(r) = problem.fov.offset[j] - nj.dot(p);
+    }
+  }
+}
+
+}  // namespace dodge::plan

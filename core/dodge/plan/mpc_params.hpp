@@ -1,0 +1,81 @@
+#pragma once
+// Sizes and parameters of the chance-constrained MPC (paper §IV, DESIGN.md "MPC formulation
+// notes"). Defaults follow the paper's setup (N = 25, dt = 60 ms, r = 0.4 m, delta = 0.03,
+// 87 x 58 deg FOV with 5 m range) and Zhu & Alonso-Mora's Bebop tuning where the paper is silent.
+#include "dodge/capacity.hpp"
+#include "dodge/math/angles.hpp"
+#include "dodge/plan/bebop_model.hpp"
+#include "dodge/types.hpp"
+
+namespace dodge::plan {
+
+// Condensed QP sizes. Variables: N x 4 input corrections, one slack per obstacle (shared by the
+// stages), one FOV slack (shared). Rows per stage: 5 FOV planes, 1 chance row per obstacle,
+// 3 velocity rows and 3 position (altitude / workspace box) rows.
+inline constexpr int kNumFovPlanes = 5;
+inline constexpr int kStateRowsPerStage = 6;
+inline constexpr int kMaxInputVars = kMaxHorizon * kInputDim;                  // 100
+inline constexpr int kMaxQpVars = kMaxInputVars + kMaxMpcObstacles + 1;        // 109
+inline constexpr int kMaxQpRows =
+    kMaxHorizon * (kNumFovPlanes + kMaxMpcObstacles + kStateRowsPerStage);     // 475
+
+// Cost weights. Every cost term is a weighted square of a residual: J = w r^2.
+struct MpcWeights {
+  double goal_terminal = 8.0;      // Q_g on |p_N - p_g|^2 (eq. 13), 1/m^2
+  double goal_stage = 0.2;         // the same on every stage, scaled by 1/N (steadies the hold)
+  double velocity_terminal = 1.0;  // |v_N|^2 at the goal horizon end, s^2/m^2
+  double input_tilt = 2.0;         // Q_u on phi_c, theta_c (eq. 14), 1/rad^2
+  double input_vz = 1.0;           // Q_u on vz_c, s^2/m^2
+  double input_yaw_rate = 0.2;     // Q_u on psi_rate_c, s^2/rad^2
+  double rate_tilt = 20.0;         // (u_k - u_{k-1})^2 on phi_c, theta_c: smooth commands
+  double rate_vz = 2.0;
+  double rate_yaw_rate = 0.5;
+  double yaw = 1.0;                // Q_psi on wrap(psi_k - psi_bar_k)^2 (eq. 17, erratum 4)
+  double collision = 4.0;          // Q_o of the logistic potential (eq. 15)
+  double collision_lambda = 4.0;   // lambda_o, 1/m
+  double collision_margin_m = 0.3; // r_o = max semi-axis + MAV radius + this
+  double slack_l1 = 2000.0;        // exact penalty on the chance / FOV slacks (erratum 7)
+  double slack_quadratic = 200.0;  // small quadratic term keeps the QP strictly convex
+};
+
+// The camera's field of view for eq. 16, in the body frame (x optical axis).
+struct FovParams {
+  bool enabled = true;
+  double half_angle_horizontal_rad = deg_to_rad(87.0 / 2.0);
+  double half_angle_vertical_rad = deg_to_rad(58.0 / 2.0);
+  double range_m = 5.0;
+};
+
+// An axis-aligned workspace box in W (a room or corridor); +-infinity removes a side.
+struct WorkspaceBox {
+  Vec3 min_w = Vec3(-1e9, -1e9, 0.3);   // altitude floor 0.3 m
+  Vec3 max_w = Vec3(1e9, 1e9, 3.0);     // ceiling 3 m
+};
+
+struct MpcParams {
+  int num_stages = kMaxHorizon;   // N <= kMaxHorizon
+  double dt_s = 0.06;             // stage spacing
+  int rk4_substeps = 2;           // RK4 steps per stage in the discretisation
+  double mav_radius_m = 0.4;      // r
+  double collision_probability = 0.03;  // delta (eq. 11)
+  BebopModelParams model{};
+  BebopLimits limits{};
+  WorkspaceBox workspace{};
+  FovParams fov{};
+  MpcWeights weights{};
+  // Process noise W per stage (eq. 18), as standard deviations.
+  double process_noise_p_m = 0.005;
+  double process_noise_v_mps = 0.03;
+  double process_noise_att_rad = deg_to_rad(0.5);
+  // psi_bar follows the plan's velocity above this speed, else the bearing to the goal
+  // (DESIGN.md), else it keeps its previous value (erratum 4).
+  double yaw_reference_min_speed_mps = 0.2;
+  double yaw_reference_min_goal_distance_m = 0.5;
+  // SQP: iterations per step (1 = RTI). Stops earlier when the step is below the tolerance.
+  int max_sqp_iterations = 1;
+  double sqp_step_tolerance = 1e-8;  // inf-norm of the input correction
+  // QP solver iterations per solve.
+  int qp_max_iterations = 400;
+};
+
+}  // namespace dodge::plan

@@ -1,0 +1,33 @@
+#pragma once
+// The data one MPC step holds fixed while it iterates (paper §IV): the goal, the obstacles'
+// inflated ellipsoids and covariances per stage, the MAV's propagated position covariance
+// Sigma^k (eq. 18), the yaw reference psi_bar^k (eq. 17, erratum 4), the FOV half-spaces
+// (eq. 16) and the previous command (input-rate cost). The SQP linearises around a trajectory
+// and these stay constant, so the step solves one well-defined NLP.
+#include "dodge/plan/fov.hpp"
+#include "dodge/plan/mpc_params.hpp"
+#include "dodge/types.hpp"
+
+namespace dodge::plan {
+
+struct MpcObstacleStages {
+  Mat3 sqrt_shape[kMaxHorizon + 1];  // Omega^{1/2} per stage (erratum 3)
+  Vec3 p_w[kMaxHorizon + 1];         // predicted centre per stage
+  Mat3 sigma_p_w[kMaxHorizon + 1];   // predicted position covariance per stage
+  double logistic_radius_m = 0.0;    // r_o of eq. 15
+};
+
+struct MpcProblem {
+  int num_stages = 0;
+  int num_obstacles = 0;
+  Vec3 goal_w = Vec3::Zero();
+  MpcObstacleStages obstacles[kMaxMpcObstacles];
+  Mat3 sigma_mav[kMaxHorizon + 1];   // Sigma^k: the position block of Gamma^k
+  double psi_bar[kMaxHorizon + 1];   // yaw reference per stage
+  InputVector u_prev = InputVector::Zero();  // the command applied before stage 0
+  bool fov_enabled = false;
+  FovHalfSpaces fov{};
+  double chance_c = 0.0;             // erfinv(1 - 2 delta)
+};
+
+}  // namespace dodge::plan

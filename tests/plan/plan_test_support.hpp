@@ -1,0 +1,67 @@
+#pragma once
+// Helpers shared by the MPC tests: obstacles, states and a random generator.
+#include <cmath>
+#include <random>
+
+#include "dodge/plan/cc_mpc.hpp"
+#include "dodge/plan/mpc_params.hpp"
+#include "dodge/prediction.hpp"
+
+namespace dodge::test {
+
+// An obstacle moving at constant velocity v from p0, predicted over N stages of dt, with an
+// isotropic position standard deviation growing from sigma0 by sigma_growth per stage.
+inline PredictedObstacle constant_velocity_obstacle(int id, const Vec3& p0, const Vec3& v,
+                                                    const Vec3& semi_axes, double yaw,
+                                                    int num_stages, double dt,
+                                                    double sigma0 = 0.05,
+                                                    double sigma_growth = 0.005) {
+  PredictedObstacle o;
+  o.id = id;
+  o.semi_axes = semi_axes;
+  o.yaw_w = yaw;
+  o.v_w = v;
+  o.num_stages = num_stages;
+  o.dt_s = dt;
+  o.dynamic = v.norm() > 0.0;
+  for (int k = 0; k <= num_stages; ++k) {
+    o.p_w[k] = p0 + v * (k * dt);
+    const double s = sigma0 + sigma_growth * k;
+    o.sigma_p_w[k] = Mat3::Identity() * (s * s);
+  }
+  return o;
+}
+
+// Hover at p with yaw psi.
+inline MavState hover_state(const Vec3& p, double psi = 0.0, double t = 0.0) {
+  MavState s;
+  s.t_s = t;
+  s.x.setZero();
+  s.x.segment<3>(kPx) = p;
+  s.x[kPsi] = psi;
+  s.gamma = StateCovariance::Identity() * 1e-4;
+  return s;
+}
+
+inline Mat3 random_rotation(std::mt19937_64& rng) {
+  std::normal_distribution<double> n(0.0, 1.0);
+  Eigen::Quaterniond q(n(rng), n(rng), n(rng), n(rng));
+  q.normalize();
+  return q.toRotationMatrix();
+}
+
+// A random SPD matrix with standard deviations in [lo, hi] along random axes.
+inline Mat3 random_covariance(std::mt19937_64& rng, double lo, double hi) {
+  std::uniform_real_distribution<double> u(lo, hi);
+  const Mat3 r = random_rotation(rng);
+  const Vec3 s(u(rng), u(rng), u(rng));
+  return r * s.cwiseProduct(s).asDiagonal() * r.transpose();
+}
+
+// Distance from the MAV centre p to the surface of the ellipsoid (centre, semi-axes, yaw), as
+// the paper measures separation; negative inside (then: minus the distance to the surface along
+// the nearest axis-scaled direction, a lower bound is enough for the tests).
+double distance_to_ellipsoid_surface(const Vec3& p, const Vec3& centre, const Vec3& semi_axes,
+                                     double yaw);
+
+}  // namespace dodge::test

@@ -10,3 +10,10 @@ if(TARGET dodge_world)
     LIBS dodge_world
     LABELS unit property)
 endif()
+if(TARGET dodge_port_host)
+  find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+  dodge_add_catch_test(NAME test_port_host
+    SOURCES test_depth_sequence.cpp
+    LIBS dodge_port_host ${OpenCV_LIBS}
+    LABELS unit)
+endif()

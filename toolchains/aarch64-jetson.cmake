@@ -17,8 +17,12 @@ set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE BOTH)
 
 set(DODGE_JETSON_CPU "cortex-a57" CACHE STRING "Jetson CPU: cortex-a57 (TX2/Nano) or cortex-a78ae (Orin)")
 set_property(CACHE DODGE_JETSON_CPU PROPERTY STRINGS cortex-a57 cortex-a78ae)
-set(CMAKE_C_FLAGS_INIT "-mcpu=${DODGE_JETSON_CPU}")
-set(CMAKE_CXX_FLAGS_INIT "-mcpu=${DODGE_JETSON_CPU}")
+# -fno-tree-loop-vectorize: Debian's aarch64 g++ 12.2 dies with an internal compiler error
+# ("in vect_transform_reduction, at tree-vect-loop.cc:7457") auto-vectorising the QP solver's
+# fmax reductions at -O2/-O3. Eigen's own NEON code is explicit and not affected; only GCC's
+# loop auto-vectoriser is switched off (SLP vectorisation stays on).
+set(CMAKE_C_FLAGS_INIT "-mcpu=${DODGE_JETSON_CPU} -fno-tree-loop-vectorize")
+set(CMAKE_CXX_FLAGS_INIT "-mcpu=${DODGE_JETSON_CPU} -fno-tree-loop-vectorize")
 
 set(DODGE_STATIC_EXECUTABLES ON CACHE BOOL "Link executables statically" FORCE)
 set(CMAKE_CROSSCOMPILING_EMULATOR "qemu-aarch64;-L;/usr/aarch64-linux-gnu" CACHE STRING "" FORCE)

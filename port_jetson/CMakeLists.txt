@@ -22,3 +22,33 @@ target_compile_options(dodge_bebop PRIVATE ${DODGE_JETSON_WARNINGS})
 add_library(dodge_fake_bebop STATIC fake_drone/fake_bebop.cpp)
 target_link_libraries(dodge_fake_bebop PUBLIC dodge_bebop)
 target_compile_options(dodge_fake_bebop PRIVATE ${DODGE_JETSON_WARNINGS})
+
+# Pose input, RealSense bookkeeping (SDK-free), safety policy, binary log, the executive.
+add_library(dodge_onboard STATIC
+  pose/pose_message.cpp
+  pose/pose_receiver.cpp
+  realsense/depth_bookkeeping.cpp
+  safety/safety_policy.cpp
+  log/binary_log.cpp
+  executive/onboard_executive.cpp
+)
+target_link_libraries(dodge_onboard PUBLIC dodge_bebop)
+target_compile_options(dodge_onboard PRIVATE ${DODGE_JETSON_WARNINGS})
+
+# The RealSense adapter itself, only where the SDK is installed (not on this build machine).
+find_package(realsense2 QUIET)
+if(realsense2_FOUND)
+  target_sources(dodge_onboard PRIVATE realsense/realsense_source.cpp)
+  target_link_libraries(dodge_onboard PUBLIC realsense2::realsense2)
+  target_compile_definitions(dodge_onboard PUBLIC DODGE_HAVE_REALSENSE=1)
+  message(STATUS "port_jetson: librealsense2 found, the RealSense source is built")
+else()
+  message(STATUS "port_jetson: librealsense2 not found, dodge-onboard is built without the camera (replay only)")
+endif()
+
+# The replay source reads the harness's sequence layout through dodge_port_host (no OpenCV).
+if(TARGET dodge_port_host)
+  add_library(dodge_onboard_replay STATIC source/replay_source.cpp)
+  target_link_libraries(dodge_onboard_replay PUBLIC dodge_onboard dodge_port_host)
+  target_compile_options(dodge_onboard_replay PRIVATE ${DODGE_JETSON_WARNINGS})
+endif()

@@ -12,3 +12,9 @@ if(CMAKE_CROSSCOMPILING)
     set_property(TEST test_bebop_link.${label} APPEND PROPERTY ENVIRONMENT DODGE_UNDER_EMULATOR=1)
   endforeach()
 endif()
+dodge_add_catch_test(NAME test_safety_policy
+  SOURCES test_safety_policy.cpp
+  LIBS dodge_onboard)
+dodge_add_catch_test(NAME test_onboard_inputs
+  SOURCES test_onboard_inputs.cpp
+  LIBS dodge_onboard dodge_fake_bebop)

@@ -17,3 +17,9 @@ if(TARGET dodge_port_host)
     LIBS dodge_port_host ${OpenCV_LIBS}
     LABELS unit)
 endif()
+if(TARGET dodge_harness)
+  dodge_add_catch_test(NAME test_harness
+    SOURCES test_summary.cpp
+    LIBS dodge_harness
+    LABELS unit)
+endif()

@@ -1,0 +1,65 @@
+#include "dodge/harness/run_metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dodge::harness {
+
+RunMonitor::RunMonitor(const world::World& world, RunResult& result, double sample_period_s)
+    : world_(world), result_(result), sample_period_s_(sample_period_s) {}
+
+double RunMonitor::on_plant_step(double t_s, const Vec3& p_w, const Vec3& v_w) {
+  world_.obstacles_at(t_s, obstacles_);
+  double nearest = 1e9;
+  for (const world::ObstacleState& o : obstacles_)
+    nearest = std::min(nearest, world::World::separation(o, p_w));
+  if (nearest < result_.min_separation_m) {
+    result_.min_separation_m = nearest;
+    result_.min_separation_time_s = t_s;
+  }
+  if (nearest < world_.scenario().mav.radius_m) result_.collision = true;
+  result_.min_wall_clearance_m = std::min(result_.min_wall_clearance_m, world_.wall_clearance(p_w));
+  result_.max_speed_mps = std::max(result_.max_speed_mps, v_w.norm());
+  if (!obstacles_.empty() && t_s + 1e-9 >= next_sample_t_s_) {
+    result_.separation_samples_m.push_back(nearest);
+    next_sample_t_s_ += sample_period_s_;
+  }
+  return nearest;
+}
+
+void RunMonitor::on_tracks(double t_s, const std::vector<TrackSample>& tracks) {
+  world_.obstacles_at(t_s, obstacles_);
+  for (const TrackSample& tr : tracks) {
+    if (!tr.confirmed) continue;
+    double nearest_surface = 1e9;
+    const world::ObstacleState* walker = nullptr;
+    double walker_dist = 1e9;
+    for (const world::ObstacleState& o : obstacles_) {
+      nearest_surface = std::min(nearest_surface, world::World::separation(o, tr.p_w));
+      if (o.kind == world::ObstacleKind::Walker) {
+        const double d = (o.center - tr.p_w).norm();
+        if (d < walker_dist) walker_dist = d, walker = &o;
+      }
+    }
+    if (nearest_surface <= match_gate_m) {
+      result_.true_track_ids.insert(tr.id);
+      if (walker != nullptr && world::World::separation(*walker, tr.p_w) <= match_gate_m) {
+        result_.track_pos_err_m.push_back((tr.p_w - walker->center).norm());
+        result_.track_vel_err_mps.push_back((tr.v_w - walker->velocity).norm());
+      }
+    } else if (world_.wall_clearance(tr.p_w) > match_gate_m) {
+      result_.false_track_ids.insert(tr.id);
+    }
+  }
+}
+
+bool RunMonitor::check_goal(double t_s, const Vec3& p_w) {
+  if (result_.goal_reached) return true;
+  const world::Scenario& s = world_.scenario();
+  if ((p_w - s.mav.goal).norm() > s.mav.goal_tolerance_m) return false;
+  result_.goal_reached = true;
+  result_.time_to_goal_s = t_s;
+  return true;
+}
+
+}  // namespace dodge::harness

@@ -1,0 +1,78 @@
+#pragma once
+// What one closed-loop run measured, built up step by step while it runs: the paper's
+// separation (MAV centre to obstacle surface) at every plant step, goal arrival, speed, the
+// tracking error against the truth and the per-call runtimes. summary.hpp aggregates runs.
+#include <cstdint>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "dodge/types.hpp"
+#include "dodge/world/world.hpp"
+
+namespace dodge::harness {
+
+// A track as the scorer needs it (from the tracker, or read back from tracks.csv).
+struct TrackSample {
+  int id = 0;
+  bool confirmed = false;
+  Vec3 p_w = Vec3::Zero();
+  Vec3 v_w = Vec3::Zero();
+};
+
+struct RunResult {
+  std::uint64_t seed = 0;
+  bool goal_reached = false;
+  double time_to_goal_s = 0.0;   // when goal_reached
+  double end_time_s = 0.0;       // when the run stopped
+  std::string end_reason;        // "goal", "timeout", "left_workspace", "error: ..."
+
+  // Separation, checked at every plant step.
+  double min_separation_m = 1e9;        // over all obstacles and steps
+  double min_separation_time_s = 0.0;
+  bool collision = false;               // separation below the MAV radius at some step
+  std::vector<double> separation_samples_m;  // nearest obstacle, sampled every sample_period
+  double min_wall_clearance_m = 1e9;
+  double max_speed_mps = 0.0;
+
+  // Tracking, against the truth at each frame.
+  std::vector<double> track_pos_err_m;
+  std::vector<double> track_vel_err_mps;
+  std::set<int> false_track_ids;
+  std::set<int> true_track_ids;
+
+  // Runtimes of the pipeline's calls, microseconds.
+  std::vector<double> detect_us, track_us, mpc_us;
+  std::map<std::string, int> mpc_status;  // ok / max_iterations / infeasible / fallback / ...
+  std::uint64_t saturated_commands = 0;
+  std::uint64_t rejected_commands = 0;
+};
+
+// Feeds a RunResult from the truth: call on_plant_step() at every plant step and
+// on_tracks() at every frame. Also used on hand-made trajectories by the tests.
+class RunMonitor {
+ public:
+  RunMonitor(const world::World& world, RunResult& result, double sample_period_s = 0.01);
+
+  // The true MAV position and velocity at t_s. Returns the nearest obstacle's separation.
+  double on_plant_step(double t_s, const Vec3& p_w, const Vec3& v_w);
+  // Tracks after the frame at t_s. A confirmed track is true when its centre is within
+  // match_gate_m of an obstacle's surface (or inside it); its error is measured against the
+  // nearest walker's centre and velocity (the paper's Table I: moving people); a confirmed
+  // track near no obstacle and no wall of the workspace is false.
+  void on_tracks(double t_s, const std::vector<TrackSample>& tracks);
+  // Marks the goal reached at t_s if p_w is within the scenario's tolerance; true if reached.
+  bool check_goal(double t_s, const Vec3& p_w);
+
+  double match_gate_m = 0.5;
+
+ private:
+  const world::World& world_;
+  RunResult& result_;
+  double sample_period_s_;
+  double next_sample_t_s_ = 0.0;
+  std::vector<world::ObstacleState> obstacles_;  // scratch
+};
+
+}  // namespace dodge::harness

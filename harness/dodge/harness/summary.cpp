@@ -1,0 +1,187 @@
+#include "dodge/harness/summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+#include "dodge/port/atomic_file.hpp"
+#include "dodge/port/csv_writer.hpp"
+
+namespace dodge::harness {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+double rmse(const std::vector<const std::vector<double>*>& parts) {
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (const auto* p : parts)
+    for (double e : *p) sum += e * e, ++n;
+  return n ? std::sqrt(sum / static_cast<double>(n)) : kNaN;
+}
+
+std::vector<double> scaled(const std::vector<double>& v, double k) {
+  std::vector<double> out(v.size());
+  std::transform(v.begin(), v.end(), out.begin(), [k](double x) { return x * k; });
+  return out;
+}
+
+// JSON has no NaN: unknown values are null.
+std::string json_number(double v) { return std::isfinite(v) ? port::format_number(v) : "null"; }
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) {
+      out += ' ';
+      continue;
+    }
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string json_percentiles(const Percentiles& p) {
+  return "{\"p50\": " + json_number(p.p50) + ", \"p75\": " + json_number(p.p75) +
+         ", \"p99\": " + json_number(p.p99) + ", \"max\": " + json_number(p.max) +
+         ", \"count\": " + std::to_string(p.count) + "}";
+}
+
+}  // namespace
+
+double percentile(std::vector<double> v, double q) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const std::size_t lo = static_cast<std::size_t>(std::floor(pos));
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+Percentiles percentiles(const std::vector<double>& v) {
+  Percentiles p;
+  p.count = v.size();
+  if (v.empty()) return p;
+  p.p50 = percentile(v, 0.50);
+  p.p75 = percentile(v, 0.75);
+  p.p99 = percentile(v, 0.99);
+  p.max = *std::max_element(v.begin(), v.end());
+  return p;
+}
+
+Summary summarise(const std::string& scenario, const std::vector<RunResult>& runs) {
+  Summary s;
+  s.scenario = scenario;
+  s.runs = static_cast<int>(runs.size());
+  s.min_separation_m = runs.empty() ? kNaN : 1e9;
+  s.min_wall_clearance_m = runs.empty() ? kNaN : 1e9;
+  std::vector<double> separations, detect, track, mpc;
+  std::vector<const std::vector<double>*> pos_err, vel_err;
+  double time_sum = 0.0, flight_s = 0.0;
+  int false_tracks = 0;
+  for (const RunResult& r : runs) {
+    if (r.collision) ++s.collisions;
+    if (r.goal_reached) ++s.goal_reached, time_sum += r.time_to_goal_s;
+    if (r.collision || !r.goal_reached) {
+      std::ostringstream why;
+      why << r.seed << ": " << (r.collision ? "collision" : r.end_reason)
+          << ", min separation " << std::fixed << std::setprecision(3) << r.min_separation_m
+          << " m at " << std::setprecision(2) << r.min_separation_time_s << " s";
+      s.failed_runs.push_back(why.str());
+    }
+    s.min_separation_m = std::min(s.min_separation_m, r.min_separation_m);
+    s.min_wall_clearance_m = std::min(s.min_wall_clearance_m, r.min_wall_clearance_m);
+    s.max_speed_mps = std::max(s.max_speed_mps, r.max_speed_mps);
+    separations.insert(separations.end(), r.separation_samples_m.begin(), r.separation_samples_m.end());
+    pos_err.push_back(&r.track_pos_err_m);
+    vel_err.push_back(&r.track_vel_err_mps);
+    for (int id : r.false_track_ids)
+      if (!r.true_track_ids.count(id)) ++false_tracks;
+    flight_s += r.end_time_s;
+    const std::vector<double> d = scaled(r.detect_us, 1e-3), t = scaled(r.track_us, 1e-3),
+                              m = scaled(r.mpc_us, 1e-3);
+    detect.insert(detect.end(), d.begin(), d.end());
+    track.insert(track.end(), t.begin(), t.end());
+    mpc.insert(mpc.end(), m.begin(), m.end());
+    for (const auto& [status, n] : r.mpc_status) s.mpc_status[status] += n;
+  }
+  for (const char* key : {"ok", "max_iterations", "infeasible", "fallback"}) s.mpc_status[key] += 0;
+  s.separation_p5_m = separations.empty() ? kNaN : percentile(separations, 0.05);
+  s.mean_time_to_goal_s = s.goal_reached ? time_sum / s.goal_reached : kNaN;
+  s.track_pos_rmse_m = rmse(pos_err);
+  s.track_vel_rmse_mps = rmse(vel_err);
+  s.false_tracks_per_min = flight_s > 0.0 ? false_tracks / (flight_s / 60.0) : 0.0;
+  s.detect_ms = percentiles(detect);
+  s.track_ms = percentiles(track);
+  s.mpc_ms = percentiles(mpc);
+  return s;
+}
+
+void write_summary_json(const std::string& path, const Summary& s) {
+  port::AtomicFile f(path);
+  std::ostream& o = f.stream();
+  o << "{\n  \"scenario\": " << json_string(s.scenario) << ",\n  \"runs\": " << s.runs
+    << ",\n  \"collisions\": " << s.collisions << ",\n  \"goal_reached\": " << s.goal_reached
+    << ",\n  \"min_separation_m\": " << json_number(s.min_separation_m)
+    << ",\n  \"separation_p5_m\": " << json_number(s.separation_p5_m)
+    << ",\n  \"mean_time_to_goal_s\": " << json_number(s.mean_time_to_goal_s)
+    << ",\n  \"max_speed_mps\": " << json_number(s.max_speed_mps)
+    << ",\n  \"track_pos_rmse_m\": " << json_number(s.track_pos_rmse_m)
+    << ",\n  \"track_vel_rmse_mps\": " << json_number(s.track_vel_rmse_mps)
+    << ",\n  \"false_tracks_per_min\": " << json_number(s.false_tracks_per_min)
+    << ",\n  \"detect_ms\": " << json_percentiles(s.detect_ms)
+    << ",\n  \"track_ms\": " << json_percentiles(s.track_ms)
+    << ",\n  \"mpc_ms\": " << json_percentiles(s.mpc_ms) << ",\n  \"mpc_status\": {";
+  bool first = true;
+  for (const auto& [k, n] : s.mpc_status) {
+    o << (first ? "" : ", ") << json_string(k) << ": " << n;
+    first = false;
+  }
+  o << "},\n  \"min_wall_clearance_m\": " << json_number(s.min_wall_clearance_m)
+    << ",\n  \"failed_runs\": [";
+  for (std::size_t i = 0; i < s.failed_runs.size(); ++i)
+    o << (i ? ", " : "") << json_string(s.failed_runs[i]);
+  o << "]\n}\n";
+  f.commit();
+}
+
+std::string format_summary_table(const Summary& s) {
+  std::ostringstream o;
+  const auto row = [&](const std::string& name, const std::string& value) {
+    o << "  " << std::left << std::setw(24) << name << value << "\n";
+  };
+  const auto num = [](double v, int digits) {
+    if (!std::isfinite(v)) return std::string("n/a");
+    std::ostringstream x;
+    x << std::fixed << std::setprecision(digits) << v;
+    return x.str();
+  };
+  const auto pct = [&](const Percentiles& p) {
+    return num(p.p50, 2) + " / " + num(p.p75, 2) + " / " + num(p.p99, 2) + " / " + num(p.max, 2);
+  };
+  o << "scenario " << s.scenario << ": " << s.runs << " runs\n";
+  row("collisions", std::to_string(s.collisions) + " runs");
+  row("goal reached", std::to_string(s.goal_reached) + " runs (" +
+                          num(s.runs ? 100.0 * s.goal_reached / s.runs : 0.0, 1) + " %)");
+  row("min separation", num(s.min_separation_m, 3) + " m");
+  row("separation p5", num(s.separation_p5_m, 3) + " m");
+  row("mean time to goal", num(s.mean_time_to_goal_s, 2) + " s");
+  row("max speed", num(s.max_speed_mps, 2) + " m/s");
+  row("track position RMSE", num(s.track_pos_rmse_m, 3) + " m");
+  row("track velocity RMSE", num(s.track_vel_rmse_mps, 3) + " m/s");
+  row("false tracks", num(s.false_tracks_per_min, 2) + " per min");
+  row("detect ms p50/75/99/max", pct(s.detect_ms));
+  row("track ms p50/75/99/max", pct(s.track_ms));
+  row("mpc ms p50/75/99/max", pct(s.mpc_ms));
+  std::string statuses;
+  for (const auto& [k, n] : s.mpc_status) statuses += (statuses.empty() ? "" : ", ") + k + " " + std::to_string(n);
+  row("mpc status", statuses);
+  row("min wall clearance", num(s.min_wall_clearance_m, 3) + " m");
+  for (const std::string& f : s.failed_runs) row("failed run", f);
+  return o.str();
+}
+
+}  // namespace dodge::harness

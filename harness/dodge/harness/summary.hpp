@@ -1,0 +1,44 @@
+#pragma once
+// The batch summary of dodge-sim (summary.json and the printed table) over the runs' results.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "dodge/harness/run_metrics.hpp"
+
+namespace dodge::harness {
+
+struct Percentiles {
+  double p50 = 0.0, p75 = 0.0, p99 = 0.0, max = 0.0;
+  std::size_t count = 0;
+};
+
+// Linear interpolation between order statistics (numpy's default); all zero for no values.
+double percentile(std::vector<double> values, double q);
+Percentiles percentiles(const std::vector<double>& values);
+
+struct Summary {
+  std::string scenario;
+  int runs = 0;
+  int collisions = 0;             // runs whose separation fell below the MAV radius
+  int goal_reached = 0;           // runs
+  double min_separation_m = 0.0;  // over all runs and plant steps
+  double separation_p5_m = 0.0;   // of the nearest-obstacle separation samples of all runs
+  double mean_time_to_goal_s = 0.0;  // over runs that reached the goal (NaN if none did)
+  double max_speed_mps = 0.0;
+  double track_pos_rmse_m = 0.0;     // NaN without matched samples
+  double track_vel_rmse_mps = 0.0;
+  double false_tracks_per_min = 0.0;
+  Percentiles detect_ms, track_ms, mpc_ms;
+  std::map<std::string, int> mpc_status;
+  double min_wall_clearance_m = 0.0;
+  std::vector<std::string> failed_runs;  // "seed: reason" for runs with a collision or no goal
+};
+
+Summary summarise(const std::string& scenario, const std::vector<RunResult>& runs);
+// Atomic write of summary.json.
+void write_summary_json(const std::string& path, const Summary& s);
+// The human-readable table printed at the end of a batch.
+std::string format_summary_table(const Summary& s);
+
+}  // namespace dodge::harness

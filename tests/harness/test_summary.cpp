@@ -1,0 +1,162 @@
+// Summary metrics on hand-made trajectories: the numbers summary.json reports are the ones a
+// hand calculation gives.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "dodge/harness/run_metrics.hpp"
+#include "dodge/harness/summary.hpp"
+#include "temp_dir.hpp"
+
+using namespace dodge;
+using namespace dodge::harness;
+using dodge::world::Scenario;
+using dodge::world::World;
+
+namespace {
+
+// One person standing still at (5, 0) (semi-axes 0.4, 0.4, 0.9, centre at 0.9 m height), a
+// pillar of radius 0.2 at (5, 3); the MAV flies along y = y_offset at 1.2 m height.
+Scenario standing_person() {
+  Scenario s;
+  s.name = "hand_made";
+  s.duration_s = 20;
+  s.bounds_min = Vec3(-1, -4, 0);
+  s.bounds_max = Vec3(11, 4, 3);
+  s.mav.start = Vec3(0, 0, 1.2);
+  s.mav.goal = Vec3(10, 0, 1.2);
+  s.mav.goal_tolerance_m = 1.6;  // reached from the offset straight flights below
+  world::WalkerSpec w;
+  w.waypoints = {Vec3(5, 0, 0.9)};
+  s.walkers.push_back(w);
+  world::StaticObstacleSpec pillar;
+  pillar.kind = world::StaticKind::Cylinder;
+  pillar.center = Vec3(5, 3, 1.5);
+  pillar.radius_m = 0.2;
+  pillar.height_m = 3.0;
+  s.static_obstacles.push_back(pillar);
+  return s;
+}
+
+// A straight flight at 1 m/s along x at lateral offset y, logged at 1 kHz for `seconds`.
+RunResult fly_straight(const World& world, double y, double seconds, std::uint64_t seed) {
+  RunResult r;
+  r.seed = seed;
+  RunMonitor m(world, r);
+  for (int k = 0; k <= static_cast<int>(seconds * 1000); ++k) {
+    const double t = k * 1e-3;
+    const Vec3 p(t, y, 1.2);
+    m.on_plant_step(t, p, Vec3(1, 0, 0));
+    if (m.check_goal(t, p)) break;
+  }
+  r.end_time_s = r.goal_reached ? r.time_to_goal_s : seconds;
+  r.end_reason = r.goal_reached ? "goal" : "timeout";
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("separation is the distance from the MAV centre to the ellipsoid surface",
+          "[summary]") {
+  const World world(standing_person());
+  // Passing 1.0 m beside the person's axis at 1.2 m height: the nearest surface point of the
+  // (0.4, 0.4, 0.9) ellipsoid centred at 0.9 m is found exactly.
+  const RunResult r = fly_straight(world, 1.0, 12.0, 1);
+  CHECK(r.goal_reached);
+  CHECK(r.time_to_goal_s == Approx(10.0 - std::sqrt(1.6 * 1.6 - 1.0)).margin(1e-3));
+  CHECK(r.min_separation_time_s == Approx(5.0).margin(1e-3));
+  CHECK(r.min_separation_m == Approx(world::World::separation(
+                                  world.obstacles_at(5.0)[1], Vec3(5, 1, 1.2))).margin(1e-9));
+  CHECK(r.min_separation_m > 0.6);   // a sphere of radius 0.4 would say exactly 0.6 ...
+  CHECK(r.min_separation_m < 0.62);  // ... the ellipsoid is slightly farther at 0.3 m above its centre
+  CHECK_FALSE(r.collision);
+  CHECK(r.max_speed_mps == Approx(1.0));
+}
+
+TEST_CASE("a pass closer than the MAV radius is a collision, even between control steps",
+          "[summary]") {
+  const World world(standing_person());
+  const RunResult r = fly_straight(world, 0.75, 12.0, 2);
+  CHECK(r.collision);
+  CHECK(r.min_separation_m < 0.4);
+  CHECK(r.min_separation_m > 0.3);
+}
+
+TEST_CASE("summary aggregates collisions, goals, separation and tracking error", "[summary]") {
+  const World world(standing_person());
+  std::vector<RunResult> runs = {fly_straight(world, 1.0, 12.0, 10), fly_straight(world, 0.75, 12.0, 11),
+                                 fly_straight(world, -1.5, 5.0, 12)};
+  // Tracks of the first run: errors 0.3 m / 0.4 m/s and 0.4 m / 0 m/s -> RMSE sqrt(0.125), sqrt(0.08).
+  RunMonitor m(world, runs[0]);
+  m.on_tracks(1.0, {TrackSample{1, true, Vec3(5.3, 0, 0.9), Vec3(0, 0.4, 0)}});
+  m.on_tracks(2.0, {TrackSample{1, true, Vec3(5, 0.4, 0.9), Vec3(0, 0, 0)},
+                    TrackSample{2, false, Vec3(8, 0, 1), Vec3::Zero()},    // tentative: ignored
+                    TrackSample{3, true, Vec3(8, -2, 1), Vec3::Zero()},    // nothing there: false
+                    TrackSample{4, true, Vec3(5, 2.9, 1.5), Vec3::Zero()}, // the pillar: true, no error
+                    TrackSample{5, true, Vec3(10.8, 0, 1), Vec3::Zero()}}); // at the wall: not false
+  runs[0].detect_us = {1000, 2000, 3000, 4000, 5000};
+  runs[0].mpc_us = {10000, 20000};
+  runs[0].mpc_status = {{"ok", 2}};
+  runs[1].mpc_status = {{"fallback", 1}};
+
+  const Summary s = summarise("hand_made", runs);
+  CHECK(s.runs == 3);
+  CHECK(s.collisions == 1);
+  CHECK(s.goal_reached == 2);
+  const double t0 = 10.0 - std::sqrt(1.6 * 1.6 - 1.0), t1 = 10.0 - std::sqrt(1.6 * 1.6 - 0.75 * 0.75);
+  CHECK(s.mean_time_to_goal_s == Approx((t0 + t1) / 2).margin(1e-3));
+  CHECK(s.min_separation_m == runs[1].min_separation_m);
+  CHECK(s.max_speed_mps == Approx(1.0));
+  CHECK(s.track_pos_rmse_m == Approx(std::sqrt((0.09 + 0.16) / 2)));
+  CHECK(s.track_vel_rmse_mps == Approx(std::sqrt(0.16 / 2)));
+  // One false track over the three flights' time.
+  CHECK(s.false_tracks_per_min == Approx(1.0 / ((t0 + t1 + 5.0) / 60.0)).epsilon(1e-3));
+  CHECK(s.detect_ms.p50 == Approx(3.0));
+  CHECK(s.detect_ms.p75 == Approx(4.0));
+  CHECK(s.detect_ms.max == Approx(5.0));
+  CHECK(s.mpc_ms.p99 == Approx(19.9));
+  CHECK(s.mpc_status.at("ok") == 2);
+  CHECK(s.mpc_status.at("fallback") == 1);
+  CHECK(s.mpc_status.at("infeasible") == 0);
+  REQUIRE(s.failed_runs.size() == 2);
+  CHECK_THAT(s.failed_runs[0], Catch::StartsWith("11: collision"));
+  CHECK_THAT(s.failed_runs[1], Catch::StartsWith("12: timeout"));
+  // p5 of the pooled nearest-obstacle samples (100 Hz) lies between the runs' minima and the rest.
+  CHECK(s.separation_p5_m >= s.min_separation_m);
+  CHECK(s.separation_p5_m < 1.5);
+
+  SECTION("summary.json carries every key, with null for unknown values") {
+    dodge::test::TempDir dir;
+    write_summary_json(dir.file("summary.json"), s);
+    std::ifstream in(dir.file("summary.json"));
+    std::stringstream text;
+    text << in.rdbuf();
+    for (const char* key : {"\"scenario\": \"hand_made\"", "\"runs\": 3", "\"collisions\": 1",
+                            "\"goal_reached\": 2", "\"min_separation_m\"", "\"separation_p5_m\"",
+                            "\"mean_time_to_goal_s\"", "\"max_speed_mps\"", "\"track_pos_rmse_m\"",
+                            "\"track_vel_rmse_mps\"", "\"false_tracks_per_min\"", "\"detect_ms\": {\"p50\": 3,",
+                            "\"mpc_ms\"", "\"mpc_status\": {", "\"fallback\": 1"})
+      CHECK_THAT(text.str(), Catch::Contains(key));
+    const Summary empty = summarise("none", {});
+    write_summary_json(dir.file("empty.json"), empty);
+    std::ifstream in2(dir.file("empty.json"));
+    std::stringstream text2;
+    text2 << in2.rdbuf();
+    CHECK_THAT(text2.str(), Catch::Contains("\"track_pos_rmse_m\": null"));
+  }
+  SECTION("the printed table names every number with its unit") {
+    const std::string table = format_summary_table(s);
+    CHECK_THAT(table, Catch::Contains("collisions") && Catch::Contains("1 runs"));
+    CHECK_THAT(table, Catch::Contains("goal reached") && Catch::Contains("66.7 %"));
+    CHECK_THAT(table, Catch::Contains("track position RMSE") && Catch::Contains(" m\n"));
+  }
+}
+
+TEST_CASE("percentiles interpolate like numpy", "[summary]") {
+  CHECK(percentile({}, 0.5) == 0.0);
+  CHECK(percentile({7}, 0.99) == 7.0);
+  CHECK(percentile({4, 1, 3, 2}, 0.5) == Approx(2.5));
+  CHECK(percentile({1, 2, 3, 4, 5}, 0.05) == Approx(1.2));
+}

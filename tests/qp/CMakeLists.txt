@@ -3,4 +3,7 @@
 dodge_add_catch_test(NAME test_qp
   SOURCES
     test_qp_random.cpp
+    test_qp_warm_start.cpp
   LABELS unit property slow)
+# The MPC-shaped QP generator and the .qp file reader live with the QP benchmark programs.
+target_include_directories(test_qp PRIVATE ${PROJECT_SOURCE_DIR}/bench/qp_bench)

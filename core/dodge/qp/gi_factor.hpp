@@ -4,10 +4,12 @@
 //   J = L⁻ᵀ Q,   Jᵀ N = [R; 0],   R upper triangular (q x q),
 // so that H⁻¹ = J Jᵀ, the primal step along a new normal n is z = J₂ J₂ᵀ n and the dual step is
 // r = R⁻¹ J₁ᵀ n (J₁ = first q columns of J, J₂ the rest). Adding or dropping a constraint is a
-// sequence of Givens rotations on J and R: O(n²) work, never a refactorisation.
+// Householder reflection (add) or a sequence of Givens rotations (drop) on J and R: O(n²) work,
+// never a refactorisation.
 #include <cmath>
 
 #include <Eigen/Core>
+#include <Eigen/Householder>
 
 #include "dodge/qp/inline_matrix.hpp"
 
@@ -78,24 +80,25 @@ class GiFactor {
     R_.topLeftCorner(q_, q_).template triangularView<Eigen::Upper>().solveInPlace(r.head(q_));
   }
 
-  // Appends the constraint whose projected normal is d (destroyed): rotations zero d below
-  // entry q, and d's head becomes R's new column. The caller has checked independence.
+  // Appends the constraint whose projected normal is d (destroyed): one Householder reflection
+  // of J's last n - q columns zeroes d below entry q (4n(n-q) flops, fewer than Givens'
+  // 6n(n-q)), and d's head becomes R's new column. The caller has checked independence.
   void add(Vec& d) {
-    for (int j = n_ - 1; j > q_; --j) {
-      if (d(j) == 0.0) continue;
-      double c, s;
-      const double h = givens(d(j - 1), d(j), c, s);
-      d(j - 1) = h;
-      d(j) = 0.0;
-      rotate_columns(j - 1, j, c, s);
+    const int k = n_ - q_;
+    if (k > 1) {
+      double tau, beta;
+      d.segment(q_, k).makeHouseholderInPlace(tau, beta);
+      J_.block(0, q_, n_, k).applyHouseholderOnTheRight(d.segment(q_ + 1, k - 1), tau, tmp_.data());
+      d(q_) = beta;
     }
     R_.col(q_).head(q_ + 1) = d.head(q_ + 1);
     ++q_;
   }
 
   // Removes active constraint l (0 <= l < q): R loses column l, and rotations of rows l.. bring
-  // the Hessenberg remainder back to triangular form.
-  void drop(int l) {
+  // the Hessenberg remainder back to triangular form. A projected normal d = Jᵀn (if given) is
+  // rotated along, so it stays Jᵀn for the new J.
+  void drop(int l, Vec* d = nullptr) {
     for (int k = l; k < q_ - 1; ++k) R_.col(k).head(k + 2) = R_.col(k + 1).head(k + 2);
     for (int j = l; j < q_ - 1; ++j) {
       double c, s;
@@ -108,6 +111,11 @@ class GiFactor {
         R_(j + 1, k) = c * b - s * a;
       }
       rotate_columns(j, j + 1, c, s);
+      if (d) {
+        const double a = (*d)(j), b = (*d)(j + 1);
+        (*d)(j) = c * a + s * b;
+        (*d)(j + 1) = c * b - s * a;
+      }
     }
     --q_;
   }

@@ -7,7 +7,8 @@
 // increases the dual objective so no active set repeats (finite termination, no cycling even on
 // degenerate problems: zero-length steps only happen while dropping, and at most q in a row),
 // and infeasibility shows as an unbounded dual step. The factorisation J = L⁻ᵀQ (gi_factor.hpp)
-// is updated by Givens rotations on add/drop, as in quadprog and eiquadprog.
+// is updated on add (a Householder reflection) and drop (Givens rotations), as in quadprog and
+// eiquadprog.
 //
 // Bounds are handled as bounds: their normal is a unit vector, so the projection Jᵀe_i is a row
 // of J (O(n), not O(n²)) and their slacks are read off x directly.
@@ -79,6 +80,8 @@ class QpSolver {
   using VecN = Eigen::Matrix<double, NMax, 1>;
   using VecM = Eigen::Matrix<double, MMax, 1>;
   static constexpr int kConstraints = NMax + MMax;
+  // KKT residuals below this fraction of the problem's scale are rounding: no refinement.
+  static constexpr double kRoundingLevel = 1e-14;
 
   // --- constraints: k < n is the bound on x_k, k >= n is row k - n of C. side +1 is the lower
   // limit (aᵀx >= lo), -1 the upper (-aᵀx >= -hi); the GI normal is side · a.
@@ -110,7 +113,7 @@ class QpSolver {
     u_(q) = multiplier;
     position_[k] = q;
   }
-  void drop_active(int l) {
+  void drop_active(int l, VecN* d = nullptr) {
     const int q = factor_.q();
     position_[active_[l]] = -1;
     for (int i = l; i + 1 < q; ++i) {
@@ -120,7 +123,7 @@ class QpSolver {
       u_(i) = u_(i + 1);
       position_[active_[i]] = i;
     }
-    factor_.drop(l);
+    factor_.drop(l, d);
   }
   bool independent(const VecN& d) const {
     return factor_.tail_norm(d) > settings_.dependence_tolerance * d.head(n_).norm();
@@ -227,9 +230,9 @@ class QpSolver {
       if (!most_violated(p, side)) return QpStatus::Solved;
       if (info_.iterations >= max_it) return QpStatus::MaxIterations;
       double u_p = 0.0;
+      project(p, side, d_);
       // Steps towards satisfying p: partial steps drop a blocking constraint, a full step adds p.
       for (;;) {
-        project(p, side, d_);
         const double tail = factor_.tail_norm(d_);
         const bool dependent = !(tail > settings_.dependence_tolerance * d_.head(n_).norm());
         factor_.dual_direction(d_, r_);
@@ -263,7 +266,7 @@ class QpSolver {
           ++info_.adds;
           break;
         }
-        drop_active(block);
+        drop_active(block, &d_);  // keeps d_ = Jᵀn_p
         ++info_.drops;
         if (info_.iterations >= max_it) {
           pending_ = p;
@@ -279,19 +282,20 @@ class QpSolver {
 
   // --- final refinement: Newton steps on the KKT system of the final active set,
   //   δx = -J₂J₂ᵀr_d - J₁R⁻ᵀr_p,  δu = R⁻¹(J₁ᵀr_d - R⁻ᵀr_p),
-  // with r_d = Hx + g - Nu and r_p = Nᵀx - b; kept only when they reduce the residuals.
+  // with r_d = Hx + g - Nu and r_p = Nᵀx - b; a step is kept only when it reduces the residuals,
+  // and none is taken when they are already at rounding level.
   void refine() {
     const int q = factor_.q();
+    double error = kkt_error();
     for (int step = 0; step < settings_.refinement_steps; ++step) {
-      const double before = kkt_error();
+      if (!(error > kRoundingLevel * kkt_scale_)) return;
       x_backup_.head(n_) = x_.head(n_);
       u_backup_.head(q) = u_.head(q);
       for (int i = 0; i < q; ++i) work_(i) = side_[i] * (value_now(active_[i]) - limit(active_[i], side_[i]));
       const auto R = factor_.R().topLeftCorner(q, q);
       const auto J = factor_.J().topLeftCorner(n_, n_);
       R.transpose().template triangularView<Eigen::Lower>().solveInPlace(work_.head(q));
-      // d_ = Jᵀ r_d
-      d_.head(n_).noalias() = J.transpose() * rd_.head(n_);
+      d_.head(n_).noalias() = J.transpose() * rd_.head(n_);  // Jᵀr_d
       x_.head(n_).noalias() -= J.rightCols(n_ - q) * d_.segment(q, n_ - q);
       x_.head(n_).noalias() -= J.leftCols(q) * work_.head(q);
       r_.head(q) = d_.head(q) - work_.head(q);
@@ -304,27 +308,34 @@ class QpSolver {
         if (u_(i) < floor) signs_ok = false;
         if (u_(i) < 0.0) u_(i) = 0.0;
       }
-      if (!signs_ok || !(kkt_error() < before)) {
+      const double after = signs_ok ? kkt_error() : INFINITY;
+      if (!(after < error)) {
         x_.head(n_) = x_backup_.head(n_);
         u_.head(q) = u_backup_.head(q);
         kkt_error();
         return;
       }
+      error = after;
     }
   }
-  // Writes the multipliers into y, r_d = Hx + g + y_b + Cᵀy_r into rd_, and returns the larger of
-  // ‖r_d‖∞ and the active constraints' largest |residual|.
+  // Writes the multipliers into y and r_d = Hx + g + y_b + Cᵀy_r into rd_ (Cᵀy_r over the active
+  // rows only: the others have y = 0), sets kkt_scale_, and returns the larger of ‖r_d‖∞ and the
+  // active constraints' largest |residual|.
   double kkt_error() {
     write_multipliers();
     const Data& d = *data_;
     rd_.head(n_).noalias() = d.H.topLeftCorner(n_, n_) * x_.head(n_);
+    kkt_scale_ = 1.0 + std::fmax(rd_.head(n_).cwiseAbs().maxCoeff(), d.g.head(n_).cwiseAbs().maxCoeff());
     rd_.head(n_) += d.g.head(n_) + solution_.y_bounds.head(n_);
-    if (m_ > 0)
-      rd_.head(n_).noalias() += d.C.topLeftCorner(m_, n_).transpose() * solution_.y_rows.head(m_);
-    double e = rd_.head(n_).cwiseAbs().maxCoeff();
-    for (int i = 0; i < factor_.q(); ++i)
-      e = std::fmax(e, std::abs(value_now(active_[i]) - limit(active_[i], side_[i])));
-    return e;
+    double e = 0.0;
+    for (int i = 0; i < factor_.q(); ++i) {
+      const int k = active_[i];
+      if (k >= n_) rd_.head(n_) += solution_.y_rows(k - n_) * d.C.row(k - n_).head(n_).transpose();
+      e = std::fmax(e, std::abs(value_now(k) - limit(k, side_[i])));
+    }
+    if (pending_ >= n_)
+      rd_.head(n_) += solution_.y_rows(pending_ - n_) * d.C.row(pending_ - n_).head(n_).transpose();
+    return std::fmax(e, rd_.head(n_).cwiseAbs().maxCoeff());
   }
   // y = -side · u for the active constraints (and the pending one at an iteration cap).
   void write_multipliers() {
@@ -341,7 +352,6 @@ class QpSolver {
   void finish(QpStatus status) {
     info_.status = status;
     solution_.x.head(n_) = x_.head(n_);
-    info_.dual_residual = status == QpStatus::PrimalInfeasible ? INFINITY : 0.0;
     kkt_error();
     info_.dual_residual = rd_.head(n_).cwiseAbs().maxCoeff();
     solution_.active.clear();
@@ -385,6 +395,7 @@ class QpSolver {
   VecN u_backup_ = VecN::Zero();
   VecN d_ = VecN::Zero(), z_ = VecN::Zero(), r_ = VecN::Zero(), normal_ = VecN::Zero();
   VecN work_ = VecN::Zero(), rd_ = VecN::Zero();
+  double kkt_scale_ = 1.0;
   VecM cx_ = VecM::Zero(), row_norm_ = VecM::Zero();
 };
 

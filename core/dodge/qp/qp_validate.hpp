@@ -13,18 +13,24 @@ inline bool valid_limits(double lo, double hi) {
   return lo < INFINITY && hi > -INFINITY;
 }
 
+// One vectorisable pass: x · 0 is 0 for finite x and NaN for ±inf and NaN.
+template <typename Derived>
+bool all_finite(const Eigen::MatrixBase<Derived>& m) {
+  return (m.array() * 0.0).sum() == 0.0;
+}
+
 // Sizes within capacity; H, g and C finite; H symmetric to 1e-9 of its largest entry; limits
 // valid. Positive definiteness is checked by the factorisation (NumericalFailure).
 template <int NMax, int MMax>
 bool valid_qp_data(const QpData<NMax, MMax>& d) {
   if (d.n < 1 || d.n > NMax || d.m < 0 || d.m > MMax) return false;
   const int n = d.n, m = d.m;
-  if (!d.H.topLeftCorner(n, n).allFinite() || !d.g.head(n).allFinite()) return false;
-  if (m > 0 && !d.C.topLeftCorner(m, n).allFinite()) return false;
-  const double scale = d.H.topLeftCorner(n, n).cwiseAbs().maxCoeff();
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < j; ++i)
-      if (std::abs(d.H(i, j) - d.H(j, i)) > 1e-9 * scale) return false;
+  if (!all_finite(d.H.topLeftCorner(n, n)) || !all_finite(d.g.head(n))) return false;
+  if (m > 0 && !all_finite(d.C.topLeftCorner(m, n))) return false;
+  const auto H = d.H.topLeftCorner(n, n);
+  const double limit = 1e-9 * H.cwiseAbs().maxCoeff();
+  for (int j = 1; j < n; ++j)  // column j against row j, both as vectors
+    if ((H.col(j).head(j) - H.row(j).head(j).transpose()).cwiseAbs().maxCoeff() > limit) return false;
   for (int i = 0; i < n; ++i)
     if (!valid_limits(d.lb(i), d.ub(i))) return false;
   for (int i = 0; i < m; ++i)

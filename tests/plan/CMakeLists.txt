@@ -4,4 +4,17 @@ dodge_add_catch_test(NAME test_plan
     test_discretization.cpp
     test_chance_constraint.cpp
     test_condensing.cpp
+    test_cc_mpc.cpp
   LABELS unit property)
+
+# Closed loops on the simulator's plant (dodge_world, pure C++).
+if(TARGET dodge_world)
+  dodge_add_catch_test(NAME test_plan_closed_loop
+    SOURCES
+      plan_test_support.cpp
+      closed_loop.cpp
+      test_closed_loop.cpp
+    LIBS dodge_world
+    LABELS unit slow)
+endif()
+

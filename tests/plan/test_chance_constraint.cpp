@@ -96,7 +96,8 @@ TEST_CASE("Monte Carlo: on the constraint's boundary the collision frequency is 
 }
 
 TEST_CASE("FOV half-spaces: the camera axis is inside, behind and beside are outside", "[plan]") {
-  const FovParams fov;
+  FovParams fov;
+  fov.free_radius_m = 0.0;  // the paper's pyramid, apex at the camera
   const Vec3 apex(1.0, 2.0, 1.5);
   const double yaw = 0.8;
   const Mat3 r = rotation_from_euler(EulerZyx{0.0, 0.0, yaw});
@@ -115,6 +116,12 @@ TEST_CASE("FOV half-spaces: the camera axis is inside, behind and beside are out
   REQUIRE(fov_margin(h, apex + forward - Vec3(0, 0, tv + 1e-3)) < 0.0);
   // The apex is on every side plane.
   REQUIRE(fov_margin(h, apex) == Approx(0.0).margin(1e-12));
+  // With the free radius, the MAV's own ball around the camera is inside.
+  fov.free_radius_m = 0.4;
+  const FovHalfSpaces hr = fov_half_spaces(apex, r, fov);
+  for (const Vec3& d : {Vec3(Vec3::UnitZ()), Vec3(-Vec3::UnitZ()), Vec3(-forward), left, Vec3(-left)})
+    REQUIRE(fov_margin(hr, apex + 0.399 * d) > 0.0);
+  REQUIRE(fov_margin(hr, apex - 0.5 * Vec3::UnitZ()) < 0.0);
 }
 
 TEST_CASE("uncertainty propagation grows the position covariance along the plan (eq. 18)",

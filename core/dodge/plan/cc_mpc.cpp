@@ -65,7 +65,7 @@ Status validate(const MpcParams& p) {
   const FovParams& f = p.fov;
   if (!(f.half_angle_horizontal_rad > 0.0 && f.half_angle_horizontal_rad < kPi / 2) ||
       !(f.half_angle_vertical_rad > 0.0 && f.half_angle_vertical_rad < kPi / 2) ||
-      !positive_finite(f.range_m))
+      !positive_finite(f.range_m) || !nonnegative_finite(f.free_radius_m))
     return Status::InvalidInput;
   const MpcWeights& w = p.weights;
   // Positive input weights keep the condensed Hessian positive definite.

@@ -16,7 +16,8 @@ FovHalfSpaces fov_half_spaces(const Vec3& p_w, const Mat3& r_wb, const FovParams
   FovHalfSpaces out;
   for (int j = 0; j < kNumFovPlanes; ++j) {
     out.normal_w[j] = r_wb * normals_b[j];
-    out.offset[j] = out.normal_w[j].dot(p_w) + (j == kNumFovPlanes - 1 ? fov.range_m : 0.0);
+    out.offset[j] =
+        out.normal_w[j].dot(p_w) + (j == kNumFovPlanes - 1 ? fov.range_m : fov.free_radius_m);
   }
   return out;
 }

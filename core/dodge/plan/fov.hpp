@@ -1,7 +1,8 @@
 #pragma once
 // The camera's field of view as five half-spaces n_j^T p <= m_j (eq. 16): the four side planes
 // of the pyramid with its apex at the camera, and the depth-range plane, in W from the pose at
-// planning time.
+// planning time. The side planes are offset by FovParams::free_radius_m (the MAV's own ball
+// around the camera is free space): a deviation from the paper's apex at the camera.
 #include "dodge/plan/mpc_params.hpp"
 #include "dodge/types.hpp"
 

@@ -44,6 +44,10 @@ struct FovParams {
   double half_angle_horizontal_rad = deg_to_rad(87.0 / 2.0);
   double half_angle_vertical_rad = deg_to_rad(58.0 / 2.0);
   double range_m = 5.0;
+  // The side planes are moved out by this much so that the ball the MAV occupies around the
+  // camera (known free space) is inside the FOV region. Without it the apex pins the MAV: it can
+  // never descend, back off or slide sideways without slack (a hover below the goal deadlocks).
+  double free_radius_m = 0.4;
 };
 
 // An axis-aligned workspace box in W (a room or corridor); +-infinity removes a side.

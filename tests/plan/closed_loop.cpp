@@ -1,0 +1,69 @@
+#include "closed_loop.hpp"
+
+#include <cmath>
+
+#include "dodge/world/plant.hpp"
+
+namespace dodge::test {
+
+ClosedLoopResult run_closed_loop(const plan::MpcParams& params, const StateVector& x0,
+                                 const Goal& goal, const std::vector<Walker>& walkers,
+                                 const ClosedLoopOptions& options) {
+  ClosedLoopResult out;
+  auto mpc = std::make_unique<plan::CcMpc>(params);
+  world::PlantParams pp;
+  pp.model = params.model;
+  pp.limits = params.limits;
+  pp.gusts.accel_sigma_mps2 = Vec3::Constant(options.gust_sigma_mps2);
+  world::Plant plant(pp, x0, options.seed);
+  const int plant_steps_per_stage = static_cast<int>(std::lround(params.dt_s * pp.rate_hz));
+  const int n_steps = static_cast<int>(options.duration_s / params.dt_s);
+  const BebopLimits& lim = params.limits;
+  for (int i = 0; i < n_steps; ++i) {
+    const double t = plant.time();
+    MavState state;
+    state.t_s = t;
+    state.x = plant.state();
+    state.gamma = StateCovariance::Identity() * 1e-4;
+    PredictedObstacleList obstacles;
+    for (std::size_t w = 0; w < walkers.size(); ++w)
+      obstacles.push_back(constant_velocity_obstacle(static_cast<int>(w), walkers[w].at(t),
+                                                     walkers[w].v, walkers[w].semi_axes,
+                                                     walkers[w].yaw, params.num_stages,
+                                                     params.dt_s));
+    InputVector u;
+    mpc->step(state, goal, obstacles, &u);
+    const plan::MpcInfo& info = mpc->info();
+    ++out.steps;
+    if (info.fallback) ++out.fallbacks;
+    if (!(std::fabs(u[kPhiCmd]) <= lim.max_tilt_rad && std::fabs(u[kThetaCmd]) <= lim.max_tilt_rad &&
+          std::fabs(u[kVzCmd]) <= lim.max_vz_cmd_mps &&
+          std::fabs(u[kPsiRateCmd]) <= lim.max_yaw_rate_rad_s))
+      ++out.commands_out_of_bounds;
+    if (!info.fallback) {
+      if (params.fov.enabled && info.min_fov_margin < -info.fov_slack - 1e-3)
+        ++out.fov_violations_beyond_slack;
+      out.max_fov_slack = std::fmax(out.max_fov_slack, info.fov_slack);
+      out.max_obstacle_slack = std::fmax(out.max_obstacle_slack, info.max_obstacle_slack);
+      out.max_qp_iterations = std::max(out.max_qp_iterations, info.qp_iterations);
+    }
+    out.positions.push_back(state.x.segment<3>(kPx));
+    out.times.push_back(t);
+    plant.set_command(u);
+    for (int s = 0; s < plant_steps_per_stage; ++s) {
+      plant.step();
+      const Vec3 p = plant.state().segment<3>(kPx);
+      for (const Walker& w : walkers) {
+        const double d = distance_to_ellipsoid_surface(p, w.at(plant.time()), w.semi_axes, w.yaw);
+        if (d < out.min_separation_m) {
+          out.min_separation_m = d;
+          out.min_separation_t_s = plant.time();
+        }
+      }
+    }
+  }
+  out.final_position = plant.state().segment<3>(kPx);
+  return out;
+}
+
+}  // namespace dodge::test

@@ -1,0 +1,236 @@
+// CcMpc as a product: bad inputs, fallbacks, bounds, no allocation, bit-identical repeats.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "dodge/plan/cc_mpc.hpp"
+#include "dodge/plan/discretization.hpp"
+#include "dodge/plan/fallback.hpp"
+#include "plan_test_support.hpp"
+#include "support/allocation_counter.hpp"
+#include "support/determinism.hpp"
+
+using namespace dodge;
+using namespace dodge::plan;
+
+namespace {
+bool within_bounds(const InputVector& u, const BebopLimits& l) {
+  return u.allFinite() && std::fabs(u[kPhiCmd]) <= l.max_tilt_rad &&
+         std::fabs(u[kThetaCmd]) <= l.max_tilt_rad && std::fabs(u[kVzCmd]) <= l.max_vz_cmd_mps &&
+         std::fabs(u[kPsiRateCmd]) <= l.max_yaw_rate_rad_s;
+}
+Goal goal_ahead() {
+  Goal g;
+  g.p_w = Vec3(8.0, 0.0, 1.5);
+  return g;
+}
+PredictedObstacleList crossing_walker(const MpcParams& p, double t) {
+  PredictedObstacleList obs;
+  obs.push_back(test::constant_velocity_obstacle(1, Vec3(4.0, -4.0 + 1.2 * t, 0.85),
+                                                 Vec3(0.0, 1.2, 0.0), Vec3(0.35, 0.35, 1.47),
+                                                 0.0, p.num_stages, p.dt_s));
+  return obs;
+}
+// Runs `steps` steps with the model (RK4, 1 ms) as plant; calls check(step, mpc, u) after each.
+template <typename Check>
+void fly(CcMpc& mpc, int steps, Check&& check) {
+  const MpcParams& p = mpc.params();
+  MavState s = test::hover_state(Vec3(0.0, 0.0, 1.5));
+  for (int i = 0; i < steps; ++i) {
+    s.t_s = i * p.dt_s;
+    InputVector u;
+    mpc.step(s, goal_ahead(), crossing_walker(p, s.t_s), &u);
+    check(i, mpc, u);
+    s.x = rk4_step(s.x, u, p.dt_s, 60, p.model);
+  }
+}
+}  // namespace
+
+TEST_CASE("a nominal step reports its QP, slacks and margins", "[plan]") {
+  auto mpc = std::make_unique<CcMpc>();
+  REQUIRE(mpc->init_status() == Status::Ok);
+  fly(*mpc, 40, [](int, const CcMpc& m, const InputVector& u) {
+    const MpcInfo& info = m.info();
+    REQUIRE(info.status == Status::Ok);
+    REQUIRE_FALSE(info.fallback);
+    REQUIRE(info.qp_status == qp::QpStatus::Solved);
+    REQUIRE(info.sqp_iterations == 1);
+    REQUIRE(info.qp_variables == 4 * 25 + 1 + 1);
+    REQUIRE(info.qp_rows == 25 * (1 + 4 + 5));  // chance, vx vy vz pz, FOV
+    REQUIRE(info.max_obstacle_slack >= 0.0);
+    REQUIRE(info.fov_slack >= 0.0);
+    REQUIRE(std::isfinite(info.min_chance_margin));
+    REQUIRE(std::isfinite(info.objective));
+    REQUIRE(within_bounds(u, m.params().limits));
+    REQUIRE(u == m.plan().u[0]);
+  });
+}
+
+TEST_CASE("bad inputs give InvalidInput or a flagged fallback and a safe bounded command",
+          "[plan]") {
+  auto mpc = std::make_unique<CcMpc>();
+  const MpcParams& p = mpc->params();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  MavState s = test::hover_state(Vec3(0.0, 0.0, 1.5));
+  s.x[kVx] = 1.0;
+  InputVector u;
+  SECTION("before any plan: NaN state brakes") {
+    MavState bad = s;
+    bad.x[kVy] = nan;
+    REQUIRE(mpc->step(bad, goal_ahead(), {}, &u) == Status::InvalidInput);
+    REQUIRE(mpc->info().fallback);
+    REQUIRE(mpc->info().fallback_kind == FallbackKind::Brake);
+    REQUIRE(within_bounds(u, p.limits));
+  }
+  SECTION("with a plan") {
+    REQUIRE(mpc->step(s, goal_ahead(), crossing_walker(p, 0.0), &u) == Status::Ok);
+    const MpcPlan plan = mpc->plan();
+    SECTION("NaN state: the shifted plan is followed") {
+      MavState bad = s;
+      bad.x[kPx] = nan;
+      REQUIRE(mpc->step(bad, goal_ahead(), {}, &u) == Status::InvalidInput);
+      REQUIRE(mpc->info().fallback_kind == FallbackKind::ShiftedPlan);
+      REQUIRE(u == clamp_command(plan.u[1], p.limits));
+    }
+    SECTION("NaN goal") {
+      Goal g = goal_ahead();
+      g.p_w.y() = nan;
+      REQUIRE(mpc->step(s, g, {}, &u) == Status::InvalidInput);
+      REQUIRE(mpc->info().fallback);
+      REQUIRE(within_bounds(u, p.limits));
+    }
+    SECTION("non-PD state covariance") {
+      MavState bad = s;
+      bad.gamma(0, 0) = -1.0;
+      REQUIRE(mpc->step(bad, goal_ahead(), {}, &u) == Status::InvalidInput);
+      REQUIRE(mpc->info().fallback);
+    }
+    SECTION("non-PD obstacle covariance, wrong dt, NaN position") {
+      PredictedObstacleList obs = crossing_walker(p, 0.0);
+      obs[0].sigma_p_w[7] = -Mat3::Identity();
+      REQUIRE(mpc->step(s, goal_ahead(), obs, &u) == Status::InvalidInput);
+      obs = crossing_walker(p, 0.0);
+      obs[0].dt_s = 0.05;
+      REQUIRE(mpc->step(s, goal_ahead(), obs, &u) == Status::InvalidInput);
+      obs = crossing_walker(p, 0.0);
+      obs[0].p_w[3].z() = nan;
+      REQUIRE(mpc->step(s, goal_ahead(), obs, &u) == Status::InvalidInput);
+      REQUIRE(mpc->info().fallback_kind == FallbackKind::ShiftedPlan);
+      REQUIRE(within_bounds(u, p.limits));
+    }
+    SECTION("an obstacle inside the MAV: flagged, escapes with slack, bounded") {
+      PredictedObstacleList obs;
+      obs.push_back(test::constant_velocity_obstacle(9, s.x.head<3>() + Vec3(0.05, 0.02, 0.0),
+                                                     Vec3::Zero(), Vec3(0.3, 0.3, 0.5), 0.0,
+                                                     p.num_stages, p.dt_s));
+      const Status st = mpc->step(s, goal_ahead(), obs, &u);
+      REQUIRE((st == Status::Ok || mpc->info().fallback));
+      REQUIRE(mpc->info().inside_obstacle);
+      if (st == Status::Ok) REQUIRE(mpc->info().max_obstacle_slack > 0.0);
+      REQUIRE(within_bounds(u, p.limits));
+    }
+  }
+}
+
+TEST_CASE("invalid parameters are rejected and the MPC only brakes", "[plan]") {
+  MpcParams p;
+  p.num_stages = 40;
+  auto mpc = std::make_unique<CcMpc>(p);
+  REQUIRE(mpc->init_status() == Status::InvalidInput);
+  MavState s = test::hover_state(Vec3(0.0, 0.0, 1.5));
+  s.x[kVx] = 2.0;
+  InputVector u;
+  REQUIRE(mpc->step(s, goal_ahead(), {}, &u) == Status::InvalidInput);
+  REQUIRE(mpc->info().fallback_kind == FallbackKind::Brake);
+  REQUIRE(u[kThetaCmd] < 0.0);  // nose up against the forward motion
+  REQUIRE(within_bounds(u, mpc->params().limits));
+  MpcParams q;
+  q.weights.input_vz = 0.0;  // would make H singular
+  REQUIRE(validate(q) == Status::InvalidInput);
+  q = MpcParams{};
+  q.collision_probability = 0.7;
+  REQUIRE(validate(q) == Status::InvalidInput);
+}
+
+TEST_CASE("a failing QP: the shifted plan while it lasts, then braking to hover", "[plan]") {
+  MpcParams p;
+  auto mpc = std::make_unique<CcMpc>(p);
+  MavState s = test::hover_state(Vec3(0.0, 0.0, 1.5));
+  InputVector u;
+  for (int i = 0; i < 10; ++i) {
+    REQUIRE(mpc->step(s, goal_ahead(), {}, &u) == Status::Ok);
+    s.x = rk4_step(s.x, u, p.dt_s, 60, p.model);
+  }
+  const MpcPlan plan = mpc->plan();
+  // A state outside every bound makes the QP's data invalid: NaN is caught earlier, so use a
+  // QP that cannot finish: one iteration allowed.
+  p.qp_max_iterations = 1;
+  auto starved = std::make_unique<CcMpc>(p);
+  MavState s2 = test::hover_state(Vec3(0.0, 0.0, 1.5));
+  s2.x[kVx] = 2.5;
+  int shifted = 0, braked = 0;
+  for (int i = 0; i < 40; ++i) {
+    starved->step(s2, goal_ahead(), crossing_walker(p, 0.0), &u);
+    const MpcInfo& info = starved->info();
+    REQUIRE(within_bounds(u, p.limits));
+    if (info.fallback) {
+      REQUIRE(info.status != Status::Ok);
+      if (info.fallback_kind == FallbackKind::ShiftedPlan) ++shifted;
+      if (info.fallback_kind == FallbackKind::Brake) ++braked;
+    }
+    s2.x = rk4_step(s2.x, u, p.dt_s, 60, p.model);
+  }
+  INFO("shifted " << shifted << " braked " << braked);
+  REQUIRE(braked > 0);
+  // Braking slows the MAV down.
+  REQUIRE(std::hypot(s2.x[kVx], s2.x[kVy]) < 2.5);
+  (void)plan;
+}
+
+TEST_CASE("the MPC allocates nothing while it runs", "[plan]") {
+  auto mpc = std::make_unique<CcMpc>();
+  const MpcParams& p = mpc->params();
+  MavState s = test::hover_state(Vec3(0.0, 0.0, 1.5));
+  // Obstacle lists are built before the counted block.
+  std::vector<PredictedObstacleList> obstacles;
+  const int steps = 300;
+  for (int i = 0; i < steps; ++i) obstacles.push_back(crossing_walker(p, i * p.dt_s));
+  const Goal g = goal_ahead();
+  int failures = 0;
+  REQUIRE_NO_ALLOCATIONS({
+    for (int i = 0; i < steps; ++i) {
+      s.t_s = i * p.dt_s;
+      InputVector u;
+      if (mpc->step(s, g, obstacles[i], &u) != Status::Ok) ++failures;
+      s.x = rk4_step(s.x, u, p.dt_s, 6, p.model);
+    }
+  });
+  REQUIRE(failures == 0);
+}
+
+TEST_CASE("identical inputs give bit-identical commands and plans", "[plan]") {
+  REQUIRE_DETERMINISTIC([](test::ByteRecorder& rec) {
+    auto mpc = std::make_unique<CcMpc>();
+    fly(*mpc, 60, [&](int, const CcMpc& m, const InputVector& u) {
+      rec.add(u);
+      rec.add(m.info().objective);
+      rec.add(m.info().qp_iterations);
+      for (int k = 0; k <= m.plan().num_stages; ++k) rec.add(m.plan().x[k]);
+    });
+  });
+}
+
+TEST_CASE("extra SQP iterations converge: the step shrinks to the tolerance", "[plan]") {
+  MpcParams p;
+  p.max_sqp_iterations = 50;
+  p.sqp_step_tolerance = 1e-9;
+  auto mpc = std::make_unique<CcMpc>(p);
+  MavState s = test::hover_state(Vec3(0.0, 0.0, 1.5));
+  s.x[kVx] = 1.0;
+  InputVector u;
+  REQUIRE(mpc->step(s, goal_ahead(), crossing_walker(p, 1.5), &u) == Status::Ok);
+  INFO("iterations " << mpc->info().sqp_iterations << " last step " << mpc->info().step_inf_norm);
+  REQUIRE(mpc->info().sqp_iterations > 1);
+  REQUIRE(mpc->info().step_inf_norm <= 1e-9);
+}

@@ -1,0 +1,87 @@
+// Closed loop with the model as the plant and true obstacle states (issue 6, step 6).
+#include <catch2/catch.hpp>
+#include <cstdio>
+
+#include "closed_loop.hpp"
+
+using namespace dodge;
+using namespace dodge::plan;
+using dodge::test::Walker;
+
+namespace {
+StateVector start_state() {
+  StateVector x = StateVector::Zero();
+  x[kPz] = 1.5;
+  return x;
+}
+Goal goal_ahead() {
+  Goal g;
+  g.p_w = Vec3(8.0, 0.0, 1.5);
+  return g;
+}
+void require_clean(const test::ClosedLoopResult& r) {
+  std::printf("[closed loop] min separation %.4f m at %.3f s, max FOV slack %.4f m, max obstacle "
+              "slack %.4f, max QP iterations %d, fallbacks %d, final (%.3f %.3f %.3f)\n",
+              r.min_separation_m, r.min_separation_t_s, r.max_fov_slack, r.max_obstacle_slack,
+              r.max_qp_iterations, r.fallbacks, r.final_position.x(), r.final_position.y(),
+              r.final_position.z());
+  INFO("fallbacks " << r.fallbacks << ", max QP iterations " << r.max_qp_iterations
+                    << ", max FOV slack " << r.max_fov_slack << ", max obstacle slack "
+                    << r.max_obstacle_slack);
+  CHECK(r.commands_out_of_bounds == 0);
+  CHECK(r.fallbacks == 0);
+  CHECK(r.fov_violations_beyond_slack == 0);
+}
+}  // namespace
+
+TEST_CASE("closed loop: a goal 8 m ahead is reached and held within 0.2 m", "[plan][closed_loop]") {
+  const MpcParams params;
+  const auto r = test::run_closed_loop(params, start_state(), goal_ahead(), {});
+  require_clean(r);
+  double worst = 0.0, first_reach = -1.0;
+  for (std::size_t i = 0; i < r.positions.size(); ++i) {
+    const double e = (r.positions[i] - goal_ahead().p_w).norm();
+    if (first_reach < 0.0 && e <= 0.2) first_reach = r.times[i];
+    if (r.times[i] >= 10.0) worst = std::max(worst, e);
+  }
+  INFO("reached at " << first_reach << " s; worst error after 10 s " << worst);
+  REQUIRE(first_reach > 0.0);
+  REQUIRE(first_reach < 10.0);
+  REQUIRE(worst <= 0.2);
+}
+
+TEST_CASE("closed loop: a static obstacle on the straight line is avoided by >= 0.4 m at 1 kHz",
+          "[plan][closed_loop]") {
+  const MpcParams params;
+  Walker w;
+  w.p0 = Vec3(4.0, 0.0, 0.85);
+  const auto r = test::run_closed_loop(params, start_state(), goal_ahead(), {w});
+  require_clean(r);
+  INFO("min separation " << r.min_separation_m << " m at " << r.min_separation_t_s << " s; final "
+                         << r.final_position.transpose());
+  REQUIRE(r.min_separation_m >= 0.4);
+  REQUIRE((r.final_position - goal_ahead().p_w).norm() < 0.3);
+}
+
+TEST_CASE("closed loop: a walker crossing at 1.2 m/s is avoided", "[plan][closed_loop]") {
+  const MpcParams params;
+  Walker w;
+  // Timed to reach the straight line where the MAV would be (x = 4 m at about 2.5 s).
+  w.p0 = Vec3(4.0, -3.0, 0.85);
+  w.v = Vec3(0.0, 1.2, 0.0);
+  const auto r = test::run_closed_loop(params, start_state(), goal_ahead(), {w});
+  require_clean(r);
+  INFO("min separation " << r.min_separation_m << " m at " << r.min_separation_t_s << " s");
+  REQUIRE(r.min_separation_m >= 0.4);
+}
+
+TEST_CASE("closed loop: a walker head-on is avoided", "[plan][closed_loop]") {
+  const MpcParams params;
+  Walker w;
+  w.p0 = Vec3(9.0, 0.1, 0.85);
+  w.v = Vec3(-1.2, 0.0, 0.0);
+  const auto r = test::run_closed_loop(params, start_state(), goal_ahead(), {w});
+  require_clean(r);
+  INFO("min separation " << r.min_separation_m << " m at " << r.min_separation_t_s << " s");
+  REQUIRE(r.min_separation_m >= 0.4);
+}

@@ -22,4 +22,9 @@ CameraView make_camera_view(const PoseEstimate& pose, const CameraIntrinsics& in
 // u = cx − fx y_B / x_B, v = cy − fy z_B / x_B).
 bool in_field_of_view(const Vec3& p_w, const CameraView& view, const TrackerParams& params);
 
+// The nearer box (centre near_w, half width near_half_width) hides the farther one: it is closer
+// to the camera and covers at least half of the farther box's bearing interval.
+bool occludes(const Vec3& near_w, double near_half_width, const Vec3& far_w, double far_half_width,
+              const CameraView& view);
+
 }  // namespace dodge

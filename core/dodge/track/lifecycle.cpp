@@ -23,11 +23,13 @@ void lifecycle_birth(int id, double t_s, double yaw_w, Track& t) {
   t.yaw_w = yaw_w;
   t.born_t_s = t_s;
   t.last_matched_t_s = t_s;
+  t.unmatched_s = 0.0;
   t.unmatched_in_fov_s = 0.0;
   t.hit_history = 1u;
   t.hits = 1;
   t.frames = 1;
   t.consecutive_misses = 0;
+  t.consecutive_hits = 1;
   t.last_d2 = 0.0;
 }
 
@@ -37,27 +39,35 @@ void lifecycle_frame(bool matched, bool predicted_in_view, double t_s, double dt
   ++t.frames;
   if (matched) {
     ++t.hits;
+    ++t.consecutive_hits;
     t.consecutive_misses = 0;
     t.last_matched_t_s = t_s;
+    if (t.status == TrackStatus::Coasting) {
+      // Not yet re-acquired: the coast timers are held, neither reset nor advanced.
+      if (t.consecutive_hits < params.reacquire_hits) return;
+      t.status = TrackStatus::Confirmed;
+    }
+    t.unmatched_s = 0.0;
     t.unmatched_in_fov_s = 0.0;
-    if (t.status == TrackStatus::Coasting) t.status = TrackStatus::Confirmed;
     if (t.status == TrackStatus::Tentative &&
         recent_hits(t.hit_history, params.confirm_window) >= params.confirm_hits)
       t.status = TrackStatus::Confirmed;
     return;
   }
   ++t.consecutive_misses;
+  t.consecutive_hits = 0;
+  t.unmatched_s += dt_s;
   if (predicted_in_view) t.unmatched_in_fov_s += dt_s;
   if (t.status == TrackStatus::Confirmed) t.status = TrackStatus::Coasting;
 }
 
-bool lifecycle_expired(const Track& t, double t_s, const TrackerParams& params) {
+bool lifecycle_expired(const Track& t, const TrackerParams& params) {
   if (t.status == TrackStatus::Tentative) {
     // It can no longer gather M hits in a window of N, or it lingers unconfirmed.
     if (t.consecutive_misses > params.confirm_window - params.confirm_hits) return true;
     return t.frames > 3 * params.confirm_window;
   }
-  if (t_s - t.last_matched_t_s > params.max_coast_s) return true;
+  if (t.unmatched_s > params.max_coast_s) return true;
   return t.unmatched_in_fov_s > params.max_coast_in_fov_s;
 }
 

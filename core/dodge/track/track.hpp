@@ -25,7 +25,7 @@ inline constexpr int kTrackS = 6;
 enum class TrackStatus : unsigned char {
   Tentative = 0,  // born recently, not yet M-of-N confirmed; never handed to the MPC
   Confirmed,      // confirmed and matched in the latest frame
-  Coasting,       // confirmed but unmatched in the latest frame: predicted, covariance growing
+  Coasting,       // confirmed but unmatched (or not yet re-acquired): predicted, Σ growing
 };
 
 enum class MotionLabel : unsigned char {
@@ -45,13 +45,21 @@ struct Track {
   TrackCovariance P = TrackCovariance::Identity();
   double yaw_w = 0.0;                 // yaw of the last matched box (faces the camera)
   double born_t_s = 0.0;
-  double last_matched_t_s = 0.0;
-  double unmatched_in_fov_s = 0.0;    // time spent unmatched while predicted inside FOV+range
+  double last_matched_t_s = 0.0;      // the latest frame with a matched detection
+  double unmatched_s = 0.0;           // time unmatched since last (re-)acquired
+  double unmatched_in_fov_s = 0.0;    // ... of which predicted inside FOV+range, not occluded
   std::uint32_t hit_history = 0;      // bit 0: the latest frame matched; bit k: k frames ago
   int hits = 0;                       // frames matched since birth
   int frames = 0;                     // frames processed since birth (birth frame included)
   int consecutive_misses = 0;
+  int consecutive_hits = 0;
   double last_d2 = 0.0;               // Mahalanobis distance² of the latest match
+  // The coasting state before the first match of a re-acquisition attempt: restored when the
+  // attempt fails (a miss before reacquire_hits matches), so that stray clutter in a coasting
+  // track's wide gate does not drag it away.
+  TrackVector trial_x = TrackVector::Zero();
+  TrackCovariance trial_P = TrackCovariance::Zero();
+  double trial_t_s = 0.0;
 
   Vec3 p_w() const { return x.segment<3>(kTrackP); }
   Vec3 v_w() const { return x.segment<3>(kTrackV); }

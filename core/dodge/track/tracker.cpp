@@ -66,6 +66,17 @@ void Tracker::reset() {
   last_t_s_ = 0.0;
 }
 
+bool Tracker::hidden_by_nearer_track(int i, const CameraView& view) const {
+  const Track& track = tracks_[i];
+  for (int k = 0; k < tracks_.size(); ++k) {
+    if (k == i || !tracks_[k].confirmed()) continue;
+    if (occludes(tracks_[k].p_w(), 0.5 * tracks_[k].size()(1), track.p_w(), 0.5 * track.size()(1),
+                 view))
+      return true;
+  }
+  return false;
+}
+
 int Tracker::take_next_id() {
   const int id = next_id_;
   next_id_ = next_id_ == INT_MAX ? 1 : next_id_ + 1;
@@ -136,10 +147,16 @@ Status Tracker::update(const DetectionList& detections, const PoseEstimate& pose
     Track& track = tracks_[i];
     const int j = association.track_to_det[i];
     bool matched = false;
+    const bool trial = track.status == TrackStatus::Coasting && track.consecutive_hits > 0;
     if (j >= 0) {
       Innovation innovation;
       if (compute_innovation(track.x, track.P, measurements.z[j], measurements.r[j],
                              innovation)) {
+        if (track.status == TrackStatus::Coasting && !trial) {  // a re-acquisition attempt
+          track.trial_x = track.x;
+          track.trial_P = track.P;
+          track.trial_t_s = t;
+        }
         kalman_update(innovation, measurements.r[j], track.x, track.P);
         track.yaw_w = detections[j].yaw_w;
         track.last_d2 = association.d2[i];
@@ -148,14 +165,20 @@ Status Tracker::update(const DetectionList& detections, const PoseEstimate& pose
         ++info.numerical_failures;
       }
     }
-    const bool in_view = !matched && in_field_of_view(track.p_w(), view, params_);
+    if (!matched && trial) {  // the attempt failed: back to the coasting prediction
+      track.x = track.trial_x;
+      track.P = track.trial_P;
+      kalman_predict(t - track.trial_t_s, params_, track.x, track.P);
+    }
+    const bool in_view = track.confirmed() && in_field_of_view(track.p_w(), view, params_) &&
+                         !hidden_by_nearer_track(i, view);
     lifecycle_frame(matched, in_view, t, frame_dt, params_, track);
     update_motion_label(params_, track);
   }
 
   // Delete the expired tracks (erase keeps the others in id order).
   for (int i = tracks_.size() - 1; i >= 0; --i) {
-    if (lifecycle_expired(tracks_[i], t, params_)) {
+    if (lifecycle_expired(tracks_[i], params_)) {
       tracks_.erase_at(i);
       ++info.num_deleted;
     }

@@ -21,6 +21,7 @@
 #include "dodge/detect/detection.hpp"
 #include "dodge/prediction.hpp"
 #include "dodge/status.hpp"
+#include "dodge/track/field_of_view.hpp"
 #include "dodge/track/track.hpp"
 #include "dodge/track/tracker_params.hpp"
 #include "dodge/types.hpp"
@@ -86,6 +87,9 @@ class Tracker {
                         int image_height) const;
   Status validate_prediction(double t_s, int num_stages, double dt_s) const;
   int take_next_id();
+  // Track i is behind a nearer confirmed track, as seen from the camera (so not expected to be
+  // detected: occlusions in crossings do not count as misses in view).
+  bool hidden_by_nearer_track(int i, const CameraView& view) const;
 
   TrackerParams params_;
   Status init_status_ = Status::Ok;

@@ -25,6 +25,7 @@ Status validate(const TrackerParams& p) {
   if (!ok_values) return Status::InvalidInput;
   if (p.confirm_window < 1 || p.confirm_window > 32) return Status::InvalidInput;
   if (p.confirm_hits < 1 || p.confirm_hits > p.confirm_window) return Status::InvalidInput;
+  if (p.reacquire_hits < 1 || p.reacquire_hits > 32) return Status::InvalidInput;
   if (p.prediction_covariance != PredictionCovariance::PaperEq8 &&
       p.prediction_covariance != PredictionCovariance::ExactKalman)
     return Status::InvalidInput;

@@ -43,6 +43,10 @@ struct TrackerParams {
   // A confirmed track is deleted when unmatched for longer than this (it may be outside the
   // camera's view and still there: people walk out of the view, §III-B).
   double max_coast_s = 1.0;
+  // A coasting track is re-acquired (back to confirmed, its coast timers reset) only after this
+  // many consecutive matches: its gate grows while it coasts, and one stray clutter point in
+  // it must not keep a vanished obstacle alive.
+  int reacquire_hits = 3;
   // ... or, sooner, when unmatched for this long while predicted inside the FOV and range,
   // where the detector should have seen it. Longer than a crossing occlusion (~0.4 s).
   double max_coast_in_fov_s = 0.5;

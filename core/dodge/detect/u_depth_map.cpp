@@ -1,0 +1,82 @@
+#include "dodge/detect/u_depth_map.hpp"
+
+#include <algorithm>
+
+namespace dodge {
+namespace {
+
+int log2_of(int power_of_two) {
+  int s = 0;
+  while ((1 << s) < power_of_two) ++s;
+  return s;
+}
+
+}  // namespace
+
+int UDepthMap::last_u(int col) const {
+  return std::min(image_width_ - 1, col * group_ + group_ - 1);
+}
+
+void UDepthMap::build(const DepthImageView& image, const DepthBins& bins,
+                      const GroundFilter& ground, const DetectorParams& params, double fx) {
+  group_ = params.column_group;
+  const int shift = log2_of(group_);
+  image_width_ = image.width;
+  columns_ = (image.width + group_ - 1) / group_;
+  bins_ = bins.count();
+  std::fill(counts_, counts_ + columns_ * bins_, std::uint16_t{0});
+
+  // Histogram: one table load and one increment per pixel.
+  const std::uint8_t* lut = bins.table();
+  int in_range = 0;
+  // The ground test only matters below the horizon: rows looking up or level have none.
+  const double* column_term = ground.column_terms();
+  const double ground_mm = ground.threshold_mm();
+  double max_column_term = 0.0;
+  for (int u = 0; u < image.width; ++u) max_column_term = std::max(max_column_term, column_term[u]);
+  for (int v = 0; v < image.height; ++v) {
+    const std::uint16_t* row = image.data + static_cast<long>(v) * image.stride;
+    std::uint8_t* bin_row = pixel_bin_ + v * image.width;
+    if (ground.enabled() && ground.row_term(v) + max_column_term < 0.0) {
+      const double row_term = ground.row_term(v);
+      for (int u = 0; u < image.width; ++u) {
+        std::uint8_t b = lut[row[u]];
+        if (b != DepthBins::kOutside && row[u] * (row_term + column_term[u]) < ground_mm)
+          b = DepthBins::kOutside;
+        bin_row[u] = b;
+        if (b == DepthBins::kOutside) continue;
+        ++counts_[(u >> shift) * bins_ + b];
+        ++in_range;
+      }
+      continue;
+    }
+    for (int u = 0; u < image.width; ++u) {
+      const std::uint8_t b = lut[row[u]];
+      bin_row[u] = b;
+      if (b == DepthBins::kOutside) continue;
+      ++counts_[(u >> shift) * bins_ + b];
+      ++in_range;
+    }
+  }
+  pixels_in_range_ = in_range;
+
+  // Eq. 1, per column group; capped because no surface can show more rows than the image has.
+  const double cap = params.poi_max_column_fraction * image.height * group_;
+  for (int b = 0; b < bins_; ++b) {
+    const double t_poi = group_ * fx * params.obstacle_height_threshold_m / bins.center_m(b);
+    threshold_[b] = std::min(t_poi, cap);
+    candidate_threshold_[b] = params.candidate_fraction * threshold_[b];
+  }
+  int poi = 0;
+  for (int c = 0; c < columns_; ++c) {
+    for (int b = 0; b < bins_; ++b) {
+      const int n = counts_[c * bins_ + b];
+      const bool is = n > threshold_[b];
+      poi_[c * bins_ + b] = is ? kPoi : (n > candidate_threshold_[b] ? kCandidate : kNone);
+      poi += is ? 1 : 0;
+    }
+  }
+  poi_cells_ = poi;
+}
+
+}  // namespace dodge

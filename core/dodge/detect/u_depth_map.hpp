@@ -1,0 +1,54 @@
+#pragma once
+// The U-depth map (Oleynikova et al. 2015; paper §III-A-1): for every group of image columns a
+// histogram of pixel depths over the DepthBins, and the points of interest (POI): cells whose
+// count exceeds T_POI = f T_ho / d_bin (eq. 1), scaled by the number of columns per group,
+// and the candidate cells (above candidate_fraction x T_POI) that may join a POI's region.
+// Readable for visualisation through count(), is_poi(), is_candidate() and poi_threshold().
+#include <cstdint>
+
+#include "dodge/detect/depth_bins.hpp"
+#include "dodge/detect/detect_capacity.hpp"
+#include "dodge/detect/ground_filter.hpp"
+#include "dodge/types.hpp"
+
+namespace dodge {
+
+class UDepthMap {
+ public:
+  // Fills the histogram and the POI mask from `image` (already validated; width within
+  // kMaxUMapColumns * column_group), leaving out the ground's pixels. fx is eq. 1's f.
+  void build(const DepthImageView& image, const DepthBins& bins, const GroundFilter& ground,
+             const DetectorParams& params, double fx);
+
+  int columns() const { return columns_; }
+  int bins() const { return bins_; }
+  int column_group() const { return group_; }
+  // Image columns [first_u(col), last_u(col)] make U-map column col.
+  int first_u(int col) const { return col * group_; }
+  int last_u(int col) const;
+  int count(int col, int bin) const { return counts_[col * bins_ + bin]; }
+  bool is_poi(int col, int bin) const { return poi_[col * bins_ + bin] == kPoi; }
+  // A POI or a candidate cell.
+  bool is_candidate(int col, int bin) const { return poi_[col * bins_ + bin] != kNone; }
+  double poi_threshold(int bin) const { return threshold_[bin]; }
+  int poi_cells() const { return poi_cells_; }
+  // The bin each pixel was counted in, DepthBins::kOutside for no data, out of range or ground.
+  const std::uint8_t* pixel_bins_row(int v) const { return pixel_bin_ + v * image_width_; }
+  int pixels_in_range() const { return pixels_in_range_; }
+
+ private:
+  static constexpr std::uint8_t kNone = 0, kCandidate = 1, kPoi = 2;
+  int columns_ = 0;
+  int bins_ = 0;
+  int group_ = 1;
+  int image_width_ = 0;
+  int poi_cells_ = 0;
+  int pixels_in_range_ = 0;
+  double threshold_[kMaxDepthBins]{};
+  std::uint16_t counts_[kMaxUMapCells]{};  // at most 480 rows x 8 columns per cell
+  std::uint8_t poi_[kMaxUMapCells]{};  // kNone, kCandidate or kPoi
+  std::uint8_t pixel_bin_[kMaxImagePixels]{};
+  double candidate_threshold_[kMaxDepthBins]{};
+};
+
+}  // namespace dodge

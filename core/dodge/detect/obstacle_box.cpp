@@ -67,15 +67,15 @@ VerticalExtent vertical_extent(const DepthImageView& image, const UDepthMap& map
     window_mm[2 * u] = std::max(1, static_cast<int>(std::ceil(1000.0 * range_lo_m / scales[u])));
     window_mm[2 * u + 1] = std::min(65535, static_cast<int>(std::floor(1000.0 * range_hi_m / scales[u])));
   }
+  const int* window = window_mm;
   for (int v = 0; v < image.height; ++v) {
     const std::uint16_t* row = image.data + static_cast<long>(v) * image.stride;
     const std::uint8_t* bins = map.pixel_bins_row(v);
     int n = 0;
-    for (int u = u_left; u <= u_right; ++u)
-      n += (row[u] >= window_mm[2 * u] && row[u] <= window_mm[2 * u + 1] &&
-            bins[u] != DepthBins::kOutside)
-               ? 1
-               : 0;
+    for (int u = u_left; u <= u_right; ++u) {
+      const int mm = row[u];
+      n += (mm >= window[2 * u]) & (mm <= window[2 * u + 1]) & (bins[u] != DepthBins::kOutside);
+    }
     row_counts[v] = n;
   }
   const int need = std::max(params.min_row_pixels,

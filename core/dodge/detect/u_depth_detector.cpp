@@ -131,23 +131,29 @@ void UDepthDetector::label_candidate_cells() {
 long UDepthDetector::region_range_histogram(const DepthImageView& image, int candidate,
                                             int u_left, int u_right, int v_top, int v_bottom,
                                             int row_step) {
-  std::fill(fine_histogram_, fine_histogram_ + fine_bins_, 0u);
+  // Locals: the histogram's stores could alias the members.
+  std::uint32_t* histogram = fine_histogram_;
+  const int fine_bins = fine_bins_;
+  std::fill(histogram, histogram + fine_bins, 0u);
   const int bins = map_.bins(), shift = shift_of(map_.column_group());
+  const std::int8_t* cell_candidate = cell_candidate_;
+  const std::uint32_t* scales = column_scales_q14_;
   const auto me = static_cast<std::int8_t>(candidate);
   // Fixed point: range_mm * 16384 = depth_mm * scale_q14, below 2^32 as scale_q14 <= 65535.
   const std::uint32_t first_q14 = static_cast<std::uint32_t>(fine_first_mm_) << 14;
-  const std::uint32_t last = static_cast<std::uint32_t>(fine_bins_ - 1);
+  const std::uint32_t last = static_cast<std::uint32_t>(fine_bins - 1);
+  const long stride = image.stride;
   long total = 0;
   for (int v = v_top; v <= v_bottom; v += row_step) {
-    const std::uint16_t* row = image.data + static_cast<long>(v) * image.stride;
+    const std::uint16_t* row = image.data + v * stride;
     const std::uint8_t* pixel_bins = map_.pixel_bins_row(v);
     for (int u = u_left; u <= u_right; ++u) {
       const std::uint8_t b = pixel_bins[u];
-      if (b == DepthBins::kOutside || cell_candidate_[(u >> shift) * bins + b] != me) continue;
-      const std::uint32_t range_q14 = row[u] * column_scales_q14_[u];
+      if (b == DepthBins::kOutside || cell_candidate[(u >> shift) * bins + b] != me) continue;
+      const std::uint32_t range_q14 = row[u] * scales[u];
       const std::uint32_t i =
           range_q14 <= first_q14 ? 0u : ((range_q14 - first_q14) >> 14) / kFineBinMm;
-      ++fine_histogram_[std::min(i, last)];
+      ++histogram[std::min(i, last)];
       ++total;
     }
   }
@@ -178,9 +184,14 @@ bool UDepthDetector::measure(const DepthImageView& image, const CameraIntrinsics
     return false;
   }
   // Eq. 2 again on the obstacle's own rows: surfaces above or below it in the same cells (a
-  // ceiling behind a person's head) no longer stretch its depth span.
-  total = region_range_histogram(image, candidate, u_l, u_r, rows.v_top, rows.v_bottom, 1);
-  if (total > 0) {
+  // ceiling behind a person's head) no longer stretch its depth span. A structure (already
+  // too wide or thick) is not tracked and keeps the first estimate: this saves a pass over
+  // most of the image for every wall in view.
+  const bool structure_sized = box.width_m > params_.structure_min_width_m ||
+                               box.thickness_m > params_.structure_min_thickness_m;
+  if (!structure_sized)
+    total = region_range_histogram(image, candidate, u_l, u_r, rows.v_top, rows.v_bottom, 1);
+  if (!structure_sized && total > 0) {
     extent = range_extent_from_histogram(fine_histogram_, fine_bins_, fine_first_mm_, total,
                                          params_.front_quantile, params_.back_quantile);
     box = horizontal_box(extent, u_l, u_r, k);

@@ -30,31 +30,39 @@ void UDepthMap::build(const DepthImageView& image, const DepthBins& bins,
   const std::uint8_t* lut = bins.table();
   int in_range = 0;
   // The ground test only matters below the horizon: rows looking up or level have none.
+  // Locals throughout: the uint8 stores may alias anything, members would be reloaded.
+  const int width = image.width, height = image.height, nbins = bins_;
+  const long stride = image.stride;
+  const std::uint16_t* data = image.data;
+  std::uint16_t* counts = counts_;
+  std::uint8_t* pixel_bin = pixel_bin_;
+  const bool ground_on = ground.enabled();
   const double* column_term = ground.column_terms();
   const double ground_mm = ground.threshold_mm();
   double max_column_term = 0.0;
-  for (int u = 0; u < image.width; ++u) max_column_term = std::max(max_column_term, column_term[u]);
-  for (int v = 0; v < image.height; ++v) {
-    const std::uint16_t* row = image.data + static_cast<long>(v) * image.stride;
-    std::uint8_t* bin_row = pixel_bin_ + v * image.width;
-    if (ground.enabled() && ground.row_term(v) + max_column_term < 0.0) {
-      const double row_term = ground.row_term(v);
-      for (int u = 0; u < image.width; ++u) {
-        std::uint8_t b = lut[row[u]];
-        if (b != DepthBins::kOutside && row[u] * (row_term + column_term[u]) < ground_mm)
+  for (int u = 0; u < width; ++u) max_column_term = std::max(max_column_term, column_term[u]);
+  for (int v = 0; v < height; ++v) {
+    const std::uint16_t* row = data + v * stride;
+    std::uint8_t* bin_row = pixel_bin + v * width;
+    const double row_term = ground_on ? ground.row_term(v) : 0.0;
+    if (ground_on && row_term + max_column_term < 0.0) {
+      for (int u = 0; u < width; ++u) {
+        const std::uint16_t mm = row[u];
+        std::uint8_t b = lut[mm];
+        if (b != DepthBins::kOutside && mm * (row_term + column_term[u]) < ground_mm)
           b = DepthBins::kOutside;
         bin_row[u] = b;
         if (b == DepthBins::kOutside) continue;
-        ++counts_[(u >> shift) * bins_ + b];
+        ++counts[(u >> shift) * nbins + b];
         ++in_range;
       }
       continue;
     }
-    for (int u = 0; u < image.width; ++u) {
+    for (int u = 0; u < width; ++u) {
       const std::uint8_t b = lut[row[u]];
       bin_row[u] = b;
       if (b == DepthBins::kOutside) continue;
-      ++counts_[(u >> shift) * bins_ + b];
+      ++counts[(u >> shift) * nbins + b];
       ++in_range;
     }
   }

@@ -50,5 +50,40 @@ endif()
 if(TARGET dodge_port_host)
   add_library(dodge_onboard_replay STATIC source/replay_source.cpp)
   target_link_libraries(dodge_onboard_replay PUBLIC dodge_onboard dodge_port_host)
+  target_compile_definitions(dodge_onboard_replay PUBLIC DODGE_HAVE_REPLAY=1)
   target_compile_options(dodge_onboard_replay PRIVATE ${DODGE_JETSON_WARNINGS})
+endif()
+
+# The onboard section of the parameter file (yaml-cpp through dodge_params).
+add_library(dodge_onboard_config STATIC config/onboard_config.cpp)
+target_link_libraries(dodge_onboard_config PUBLIC dodge_onboard dodge_params)
+target_compile_options(dodge_onboard_config PRIVATE ${DODGE_JETSON_WARNINGS})
+
+# The fake drone as a program, for bench dry runs.
+add_executable(dodge-fake-bebop tools/dodge_fake_bebop.cpp)
+target_link_libraries(dodge-fake-bebop PRIVATE dodge_fake_bebop)
+target_compile_options(dodge-fake-bebop PRIVATE ${DODGE_JETSON_WARNINGS})
+dodge_static_link(dodge-fake-bebop)
+
+# The executive needs the core pipeline (core/dodge/pipeline).
+if(EXISTS ${PROJECT_SOURCE_DIR}/core/dodge/pipeline/pipeline.hpp)
+  add_library(dodge_onboard_pipeline STATIC executive/pipeline_planner.cpp)
+  target_link_libraries(dodge_onboard_pipeline PUBLIC dodge_onboard)
+  target_compile_options(dodge_onboard_pipeline PRIVATE ${DODGE_JETSON_WARNINGS})
+
+  add_executable(dodge-onboard tools/dodge_onboard.cpp)
+  target_link_libraries(dodge-onboard PRIVATE dodge_onboard_pipeline dodge_onboard_config
+                        $<TARGET_NAME_IF_EXISTS:dodge_onboard_replay>)
+  target_compile_options(dodge-onboard PRIVATE ${DODGE_JETSON_WARNINGS})
+  dodge_static_link(dodge-onboard)
+else()
+  message(STATUS "port_jetson: core/dodge/pipeline not there yet, dodge-onboard is not built")
+endif()
+
+# Binary log -> replay layout (a laptop tool: needs dodge_port_host).
+if(TARGET dodge_port_host)
+  add_executable(dodge-log-export tools/dodge_log_export.cpp)
+  target_link_libraries(dodge-log-export PRIVATE dodge_onboard dodge_port_host)
+  target_compile_options(dodge-log-export PRIVATE ${DODGE_JETSON_WARNINGS})
+  dodge_static_link(dodge-log-export)
 endif()

@@ -16,8 +16,9 @@ namespace {
 
 constexpr double kNever = -1e300;
 
-PoseRecord pose_record(const PoseInput& p, const Vec3& v_w) {
+PoseRecord pose_record(const PoseInput& p, const Vec3& v_w, std::uint64_t frame) {
   PoseRecord r;
+  r.frame = frame;
   r.t_s = p.pose.t_s;
   r.arrival_s = p.arrival_s;
   r.p_w = p.pose.p_w;
@@ -149,7 +150,7 @@ void OnboardExecutive::camera_loop() {
     last_depth_s_.store(now);
     frames_.fetch_add(1);
     if (log_ != nullptr) {
-      pose_log_.push(pose_record(pose, v_w));
+      pose_log_.push(pose_record(pose, v_w, frame_.frame_number));
       if (config_.log_depth_every > 0 && n % static_cast<std::uint64_t>(config_.log_depth_every) == 0) {
         if (DepthSlot* slot = depth_log_.begin_push()) {
           const std::size_t pixels = static_cast<std::size_t>(frame_.width) * frame_.height;

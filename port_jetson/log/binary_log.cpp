@@ -12,7 +12,7 @@ namespace {
 constexpr char kMagic[8] = {'D', 'O', 'D', 'G', 'E', 'L', 'O', 'G'};
 constexpr std::uint32_t kVersion = 1;
 constexpr std::size_t kControlSize = 8 + 72 + 32 + 12 + 24 + 4;
-constexpr std::size_t kPoseSize = 8 * (2 + 3 + 4 + 3 + 9);
+constexpr std::size_t kPoseSize = 8 * (3 + 3 + 4 + 3 + 9);
 constexpr std::size_t kDepthHeader = 8 + 8 + 4 + 4 + 32;
 
 // Serialises little-endian into a fixed buffer.
@@ -146,6 +146,7 @@ bool BinaryLogWriter::write_pose(const PoseRecord& r) {
   Out o(b);
   o.f64(r.t_s);
   o.f64(r.arrival_s);
+  o.u64(r.frame);
   for (int i = 0; i < 3; ++i) o.f64(r.p_w[i]);
   o.f64(r.q_wb.w());
   o.f64(r.q_wb.x());
@@ -266,6 +267,7 @@ bool BinaryLogReader::next(LogRecord& r) {
       PoseRecord& p = r.pose;
       p.t_s = r.t_s;
       p.arrival_s = in.f64();
+      p.frame = in.u64();
       for (int i = 0; i < 3; ++i) p.p_w[i] = in.f64();
       const double w = in.f64(), x = in.f64(), y = in.f64(), z = in.f64();
       p.q_wb = Eigen::Quaterniond(w, x, y, z);

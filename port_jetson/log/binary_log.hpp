@@ -6,7 +6,7 @@
 //   u16 type | u16 0 | u32 payload bytes | payload
 //   type 1 depth:   f64 t_s | u64 frame | u32 width | u32 height | f64 fx fy cx cy |
 //                   u16 mm[width * height]
-//   type 2 pose:    f64 t_s | f64 arrival_s | f64 p[3] | f64 q[4] (w x y z) | f64 v[3] |
+//   type 2 pose:    f64 t_s | f64 arrival_s | u64 frame (the depth frame it went with) | f64 p[3] | f64 q[4] (w x y z) | f64 v[3] |
 //                   f64 sigma_p[9]
 //   type 3 control: f64 t_s | f64 x[9] | f64 u[4] | u8 mode | u8 reason | u8 have_plan |
 //                   u8 fallback | u8 pcmd_flag | i8 roll | i8 pitch | i8 yaw | i8 gaz |
@@ -26,6 +26,7 @@ enum class LogRecordType : std::uint16_t { Depth = 1, Pose = 2, Control = 3, Eve
 
 struct PoseRecord {
   double t_s = 0, arrival_s = 0;
+  std::uint64_t frame = 0;
   Vec3 p_w = Vec3::Zero();
   Eigen::Quaterniond q_wb = Eigen::Quaterniond::Identity();
   Vec3 v_w = Vec3::Zero();

@@ -36,6 +36,12 @@ bool ReplaySource::open(const std::string& dir) {
 
 std::size_t ReplaySource::frame_count() const { return sequence_ ? sequence_->frames().size() : 0; }
 
+CameraIntrinsics ReplaySource::intrinsics() const {
+  return sequence_ ? sequence_->camera().intrinsics : CameraIntrinsics{};
+}
+int ReplaySource::width() const { return sequence_ ? sequence_->camera().width : 0; }
+int ReplaySource::height() const { return sequence_ ? sequence_->camera().height : 0; }
+
 double ReplaySource::rate_hz() const {
   if (!sequence_ || sequence_->frames().size() < 2) return 0.0;
   const auto& f = sequence_->frames();

@@ -27,6 +27,10 @@ class ReplaySource final : public DepthSource {
   const std::string& error() const override { return error_; }
   std::size_t frame_count() const;
   double rate_hz() const;
+  // The recorded camera (valid after open()).
+  CameraIntrinsics intrinsics() const;
+  int width() const;
+  int height() const;
 
  private:
   std::unique_ptr<port::DepthSequence> sequence_;

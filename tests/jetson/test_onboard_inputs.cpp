@@ -340,6 +340,7 @@ TEST_CASE("the binary log reads back what was written, and rejects a truncated f
     PoseRecord p;
     p.t_s = 1.49;
     p.arrival_s = 1.495;
+    p.frame = 42;
     p.p_w = Vec3(1, 2, 3);
     p.v_w = Vec3(0.1, 0.2, 0.3);
     p.q_wb = Eigen::Quaterniond(0.5, 0.5, 0.5, 0.5);
@@ -374,6 +375,7 @@ TEST_CASE("the binary log reads back what was written, and rejects a truncated f
   REQUIRE(rec.type == LogRecordType::Pose);
   CHECK(rec.pose.p_w == Vec3(1, 2, 3));
   CHECK(rec.pose.arrival_s == 1.495);
+  CHECK(rec.pose.frame == 42);
   CHECK(rec.pose.q_wb.w() == 0.5);
   REQUIRE(r.next(rec));
   REQUIRE(rec.type == LogRecordType::Control);

@@ -87,3 +87,4 @@ if(TARGET dodge_port_host)
   target_compile_options(dodge-log-export PRIVATE ${DODGE_JETSON_WARNINGS})
   dodge_static_link(dodge-log-export)
 endif()
+

@@ -33,6 +33,7 @@ bool read_onboard_config(const std::string& path, OnboardConfig& out, std::strin
     c.drone_address = m.text("drone_address", c.drone_address);
     c.discovery_port = port_value(m, "discovery_port", c.discovery_port, false);
     c.d2c_port = port_value(m, "d2c_port", c.d2c_port, true);
+    c.link_bind = m.text("link_bind", c.link_bind);
     c.pose_bind = m.text("pose_bind", c.pose_bind);
     c.pose_port = port_value(m, "pose_port", c.pose_port, true);
     c.pose_max_age_s = positive(m, "pose_max_age_s", c.pose_max_age_s);

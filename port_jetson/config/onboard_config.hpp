@@ -14,6 +14,7 @@ struct OnboardConfig {
   std::string drone_address = "192.168.42.1";
   std::uint16_t discovery_port = 44444;
   std::uint16_t d2c_port = 43210;
+  std::string link_bind = "0.0.0.0";  // address of the d2c socket (tests: 127.0.0.1)
   std::string pose_bind = "0.0.0.0";
   std::uint16_t pose_port = 47800;
   double pose_max_age_s = 0.2;

@@ -160,6 +160,7 @@ int main(int argc, char** argv) {
   lc.drone_address = config.drone_address;
   lc.discovery_port = config.discovery_port;
   lc.d2c_port = config.d2c_port;
+  lc.bind_address = config.link_bind;
   lc.send_commands = !args.dry_run;
   bebop::BebopLink link(lc);
   if (!link.connect(error)) fail(error);

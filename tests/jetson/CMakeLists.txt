@@ -22,3 +22,30 @@ dodge_add_catch_test(NAME test_executive
   SOURCES test_executive.cpp
   LIBS dodge_onboard dodge_fake_bebop
   TIMEOUT 120)
+
+# libFuzzer runs of the frame decoder and the discovery reply parser (label fuzz), 30 s each,
+# in the host Release build only: they need clang-14 with libFuzzer, and under ASan or qemu they
+# would repeat the same work slower.
+find_program(DODGE_CLANG14 clang++-14)
+if(DODGE_CLANG14 AND NOT CMAKE_CROSSCOMPILING AND NOT DODGE_SANITIZE)
+  set(fuzz_dir ${CMAKE_BINARY_DIR}/port_jetson/fuzz)
+  add_test(NAME fuzz_build COMMAND ${PROJECT_SOURCE_DIR}/port_jetson/fuzz/run_fuzzer.sh build ${fuzz_dir})
+  set_tests_properties(fuzz_build PROPERTIES LABELS fuzz FIXTURES_SETUP dodge_fuzz TIMEOUT 300)
+  foreach(name fuzz_frames fuzz_discovery)
+    add_test(NAME ${name} COMMAND ${PROJECT_SOURCE_DIR}/port_jetson/fuzz/run_fuzzer.sh run ${fuzz_dir} ${name} 30)
+    set_tests_properties(${name} PROPERTIES LABELS fuzz FIXTURES_REQUIRED dodge_fuzz TIMEOUT 120)
+  endforeach()
+endif()
+
+# dodge-onboard --dry-run end to end (needs the pipeline and the replay layout's reader).
+if(TARGET dodge-onboard AND TARGET dodge-log-export AND TARGET dodge_port_host)
+  add_executable(make_test_sequence make_test_sequence.cpp)
+  target_link_libraries(make_test_sequence PRIVATE dodge_port_host)
+  add_test(NAME dodge_onboard_dry_run
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dry_run_test.sh $<TARGET_FILE_DIR:dodge-onboard>
+                   ${CMAKE_CURRENT_BINARY_DIR}/dry_run)
+  set_tests_properties(dodge_onboard_dry_run PROPERTIES LABELS unit TIMEOUT 120)
+  # The script finds every program in one directory.
+  set_target_properties(make_test_sequence dodge-onboard dodge-fake-bebop dodge-log-export
+                        PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endif()

@@ -57,6 +57,10 @@ Status associate(const TrackList& tracks, const bool (&eligible)[kMaxTracks],
     for (int c = 0; c < cols; ++c) {
       const int j = col_det[c];
       problem.allowed[r][c] = false;
+      // Cheap exact pre-gate: d² ≥ ν_pᵀS_pp⁻¹ν_p ≥ ‖ν_p‖² / trace(S_pp).
+      const double trace_spp = t.P.block<3, 3>(kTrackP, kTrackP).trace() + m.r[j].block<3, 3>(0, 0).trace();
+      if ((m.z[j].head<3>() - t.x.segment<3>(kTrackP)).squaredNorm() > params.gate_chi2 * trace_spp)
+        continue;
       if (!compute_innovation(t.x, t.P, m.z[j], m.r[j], innovation)) continue;
       if (!(innovation.d2 <= params.gate_chi2)) continue;
       double cost = innovation.d2 + (innovation.log_det_s - m.log_det_r[j]);

@@ -8,64 +8,43 @@
 #include <random>
 #include <vector>
 
-#include "dodge/math/angles.hpp"
 #include "dodge/track/tracker.hpp"
+// The synthetic scene helpers of the tracker tests (core headers only).
+#include "../../tests/track/track_sim.hpp"
 
 namespace {
 
 using namespace dodge;
+using dodge::test::camera_pose;
+using dodge::test::d435_intrinsics;
 
 constexpr double kDt = 1.0 / 60.0;
 constexpr int kFrames = 600;  // a 10 s recording, replayed
 
-CameraIntrinsics intrinsics() {
-  CameraIntrinsics k;
-  k.fx = 424.0 / std::tan(deg_to_rad(43.5));
-  k.fy = 240.0 / std::tan(deg_to_rad(29.0));
-  k.cx = 423.5;
-  k.cy = 239.5;
-  return k;
-}
-
-// n people 1 m apart on a grid 1.5-4.5 m ahead, each walking ±0.6 m/s back and forth.
+// n people 1 m apart on a grid 1.5-4.5 m ahead, each walking ±0.5 m back and forth.
 std::vector<DetectionList> make_recording(int n) {
   std::mt19937_64 rng(42);
-  std::normal_distribution<double> noise(0.0, 0.2);
   std::vector<DetectionList> frames(kFrames);
   for (int f = 0; f < kFrames; ++f) {
     const double t = f * kDt;
     for (int i = 0; i < n; ++i) {
       const int row = i / 8, col = i % 8;
-      const double phase = std::sin(0.5 * t + i);
-      Detection d;
-      d.t_s = t;
-      d.p_w = Vec3(1.5 + row, -3.5 + col + 0.5 * phase, 0.85) +
-              Vec3(noise(rng), noise(rng), 0.3 * noise(rng));
-      d.size_w = Vec3(0.4, 0.5, 1.7);
-      d.sigma_p_w = Mat3::Identity() * 0.04;
-      d.sigma_s = Mat3::Identity() * 0.0025;
-      d.yaw_w = std::atan2(d.p_w.y(), d.p_w.x());
-      frames[f].push_back(d);
+      const Vec3 p(1.5 + row, -3.5 + col + 0.5 * std::sin(0.5 * t + i), 0.85);
+      frames[f].push_back(dodge::test::make_detection(t, p, Vec3(0.4, 0.5, 1.7), camera_pose(t),
+                                                      0.2, 0.05, rng));
     }
   }
   return frames;
 }
 
-PoseEstimate pose_at(double t) {
-  PoseEstimate pose;
-  pose.t_s = t;
-  pose.p_w = Vec3(0.0, 0.0, 1.0);
-  return pose;
-}
-
 void BM_TrackerUpdate(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const std::vector<DetectionList> frames = make_recording(n);
-  const CameraIntrinsics k = intrinsics();
+  const CameraIntrinsics k = d435_intrinsics();
   Tracker tracker;
   int f = 0;
   double t_offset = 0.0;
-  for (int warm = 0; warm < 30; ++warm) tracker.update(frames[warm], pose_at(warm * kDt), k, 848, 480);
+  for (int warm = 0; warm < 30; ++warm) tracker.update(frames[warm], camera_pose(warm * kDt), k, 848, 480);
   f = 30;
   for (auto _ : state) {
     if (f == kFrames) {  // loop the recording, time keeps increasing
@@ -74,7 +53,7 @@ void BM_TrackerUpdate(benchmark::State& state) {
     }
     DetectionList dets = frames[f];
     for (Detection& d : dets) d.t_s += t_offset;
-    const Status s = tracker.update(dets, pose_at(f * kDt + t_offset), k, 848, 480);
+    const Status s = tracker.update(dets, camera_pose(f * kDt + t_offset), k, 848, 480);
     benchmark::DoNotOptimize(s);
     ++f;
   }
@@ -86,7 +65,7 @@ void BM_TrackerSelect(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const std::vector<DetectionList> frames = make_recording(n);
   Tracker tracker;
-  for (int f = 0; f < 60; ++f) tracker.update(frames[f], pose_at(f * kDt), intrinsics(), 848, 480);
+  for (int f = 0; f < 60; ++f) tracker.update(frames[f], camera_pose(f * kDt), d435_intrinsics(), 848, 480);
   PredictedObstacleList out;
   const double t = 59 * kDt + 0.01;
   for (auto _ : state) {

@@ -1,9 +1,13 @@
-# The QP solver's tests. Ipopt (an independent interior-point solver) is a test-only reference,
-# found with pkg-config; the aarch64 build has none, and the cross-check is then left out.
+# The QP solver's tests. The MPC-shaped QP generator and the .qp reader live with the QP benchmark
+# programs (bench/qp_bench) and are compiled in here too.
+set(QP_BENCH_DIR ${PROJECT_SOURCE_DIR}/bench/qp_bench)
 dodge_add_catch_test(NAME test_qp
   SOURCES
     test_qp_random.cpp
     test_qp_warm_start.cpp
+    test_qp_maros_meszaros.cpp
+    test_qp_robustness.cpp
+    ${QP_BENCH_DIR}/qp_file.cpp
   LABELS unit property slow)
-# The MPC-shaped QP generator and the .qp file reader live with the QP benchmark programs.
-target_include_directories(test_qp PRIVATE ${PROJECT_SOURCE_DIR}/bench/qp_bench)
+target_include_directories(test_qp PRIVATE ${QP_BENCH_DIR})
+target_compile_definitions(test_qp PRIVATE DODGE_QP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

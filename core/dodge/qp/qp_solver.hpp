@@ -254,6 +254,7 @@ class QpSolver {
         const double t2 = dependent ? INFINITY : -s_p / (tail * tail);
         if (t1 == INFINITY && t2 == INFINITY) return QpStatus::PrimalInfeasible;
         const double t = std::fmin(t1, t2);
+        if (t == 0.0) ++info_.zero_steps;
         u_.head(q) -= t * r_.head(q);
         u_p += t;
         if (!dependent) {

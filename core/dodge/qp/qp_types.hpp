@@ -73,6 +73,7 @@ struct QpInfo {
   QpStatus status = QpStatus::InvalidInput;
   int iterations = 0;           // active-set changes in the main loop (adds + drops)
   int adds = 0, drops = 0;      // the two parts of iterations
+  int zero_steps = 0;           // degenerate steps of length zero (a blocking multiplier was 0)
   int warm_start_kept = 0;      // warm-start constraints that entered the initial active set
   int warm_start_dropped = 0;   // ... that were rejected (dependent, wrong sign or infinite side)
   int active_bounds = 0, active_rows = 0;  // size of the final active set

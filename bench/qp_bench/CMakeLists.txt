@@ -1,0 +1,6 @@
+# dodge-qp-bench: solves a directory of .qp files (the Maros–Meszaros format) and reports.
+add_executable(dodge-qp-bench qp_bench_main.cpp qp_file.cpp)
+target_include_directories(dodge-qp-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dodge-qp-bench PRIVATE dodge::core)
+target_compile_options(dodge-qp-bench PRIVATE -Wall -Wextra -Werror)
+dodge_static_link(dodge-qp-bench)

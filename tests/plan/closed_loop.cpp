@@ -36,10 +36,7 @@ ClosedLoopResult run_closed_loop(const plan::MpcParams& params, const StateVecto
     const plan::MpcInfo& info = mpc->info();
     ++out.steps;
     if (info.fallback) ++out.fallbacks;
-    if (!(std::fabs(u[kPhiCmd]) <= lim.max_tilt_rad && std::fabs(u[kThetaCmd]) <= lim.max_tilt_rad &&
-          std::fabs(u[kVzCmd]) <= lim.max_vz_cmd_mps &&
-          std::fabs(u[kPsiRateCmd]) <= lim.max_yaw_rate_rad_s))
-      ++out.commands_out_of_bounds;
+    if (!command_within_bounds(u, lim)) ++out.commands_out_of_bounds;
     if (!info.fallback) {
       if (params.fov.enabled && info.min_fov_margin < -info.fov_slack - 1e-3)
         ++out.fov_violations_beyond_slack;

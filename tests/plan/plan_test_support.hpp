@@ -32,6 +32,13 @@ inline PredictedObstacle constant_velocity_obstacle(int id, const Vec3& p0, cons
   return o;
 }
 
+// Every component finite and within its bound (the MPC's output contract).
+inline bool command_within_bounds(const InputVector& u, const BebopLimits& l) {
+  return u.allFinite() && std::fabs(u[kPhiCmd]) <= l.max_tilt_rad &&
+         std::fabs(u[kThetaCmd]) <= l.max_tilt_rad && std::fabs(u[kVzCmd]) <= l.max_vz_cmd_mps &&
+         std::fabs(u[kPsiRateCmd]) <= l.max_yaw_rate_rad_s;
+}
+
 // Hover at p with yaw psi.
 inline MavState hover_state(const Vec3& p, double psi = 0.0, double t = 0.0) {
   MavState s;

@@ -15,11 +15,7 @@ using namespace dodge;
 using namespace dodge::plan;
 
 namespace {
-bool within_bounds(const InputVector& u, const BebopLimits& l) {
-  return u.allFinite() && std::fabs(u[kPhiCmd]) <= l.max_tilt_rad &&
-         std::fabs(u[kThetaCmd]) <= l.max_tilt_rad && std::fabs(u[kVzCmd]) <= l.max_vz_cmd_mps &&
-         std::fabs(u[kPsiRateCmd]) <= l.max_yaw_rate_rad_s;
-}
+using test::command_within_bounds;
 Goal goal_ahead() {
   Goal g;
   g.p_w = Vec3(8.0, 0.0, 1.5);
@@ -62,7 +58,7 @@ TEST_CASE("a nominal step reports its QP, slacks and margins", "[plan]") {
     REQUIRE(info.fov_slack >= 0.0);
     REQUIRE(std::isfinite(info.min_chance_margin));
     REQUIRE(std::isfinite(info.objective));
-    REQUIRE(within_bounds(u, m.params().limits));
+    REQUIRE(command_within_bounds(u, m.params().limits));
     REQUIRE(u == m.plan().u[0]);
   });
 }
@@ -81,7 +77,7 @@ TEST_CASE("bad inputs give InvalidInput or a flagged fallback and a safe bounded
     REQUIRE(mpc->step(bad, goal_ahead(), {}, &u) == Status::InvalidInput);
     REQUIRE(mpc->info().fallback);
     REQUIRE(mpc->info().fallback_kind == FallbackKind::Brake);
-    REQUIRE(within_bounds(u, p.limits));
+    REQUIRE(command_within_bounds(u, p.limits));
   }
   SECTION("with a plan") {
     REQUIRE(mpc->step(s, goal_ahead(), crossing_walker(p, 0.0), &u) == Status::Ok);
@@ -98,7 +94,7 @@ TEST_CASE("bad inputs give InvalidInput or a flagged fallback and a safe bounded
       g.p_w.y() = nan;
       REQUIRE(mpc->step(s, g, {}, &u) == Status::InvalidInput);
       REQUIRE(mpc->info().fallback);
-      REQUIRE(within_bounds(u, p.limits));
+      REQUIRE(command_within_bounds(u, p.limits));
     }
     SECTION("non-PD state covariance") {
       MavState bad = s;
@@ -117,7 +113,7 @@ TEST_CASE("bad inputs give InvalidInput or a flagged fallback and a safe bounded
       obs[0].p_w[3].z() = nan;
       REQUIRE(mpc->step(s, goal_ahead(), obs, &u) == Status::InvalidInput);
       REQUIRE(mpc->info().fallback_kind == FallbackKind::ShiftedPlan);
-      REQUIRE(within_bounds(u, p.limits));
+      REQUIRE(command_within_bounds(u, p.limits));
     }
     SECTION("an obstacle inside the MAV: flagged, escapes with slack, bounded") {
       PredictedObstacleList obs;
@@ -128,7 +124,7 @@ TEST_CASE("bad inputs give InvalidInput or a flagged fallback and a safe bounded
       REQUIRE((st == Status::Ok || mpc->info().fallback));
       REQUIRE(mpc->info().inside_obstacle);
       if (st == Status::Ok) REQUIRE(mpc->info().max_obstacle_slack > 0.0);
-      REQUIRE(within_bounds(u, p.limits));
+      REQUIRE(command_within_bounds(u, p.limits));
     }
   }
 }
@@ -144,7 +140,7 @@ TEST_CASE("invalid parameters are rejected and the MPC only brakes", "[plan]") {
   REQUIRE(mpc->step(s, goal_ahead(), {}, &u) == Status::InvalidInput);
   REQUIRE(mpc->info().fallback_kind == FallbackKind::Brake);
   REQUIRE(u[kThetaCmd] < 0.0);  // nose up against the forward motion
-  REQUIRE(within_bounds(u, mpc->params().limits));
+  REQUIRE(command_within_bounds(u, mpc->params().limits));
   MpcParams q;
   q.weights.input_vz = 0.0;  // would make H singular
   REQUIRE(validate(q) == Status::InvalidInput);
@@ -173,7 +169,7 @@ TEST_CASE("a failing QP: the shifted plan while it lasts, then braking to hover"
   for (int i = 0; i < 40; ++i) {
     starved->step(s2, goal_ahead(), crossing_walker(p, 0.0), &u);
     const MpcInfo& info = starved->info();
-    REQUIRE(within_bounds(u, p.limits));
+    REQUIRE(command_within_bounds(u, p.limits));
     if (info.fallback) {
       REQUIRE(info.status != Status::Ok);
       if (info.fallback_kind == FallbackKind::ShiftedPlan) ++shifted;

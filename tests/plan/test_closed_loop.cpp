@@ -44,6 +44,8 @@ TEST_CASE("closed loop: a goal 8 m ahead is reached and held within 0.2 m", "[pl
     if (first_reach < 0.0 && e <= 0.2) first_reach = r.times[i];
     if (r.times[i] >= 10.0) worst = std::max(worst, e);
   }
+  for (std::size_t i = 0; i < r.positions.size(); i += 8)
+    if (r.times[i] < 4.0) std::printf("[closed loop] t %.2f x %.3f\n", r.times[i], r.positions[i].x());
   INFO("reached at " << first_reach << " s; worst error after 10 s " << worst);
   REQUIRE(first_reach > 0.0);
   REQUIRE(first_reach < 10.0);

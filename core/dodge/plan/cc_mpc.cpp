@@ -141,6 +141,12 @@ void CcMpc::setup_problem(const MavState& latest, const Goal& goal,
   pb.u_prev = u_applied_;
   pb.chance_c = chance_c_;
   pb.fov_enabled = params_.fov.enabled;
+  const QpLayout layout = make_layout(params_, n, pb.num_obstacles);
+  for (int k = 0; k <= n; ++k)
+    for (int s = 0; s < layout.state_rows_per_stage; ++s) {
+      pb.state_min[k][s] = layout.state_min[s];
+      pb.state_max[k][s] = layout.state_max[s];
+    }
   for (int o = 0; o < pb.num_obstacles; ++o) {
     const PredictedObstacle& src = obstacles[o];
     MpcObstacleStages& dst = pb.obstacles[o];
@@ -245,10 +251,10 @@ void CcMpc::shift_warm_start() {
             last_active_.rows[old.fov_row + from_stage(k) * kNumFovPlanes + j];
 }
 
-bool CcMpc::solve_iteration(const MavState& state) {
+bool CcMpc::solve_iteration(const MavState& state, bool first) {
   StateVector dx0 = state.x - lin_.x[0];
   dx0[kPsi] = angle_difference(state.x[kPsi], lin_.x[0][kPsi]);
-  embed_initial_state(problem_, lin_, dx0, &cqp_);
+  embed_initial_state(&problem_, lin_, dx0, first, &cqp_);
   const qp::QpStatus qs = solver_.solve(cqp_.qp, &warm_);
   ++info_.sqp_iterations;
   info_.qp_iterations += solver_.info().iterations;
@@ -315,6 +321,7 @@ void CcMpc::finish_success(const MavState& state) {
     }
     if (problem_.fov_enabled) fov = std::fmin(fov, fov_margin(problem_.fov, p));
     for (int s = 0; s < layout.state_rows_per_stage; ++s) {
+      // Against the true limits, not the relaxed ones: a relaxation shows here.
       const double v = plan_.x[k][layout.state_index[s]];
       state_violation = std::fmax(state_violation, std::fmax(layout.state_min[s] - v,
                                                              v - layout.state_max[s]));
@@ -349,7 +356,7 @@ Status CcMpc::feedback(const MavState& state, InputVector* command) {
     const Mat3 r_wb = rotation_from_euler(EulerZyx{state.x[kPhi], state.x[kTheta], state.x[kPsi]});
     problem_.fov = fov_half_spaces(state.x.segment<3>(kPx), r_wb, params_.fov);
   }
-  if (!solve_iteration(state)) {
+  if (!solve_iteration(state, true)) {
     apply_fallback(&state, status_from_qp(info_.qp_status), command);
     return info_.status;
   }
@@ -360,7 +367,7 @@ Status CcMpc::feedback(const MavState& state, InputVector* command) {
     for (int k = 0; k < lin_.num_stages; ++k) lin_.u[k] = candidate_.u[k];
     linearize(params_, &lin_);
     condense(problem_, params_, lin_, &cqp_);
-    if (!solve_iteration(state)) break;  // keep the last good iterate
+    if (!solve_iteration(state, false)) break;  // keep the last good iterate
   }
   finish_success(state);
   *command = plan_.u[0];

@@ -100,7 +100,7 @@ class CcMpc {
   void setup_problem(const MavState& latest, const Goal& goal,
                      const PredictedObstacleList& obstacles);
   void shift_warm_start();
-  bool solve_iteration(const MavState& state);
+  bool solve_iteration(const MavState& state, bool first);
   void finish_success(const MavState& state);
   void apply_fallback(const MavState* state, Status status, InputVector* command);
 

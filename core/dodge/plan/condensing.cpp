@@ -161,14 +161,15 @@ void condense(const MpcProblem& problem, const MpcParams& params, const Lineariz
       row.head(cols) = lin.dx_du[k].row(xi).head(cols);
       row.segment(cols, nv - cols).setZero();
       out->row_dx0.row(r) = lin.dx_dx0[k].row(xi);
-      out->l_base(r) = layout.state_min[s] - lin.x[k][xi];
-      out->u_base(r) = layout.state_max[s] - lin.x[k][xi];
+      out->l_base(r) = problem.state_min[k][s] - lin.x[k][xi];
+      out->u_base(r) = problem.state_max[k][s] - lin.x[k][xi];
     }
   }
 }
 
-void embed_initial_state(const MpcProblem& problem, const Linearization& lin,
-                         const StateVector& dx0, CondensedQp* out) {
+void embed_initial_state(MpcProblem* problem_io, const Linearization& lin,
+                         const StateVector& dx0, bool relax_state_bounds, CondensedQp* out) {
+  const MpcProblem& problem = *problem_io;
   const QpLayout& layout = out->layout;
   const int nv = layout.num_vars;
   MpcQpData& qp = out->qp;
@@ -183,18 +184,24 @@ void embed_initial_state(const MpcProblem& problem, const Linearization& lin,
       u(r) = out->u_base(r) - shift;
     }
   }
-  int relaxed = 0;
-  for (int r = layout.state_row; r < layout.fov_row; ++r) {
-    if (qp.l(r) > 0.0) {
-      qp.l(r) = 0.0;
-      ++relaxed;
+  if (relax_state_bounds) {
+    int relaxed = 0;
+    for (int r = layout.state_row; r < layout.fov_row; ++r) {
+      const int k = 1 + (r - layout.state_row) / layout.state_rows_per_stage;
+      const int s = (r - layout.state_row) % layout.state_rows_per_stage;
+      if (qp.l(r) > 0.0) {
+        problem_io->state_min[k][s] -= qp.l(r);
+        qp.l(r) = 0.0;
+        ++relaxed;
+      }
+      if (qp.u(r) < 0.0) {
+        problem_io->state_max[k][s] -= qp.u(r);
+        qp.u(r) = 0.0;
+        ++relaxed;
+      }
     }
-    if (qp.u(r) < 0.0) {
-      qp.u(r) = 0.0;
-      ++relaxed;
-    }
+    out->relaxed_state_rows = relaxed;
   }
-  out->relaxed_state_rows = relaxed;
   if (layout.num_rows == layout.fov_row) return;
   // FOV rows (eq. 16): n_j^T (p_k + dp_k/dU dU + dp_k/dx0 dx0) - s_fov <= m_j.
   for (int k = 1; k <= layout.num_stages; ++k) {

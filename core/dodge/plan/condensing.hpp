@@ -54,9 +54,10 @@ void condense(const MpcProblem& problem, const MpcParams& params, const Lineariz
               CondensedQp* out);
 
 // Feedback: dx0 = x0 - lin.x[0] (yaw wrapped); the FOV rows from the half-spaces in problem.
-// State rows that the free response (dU = 0) already violates are widened to it, so the QP is
-// always feasible (the chance and FOV rows have slacks).
-void embed_initial_state(const MpcProblem& problem, const Linearization& lin,
-                         const StateVector& dx0, CondensedQp* out);
+// With relax_state_bounds, state rows that the free response (dU = 0) already violates are
+// widened to it in problem->state_min / state_max, so the QP is always feasible (the chance
+// and FOV rows have slacks); later SQP iterations of the step keep those bounds.
+void embed_initial_state(MpcProblem* problem, const Linearization& lin, const StateVector& dx0,
+                         bool relax_state_bounds, CondensedQp* out);
 
 }  // namespace dodge::plan

@@ -28,6 +28,11 @@ struct MpcProblem {
   bool fov_enabled = false;
   FovHalfSpaces fov{};
   double chance_c = 0.0;             // erfinv(1 - 2 delta)
+  // Velocity / workspace bounds per stage and state row (QpLayout::state_index), absolute. The
+  // limits, except where the free response at the measured state already violates them: there
+  // the first SQP iteration of the step widens them to it, and they stay so for the step.
+  double state_min[kMaxHorizon + 1][kStateRowsPerStage] = {};
+  double state_max[kMaxHorizon + 1][kStateRowsPerStage] = {};
 };
 
 }  // namespace dodge::plan

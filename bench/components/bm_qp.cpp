@@ -1,0 +1,66 @@
+// BM_QpSolve: the QP solver on MPC-shaped QPs (bench/qp_bench/mpc_like_qp.hpp: n = 107, m = 400,
+// a closed-loop sequence of 30 steps), cold and warm-started from the previous step's shifted
+// active set. Reports iterations and active constraints per solve as counters.
+#include <memory>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "dodge/qp/qp_solver.hpp"
+#include "qp_bench/mpc_like_qp.hpp"
+
+namespace {
+
+constexpr int kN = 112;
+constexpr int kM = 480;  // the MPC's instance
+using Solver = dodge::qp::QpSolver<kN, kM>;
+using Data = dodge::qp::QpData<kN, kM>;
+using ActiveSet = dodge::qp::QpActiveSet<kN, kM>;
+
+struct Sequence {
+  std::vector<std::unique_ptr<Data>> qps;
+  std::vector<ActiveSet> warm;  // shifted active set of the previous step
+};
+
+const Sequence& sequence() {
+  static const Sequence s = [] {
+    Sequence seq;
+    dodge::qp::bench::MpcLikeScenario scenario(1);
+    auto solver = std::make_unique<Solver>();
+    ActiveSet previous;
+    for (int step = 0; step < 31; ++step) {
+      auto d = std::make_unique<Data>();
+      scenario.build(*d);
+      solver->solve(*d);
+      if (step > 0) {
+        seq.warm.push_back(dodge::qp::bench::shift_mpc_active_set(previous));
+        seq.qps.push_back(std::move(d));
+      }
+      previous = solver->solution().active;
+      scenario.advance(solver->solution().x.head<4>());
+    }
+    return seq;
+  }();
+  return s;
+}
+
+void BM_QpSolve(benchmark::State& state) {
+  const bool warm = state.range(0) != 0;
+  const Sequence& seq = sequence();
+  auto solver = std::make_unique<Solver>();
+  size_t i = 0;
+  long iterations = 0, active = 0, solves = 0;
+  for (auto _ : state) {
+    const auto status = solver->solve(*seq.qps[i], warm ? &seq.warm[i] : nullptr);
+    benchmark::DoNotOptimize(status);
+    iterations += solver->info().iterations;
+    active += solver->info().active_bounds + solver->info().active_rows;
+    ++solves;
+    i = (i + 1) % seq.qps.size();
+  }
+  state.counters["iterations"] = double(iterations) / double(solves);
+  state.counters["active"] = double(active) / double(solves);
+}
+BENCHMARK(BM_QpSolve)->Arg(0)->Arg(1)->ArgName("warm")->Unit(benchmark::kMicrosecond);
+
+}  // namespace

@@ -11,3 +11,17 @@ dodge_add_catch_test(NAME test_qp
   LABELS unit property slow)
 target_include_directories(test_qp PRIVATE ${QP_BENCH_DIR})
 target_compile_definitions(test_qp PRIVATE DODGE_QP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# Cross-check against Ipopt, where pkg-config finds it (the host; not the aarch64 build).
+find_package(PkgConfig QUIET)
+if(PKG_CONFIG_FOUND)
+  pkg_check_modules(IPOPT QUIET IMPORTED_TARGET ipopt)
+endif()
+if(IPOPT_FOUND AND NOT CMAKE_CROSSCOMPILING)
+  dodge_add_catch_test(NAME test_qp_ipopt
+    SOURCES test_qp_ipopt.cpp
+    LIBS PkgConfig::IPOPT
+    LABELS unit property)
+else()
+  message(STATUS "QP: Ipopt not found (or cross-compiling): the Ipopt cross-check is left out")
+endif()

@@ -4,6 +4,8 @@ if(TARGET dodge_sim)
       test_detector_accuracy.cpp
       test_detector_scenes.cpp
       test_detector_inputs.cpp
+      test_detect_parts.cpp
+      test_detector_choices.cpp
     LIBS dodge_sim
     LABELS unit property slow)
 endif()

@@ -11,10 +11,13 @@ struct DetectorParams {
   // Depth range of the histogram: the D435's useful range. Pixels outside it are ignored.
   double near_m = 0.3;
   double far_m = 5.0;  // at most kMaxFarLimitM
-  // Bin width at depth d: max(bin_size_m, bin_growth_per_m * d^2). Uniform 0.1 m bins up to
-  // sqrt(0.1 / 0.01) = 3.2 m, then widening like the stereo error (sigma_z ~ d^2), so that a
-  // noisy surface at 5 m still puts most of its pixels in one or two bins (0.25 m wide there)
-  // instead of smearing below T_POI over four. bin_growth_per_m = 0 gives uniform bins.
+  // Bin width at depth d: max(bin_size_m, bin_growth_per_m * d^2). Uniform 0.1 m bins by
+  // default (tests: "binning choice", noisy people 1-5 m and empty rooms): 0.1 m finds all,
+  // 0.05 m misses far people (their noisy pixels split below T_POI), and bins widening like
+  // the stereo error (growth 0.01: 0.25 m at 5 m) find all too but give thicker boxes and
+  // collect f H growth floor and ceiling pixels per column at every depth, which without
+  // ground removal passed the candidate threshold beyond ~4 m and merged far people into a
+  // floor "structure".
   double bin_size_m = 0.1;
   double bin_growth_per_m = 0.0;
   // Image columns summed into one U-map column (1, 2, 4 or 8). 2 halves the labelling work at
@@ -24,8 +27,8 @@ struct DetectorParams {
   // --- Points of interest (eq. 1: T_POI = f T_ho / d_bin) --------------------------------
   // T_ho: the height of surface a column must show within one bin to be an obstacle there
   // (erratum 6). 0.4 m: a person (>= 1 m tall in view even at close range) clears it with
-  // margin, the floor (at most f h dd / d^2 pixels per bin) never does beyond 0.3 m, and
-  // noise-split far bins still do (tests: "T_ho sweep").
+  // margin, the floor and ceiling (f H dd / d^2 pixels per bin) never do, and noise-split far
+  // bins still do (tests: "T_ho choice" sweeps 0.2-0.8 m).
   double obstacle_height_threshold_m = 0.4;
   // A surface within reach of the camera cannot fill more than the image: the threshold is
   // capped at this fraction of the column height, so near obstacles stay detectable.

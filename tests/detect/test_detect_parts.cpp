@@ -1,0 +1,136 @@
+// The detector's parts: depth bins, the perspective-corrected eq. 2, eq. 4 with erratum 1,
+// the uncertainty model.
+#include <catch2/catch.hpp>
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+#include "dodge/detect/depth_bins.hpp"
+#include "dodge/detect/detection_uncertainty.hpp"
+#include "dodge/detect/obstacle_box.hpp"
+#include "dodge/detect/world_transform.hpp"
+#include "scenario.hpp"
+
+using namespace dodge;
+using namespace dodge::test;
+
+TEST_CASE("depth bins: uniform 0.1 m from 0.3 to 5 m, and d^2-growing bins on request") {
+  auto bins = std::make_unique<DepthBins>();
+  DetectorParams p;
+  REQUIRE(bins->configure(p) == Status::Ok);
+  CHECK(bins->count() == 47);
+  CHECK(bins->bin_of_mm(0) == DepthBins::kOutside);
+  CHECK(bins->bin_of_mm(299) == DepthBins::kOutside);
+  CHECK(bins->bin_of_mm(300) == 0);
+  CHECK(bins->bin_of_mm(399) == 0);
+  CHECK(bins->bin_of_mm(400) == 1);
+  CHECK(bins->bin_of_mm(4999) == 46);
+  CHECK(bins->bin_of_mm(5000) == DepthBins::kOutside);
+  CHECK(bins->bin_of_mm(65535) == DepthBins::kOutside);
+  p.bin_growth_per_m = 0.01;
+  REQUIRE(bins->configure(p) == Status::Ok);
+  CHECK(bins->count() < 47);
+  CHECK(bins->upper_m(bins->count() - 1) == 5.0);
+  CHECK(bins->upper_m(bins->count() - 2) - bins->lower_m(bins->count() - 2) > 0.2);
+  p.bin_size_m = 0.01;
+  p.bin_growth_per_m = 0.0;
+  CHECK(bins->configure(p) == Status::InvalidInput);  // 470 bins > kMaxDepthBins
+  CHECK(bins->count() < 47);                         // unchanged
+}
+
+TEST_CASE("eq. 2, perspective-corrected: a round obstacle's centre from its front and silhouette") {
+  const CameraIntrinsics k = d435_848x480();
+  const double r = 0.4;
+  const double rho = GENERATE(1.0, 2.0, 3.0, 5.0);
+  const double bearing = deg_to_rad(GENERATE(0.0, 20.0, -35.0));
+  // Exact front and tangent ranges, and the columns of the tangent rays.
+  RangeExtent e{rho - r, std::sqrt(rho * rho - r * r)};
+  const double alpha = std::asin(r / rho);
+  const double u_left = k.cx - k.fx * std::tan(bearing + alpha) + 0.5;
+  const double u_right = k.cx - k.fx * std::tan(bearing - alpha) - 0.5;
+  const HorizontalBox box = horizontal_box(e, static_cast<int>(std::lround(u_left)),
+                                           static_cast<int>(std::lround(u_right)), k);
+  INFO("range " << rho << " bearing " << bearing);
+  CHECK(box.range_m == Approx(rho).margin(1e-9));
+  CHECK(box.thickness_m == Approx(2 * r).margin(1e-9));
+  CHECK(box.x_m == Approx(rho * std::cos(bearing)).margin(0.01));
+  CHECK(box.y_m == Approx(rho * std::sin(bearing)).margin(0.01));
+  CHECK(box.width_m == Approx(2 * r).margin(0.02));  // pixel rounding of the columns
+  // Far away it is the paper's eq. 2: x = d_b, l = 2 (d_b - d_t).
+  const HorizontalBox far = horizontal_box(RangeExtent{100.0, 100.2}, 424, 424, k);
+  CHECK(far.x_m == Approx(100.2).margin(1e-3));
+  CHECK(far.thickness_m == Approx(0.4).margin(1e-3));
+}
+
+TEST_CASE("eq. 4 with erratum 1: world position, covariance R S R^T + S_W, size compensation") {
+  Detection d;
+  d.p_b = Vec3(3.0, 0.0, 0.0);
+  d.size_b = Vec3(0.8, 0.8, 1.8);
+  Mat3 sigma_b = Vec3(0.04, 0.01, 0.0025).asDiagonal();
+  Mat3 sigma_s = Vec3(0.01, 0.004, 0.009).asDiagonal();
+  SECTION("yaw 90 degrees: body x is world y, the variances swap") {
+    PoseEstimate pose = camera_pose(0.0, 0.0, kPi / 2.0, Vec3(1.0, 2.0, 1.2));
+    to_world(sigma_b, sigma_s, pose, d);
+    CHECK((d.p_w - Vec3(1.0, 5.0, 1.2)).norm() < 1e-12);
+    CHECK(d.sigma_p_w(1, 1) == Approx(0.04 + 1e-4));
+    CHECK(d.sigma_p_w(0, 0) == Approx(0.01 + 1e-4));
+    CHECK(d.sigma_p_w(2, 2) == Approx(0.0025 + 1e-4));
+    CHECK(d.yaw_w == Approx(kPi / 2.0));
+    CHECK((d.size_w - d.size_b).norm() < 1e-12);  // no pitch or roll: no compensation
+  }
+  SECTION("pitch and roll: R_s = diag(cos theta, cos phi, 1 / (cos theta cos phi))") {
+    const double roll = deg_to_rad(10.0), pitch = deg_to_rad(-8.0);
+    PoseEstimate pose = camera_pose(roll, pitch, 0.3);
+    to_world(sigma_b, sigma_s, pose, d);
+    CHECK(d.size_w.x() == Approx(0.8 * std::cos(pitch)));
+    CHECK(d.size_w.y() == Approx(0.8 * std::cos(roll)));
+    CHECK(d.size_w.z() == Approx(1.8 / (std::cos(pitch) * std::cos(roll))));
+    CHECK(d.sigma_s(2, 2) == Approx(0.009 / std::pow(std::cos(pitch) * std::cos(roll), 2)));
+    const Mat3 r = pose.q_wb.toRotationMatrix();
+    CHECK((d.sigma_p_w - (r * sigma_b * r.transpose() + pose.sigma_p_w)).norm() < 1e-15);
+  }
+}
+
+TEST_CASE("uncertainty model: grows as d^2 beyond its floor and is symmetric positive definite") {
+  const CameraIntrinsics k = d435_848x480();
+  DetectorParams p;
+  const Mat3 near = position_covariance_b(Vec3(1.0, 0.2, 0.0), k, p);
+  const Mat3 far = position_covariance_b(Vec3(5.0, 1.0, 0.0), k, p);
+  CHECK(std::sqrt(near(0, 0)) == Approx(std::hypot(0.05, 0.08 / (430 * 0.05))).epsilon(0.01));
+  CHECK(std::sqrt(far(0, 0)) == Approx(std::hypot(0.05, 25 * 0.08 / (430 * 0.05))).epsilon(0.01));
+  for (const Mat3& s : {near, far, size_covariance_b(Vec3(4.0, 0, 0), k, p)}) {
+    CHECK((s - s.transpose()).norm() == 0.0);
+    CHECK(Eigen::SelfAdjointEigenSolver<Mat3>(s).eigenvalues().minCoeff() > 0.0);
+  }
+  // The depth error moves the point along its line of sight: off axis it couples x and y.
+  CHECK(far(0, 1) > 0.0);
+}
+
+TEST_CASE("uncertainty covers the measured error of noisy detections", "[property]") {
+  const CameraIntrinsics k = d435_848x480();
+  auto detector = std::make_unique<UDepthDetector>();
+  int checked = 0;
+  for (double range : {1.5, 3.0, 4.5})
+    for (double frac : {-0.8, 0.0, 0.6}) {
+      sim::Scene scene;
+      add_far_room(scene);
+      const Placement place{range, frac * max_bearing_rad(k, 848, range)};
+      add_person(scene, place);
+      const auto frame = render_frame(scene, k, 848, 480, camera_pose(), true, 31);
+      DetectionList out;
+      REQUIRE(detector->detect(frame->image.view(), k, frame->pose, out) == Status::Ok);
+      const Detection* d = nearest_obstacle(out, place.center_w());
+      REQUIRE(d != nullptr);
+      Vec3 e = d->p_w - place.center_w();
+      Mat3 s = d->sigma_p_w;
+      if (d->touches_image_border) {  // height cut by the image: compare x, y only
+        e.z() = 0.0;
+        s(2, 2) = 1.0;
+        s(0, 2) = s(2, 0) = s(1, 2) = s(2, 1) = 0.0;
+      }
+      const double mahalanobis = std::sqrt(e.dot(s.ldlt().solve(e)));
+      INFO("range " << range << " error " << e.transpose() << " mahalanobis " << mahalanobis);
+      CHECK(mahalanobis < 3.4);  // chi-square, 3 dof, 99 %
+      ++checked;
+    }
+  CHECK(checked == 9);
+}

@@ -1,8 +1,6 @@
 // Scenes with several people, clutter, missed frames, a panning camera and too many obstacles.
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <set>
 
@@ -85,14 +83,6 @@ CrossingResult run_crossing(std::uint64_t seed) {
       dets.push_back(make_detection(t, p[i], w[i].size, pose, 0.15, 0.05, rng));
     }
     tracker.update(dets, pose, d435_intrinsics(), kWidth, kHeight);
-    if (std::getenv("DODGE_TRACK_DEBUG")) {
-      std::printf("t %.3f occl %d ndet %d A %.2f %.2f B %.2f %.2f |", t, int(occluded), dets.size(),
-                  p[0].x(), p[0].y(), p[1].x(), p[1].y());
-      for (const Track& k : tracker.tracks())
-        std::printf(" [%d s%d %.2f %.2f v %.2f %.2f d2 %.1f]", k.id, int(k.status), k.p_w().x(),
-                    k.p_w().y(), k.v_w().x(), k.v_w().y(), k.last_d2);
-      std::printf("\n");
-    }
     if (f == f_before || f == f_after) {
       int* ids = f == f_before ? id_before : id_after;
       for (int i = 0; i < 2; ++i) {
@@ -223,11 +213,6 @@ int walk_with_gap(int miss_from, int miss_to, int frames, int* id_before, bool* 
 }
 
 }  // namespace
-
-TEST_CASE("debug crossing", "[.debug]") {
-  const char* seed = std::getenv("DODGE_TRACK_SEED");
-  run_crossing(seed ? std::strtoull(seed, nullptr, 10) : 1);
-}
 
 TEST_CASE("tracker keeps identities when two people cross (10 seeds)") {
   check_crossings(10, 0.9);

@@ -18,3 +18,16 @@ if(TARGET dodge_world)
     LABELS unit slow)
 endif()
 
+# Against Ipopt (host only, test-only dependency): skipped where pkg-config finds no ipopt.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND AND NOT CMAKE_CROSSCOMPILING)
+  pkg_check_modules(IPOPT QUIET IMPORTED_TARGET ipopt)
+endif()
+if(IPOPT_FOUND)
+  dodge_add_catch_test(NAME test_plan_ipopt
+    SOURCES plan_test_support.cpp test_ipopt_crosscheck.cpp
+    LIBS PkgConfig::IPOPT
+    LABELS unit slow)
+else()
+  message(STATUS "ipopt not found: the MPC's Ipopt cross-check is not built")
+endif()

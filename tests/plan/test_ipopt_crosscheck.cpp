@@ -391,8 +391,9 @@ TEST_CASE("SQP iterated to convergence matches Ipopt on random scenarios (reduce
   cross_check(3, 7);
 }
 
-// Hidden ([.]): on this seed 14 of 20 scenarios agree within 1e-4 (2 converge to another local
-// minimum, 4 end with an Ipopt status other than success); run with test_plan_ipopt "[ipopt20]".
+// Hidden ([.]): on this seed 18 of 20 objectives agree within 1e-4 (4 of those with an Ipopt
+// status other than success); in 2 the SQP stops in a worse local minimum (395.8 vs 316.x,
+// 149.6 vs 142.x). Run with test_plan_ipopt "[ipopt20]".
 TEST_CASE("SQP iterated to convergence matches Ipopt on 20 random scenarios", "[.][ipopt20]") {
   cross_check(20, 8);
 }

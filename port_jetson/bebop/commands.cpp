@@ -68,17 +68,6 @@ std::size_t args_size(Args a) {
 
 const Descriptor& descriptor(MessageId id) { return kTable[static_cast<int>(id)]; }
 
-std::uint32_t float_bits(float f) {
-  std::uint32_t u;
-  std::memcpy(&u, &f, 4);
-  return u;
-}
-float bits_float(std::uint32_t u) {
-  float f;
-  std::memcpy(&f, &u, 4);
-  return f;
-}
-
 }  // namespace
 
 const char* to_string(FlyingState state) {
@@ -117,16 +106,11 @@ MessageBytes encode(const Message& m) {
       a[4] = static_cast<std::uint8_t>(m.pcmd.gaz);
       put_u32(a + 5, m.pcmd.timestamp_and_seq);
       break;
-    case Args::Float: put_u32(a, float_bits(m.f[0])); break;
+    case Args::Float: put_f32(a, m.f[0]); break;
     case Args::Float3:
-      for (int i = 0; i < 3; ++i) put_u32(a + 4 * i, float_bits(m.f[i]));
+      for (int i = 0; i < 3; ++i) put_f32(a + 4 * i, m.f[i]);
       break;
-    case Args::Double: {
-      std::uint64_t u;
-      std::memcpy(&u, &m.altitude_m, 8);
-      put_u64(a, u);
-      break;
-    }
+    case Args::Double: put_f64(a, m.altitude_m); break;
     case Args::Enum: put_u32(a, static_cast<std::uint32_t>(m.flying_state)); break;
     case Args::U8: a[0] = m.battery_percent; break;
   }
@@ -160,15 +144,11 @@ DecodeResult decode(const std::uint8_t* payload, std::size_t size, Message& out)
       m.pcmd.gaz = static_cast<std::int8_t>(a[4]);
       m.pcmd.timestamp_and_seq = get_u32(a + 5);
       break;
-    case Args::Float: m.f[0] = bits_float(get_u32(a)); break;
+    case Args::Float: m.f[0] = get_f32(a); break;
     case Args::Float3:
-      for (int i = 0; i < 3; ++i) m.f[i] = bits_float(get_u32(a + 4 * i));
+      for (int i = 0; i < 3; ++i) m.f[i] = get_f32(a + 4 * i);
       break;
-    case Args::Double: {
-      const std::uint64_t u = get_u64(a);
-      std::memcpy(&m.altitude_m, &u, 8);
-      break;
-    }
+    case Args::Double: m.altitude_m = get_f64(a); break;
     case Args::Enum: {
       const std::uint32_t e = get_u32(a);
       if (e > static_cast<std::uint32_t>(FlyingState::EmergencyLanding)) {

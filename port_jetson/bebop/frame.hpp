@@ -5,6 +5,7 @@
 // at the first malformed one without reading past the datagram.
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 namespace dodge::bebop {
 
@@ -94,6 +95,29 @@ inline std::uint32_t get_u32(const std::uint8_t* p) {
 inline std::uint64_t get_u64(const std::uint8_t* p) {
   std::uint64_t v = 0;
   for (int i = 7; i >= 0; --i) v = (v << 8) | p[i];
+  return v;
+}
+
+inline void put_f32(std::uint8_t* p, float v) {
+  std::uint32_t u;
+  std::memcpy(&u, &v, 4);
+  put_u32(p, u);
+}
+inline float get_f32(const std::uint8_t* p) {
+  const std::uint32_t u = get_u32(p);
+  float v;
+  std::memcpy(&v, &u, 4);
+  return v;
+}
+inline void put_f64(std::uint8_t* p, double v) {
+  std::uint64_t u;
+  std::memcpy(&u, &v, 8);
+  put_u64(p, u);
+}
+inline double get_f64(const std::uint8_t* p) {
+  const std::uint64_t u = get_u64(p);
+  double v;
+  std::memcpy(&v, &u, 8);
   return v;
 }
 

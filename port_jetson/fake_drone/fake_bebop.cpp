@@ -12,7 +12,10 @@ namespace dodge::bebop {
 FakeBebop::FakeBebop(FakeBebopConfig config)
     : config_(std::move(config)),
       rng_(config_.seed),
-      events_(buffer::kEvents, RetryPolicy{150, -1}) {}
+      events_(buffer::kEvents, RetryPolicy{150, -1}),
+      tilt_{15, config_.max_tilt_min, config_.max_tilt_max},
+      vertical_speed_{1, config_.max_vz_min, config_.max_vz_max},
+      rotation_speed_{100, config_.max_rot_min, config_.max_rot_max} {}
 
 FakeBebop::~FakeBebop() { stop(); }
 
@@ -176,25 +179,12 @@ void FakeBebop::handle_command(const Message& m, std::uint8_t buffer_id, std::ui
       set_state(FlyingState::Emergency);
       state_deadline_ns_ = now_ns + 100 * 1000000LL;
       break;
-    case MessageId::MaxTilt: {
-      max_tilt_ = clip(m.f[0], config_.max_tilt_min, config_.max_tilt_max);
-      Message e = make_simple(MessageId::MaxTiltChanged);
-      e.f = {max_tilt_, config_.max_tilt_min, config_.max_tilt_max};
-      queue_event(e);
-      break;
-    }
-    case MessageId::MaxVerticalSpeed: {
-      max_vz_ = clip(m.f[0], config_.max_vz_min, config_.max_vz_max);
-      Message e = make_simple(MessageId::MaxVerticalSpeedChanged);
-      e.f = {max_vz_, config_.max_vz_min, config_.max_vz_max};
-      queue_event(e);
-      break;
-    }
+    case MessageId::MaxTilt:
+    case MessageId::MaxVerticalSpeed:
     case MessageId::MaxRotationSpeed: {
-      max_rot_ = clip(m.f[0], config_.max_rot_min, config_.max_rot_max);
-      Message e = make_simple(MessageId::MaxRotationSpeedChanged);
-      e.f = {max_rot_, config_.max_rot_min, config_.max_rot_max};
-      queue_event(e);
+      Setting& setting = setting_for(m.id);
+      setting.current = clip(m.f[0], setting.min, setting.max);
+      queue_setting_changed(m.id);
       break;
     }
     case MessageId::AllStates: send_all_states(); break;
@@ -212,16 +202,27 @@ void FakeBebop::send_all_states() {
   queue_event(battery);
 }
 
+FakeBebop::Setting& FakeBebop::setting_for(MessageId id) {
+  if (id == MessageId::MaxTilt) return tilt_;
+  if (id == MessageId::MaxVerticalSpeed) return vertical_speed_;
+  return rotation_speed_;
+}
+
+void FakeBebop::queue_setting_changed(MessageId setting) {
+  static constexpr MessageId kChanged[3] = {MessageId::MaxTiltChanged,
+                                            MessageId::MaxVerticalSpeedChanged,
+                                            MessageId::MaxRotationSpeedChanged};
+  const int i = setting == MessageId::MaxTilt ? 0 : (setting == MessageId::MaxVerticalSpeed ? 1 : 2);
+  const Setting& s = setting_for(setting);
+  Message e = make_simple(kChanged[i]);
+  e.f = {s.current, s.min, s.max};
+  queue_event(e);
+}
+
 void FakeBebop::send_all_settings() {
-  Message e = make_simple(MessageId::MaxTiltChanged);
-  e.f = {max_tilt_, config_.max_tilt_min, config_.max_tilt_max};
-  queue_event(e);
-  e = make_simple(MessageId::MaxVerticalSpeedChanged);
-  e.f = {max_vz_, config_.max_vz_min, config_.max_vz_max};
-  queue_event(e);
-  e = make_simple(MessageId::MaxRotationSpeedChanged);
-  e.f = {max_rot_, config_.max_rot_min, config_.max_rot_max};
-  queue_event(e);
+  for (MessageId id : {MessageId::MaxTilt, MessageId::MaxVerticalSpeed, MessageId::MaxRotationSpeed}) {
+    queue_setting_changed(id);
+  }
 }
 
 void FakeBebop::set_state(FlyingState s) {

@@ -86,6 +86,11 @@ class FakeBebop {
   void set_state(FlyingState s);
   void send_all_states();
   void send_all_settings();
+  struct Setting {
+    float current, min, max;
+  };
+  Setting& setting_for(MessageId id);  // MaxTilt, MaxVerticalSpeed or MaxRotationSpeed
+  void queue_setting_changed(MessageId setting);
   float clip(float v, float lo, float hi) const { return v < lo ? lo : (v > hi ? hi : v); }
 
   FakeBebopConfig config_;
@@ -111,7 +116,7 @@ class FakeBebop {
   PcmdArgs last_pcmd_{};
   FlyingState state_ = FlyingState::Landed;
   std::int64_t state_deadline_ns_ = 0;
-  float max_tilt_ = 15, max_vz_ = 1, max_rot_ = 100;
+  Setting tilt_, vertical_speed_, rotation_speed_;  // the drone's current settings
   std::int64_t next_ping_ns_ = 0;
   std::int64_t next_navdata_ns_ = 0;
   std::uint64_t duplicates_dropped_ = 0;

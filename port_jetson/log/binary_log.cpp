@@ -20,9 +20,7 @@ class Out {
  public:
   explicit Out(std::uint8_t* p) : p_(p) {}
   void f64(double v) {
-    std::uint64_t u;
-    std::memcpy(&u, &v, 8);
-    bebop::put_u64(p_ + n_, u);
+    bebop::put_f64(p_ + n_, v);
     n_ += 8;
   }
   void u64(std::uint64_t v) {
@@ -44,14 +42,7 @@ class Out {
 class In {
  public:
   In(const std::uint8_t* p, std::size_t size) : p_(p), size_(size) {}
-  double f64() {
-    double v = 0;
-    if (take(8)) {
-      const std::uint64_t u = bebop::get_u64(p_ + n_ - 8);
-      std::memcpy(&v, &u, 8);
-    }
-    return v;
-  }
+  double f64() { return take(8) ? bebop::get_f64(p_ + n_ - 8) : 0.0; }
   std::uint64_t u64() { return take(8) ? bebop::get_u64(p_ + n_ - 8) : 0; }
   std::uint32_t u32() { return take(4) ? bebop::get_u32(p_ + n_ - 4) : 0; }
   std::uint8_t u8() { return take(1) ? p_[n_ - 1] : 0; }

@@ -13,18 +13,6 @@ namespace {
 constexpr std::uint8_t kMagic[4] = {'D', 'P', 'S', 'E'};
 constexpr std::uint16_t kVersion = 1;
 
-void put_f64(std::uint8_t* p, double v) {
-  std::uint64_t u;
-  std::memcpy(&u, &v, 8);
-  bebop::put_u64(p, u);
-}
-double get_f64(const std::uint8_t* p) {
-  const std::uint64_t u = bebop::get_u64(p);
-  double v;
-  std::memcpy(&v, &u, 8);
-  return v;
-}
-
 }  // namespace
 
 const char* to_string(PoseError error) {
@@ -53,15 +41,15 @@ std::size_t encode_pose_message(const PoseMessage& m, std::uint8_t* out, std::si
   bebop::put_u16(out + 4, kVersion);
   bebop::put_u16(out + 6, static_cast<std::uint16_t>(n));
   bebop::put_u32(out + 8, m.seq);
-  put_f64(out + 12, m.t_s);
-  for (int i = 0; i < 3; ++i) put_f64(out + 20 + 8 * i, m.p_w[i]);
-  put_f64(out + 44, m.q_wb.w());
-  put_f64(out + 52, m.q_wb.x());
-  put_f64(out + 60, m.q_wb.y());
-  put_f64(out + 68, m.q_wb.z());
-  for (int i = 0; i < 3; ++i) put_f64(out + 76 + 8 * i, m.v_w[i]);
+  bebop::put_f64(out + 12, m.t_s);
+  for (int i = 0; i < 3; ++i) bebop::put_f64(out + 20 + 8 * i, m.p_w[i]);
+  bebop::put_f64(out + 44, m.q_wb.w());
+  bebop::put_f64(out + 52, m.q_wb.x());
+  bebop::put_f64(out + 60, m.q_wb.y());
+  bebop::put_f64(out + 68, m.q_wb.z());
+  for (int i = 0; i < 3; ++i) bebop::put_f64(out + 76 + 8 * i, m.v_w[i]);
   for (int r = 0; r < n; ++r) {
-    for (int c = 0; c < n; ++c) put_f64(out + kPoseHeaderSize + 8 * (r * n + c), m.covariance(r, c));
+    for (int c = 0; c < n; ++c) bebop::put_f64(out + kPoseHeaderSize + 8 * (r * n + c), m.covariance(r, c));
   }
   return size;
 }
@@ -75,15 +63,15 @@ PoseError decode_pose_message(const std::uint8_t* data, std::size_t size, PoseMe
   if (size != pose_message_size(n)) return PoseError::WrongSize;
   PoseMessage m;
   m.seq = bebop::get_u32(data + 8);
-  m.t_s = get_f64(data + 12);
-  for (int i = 0; i < 3; ++i) m.p_w[i] = get_f64(data + 20 + 8 * i);
-  m.q_wb = Eigen::Quaterniond(get_f64(data + 44), get_f64(data + 52), get_f64(data + 60),
-                              get_f64(data + 68));
-  for (int i = 0; i < 3; ++i) m.v_w[i] = get_f64(data + 76 + 8 * i);
+  m.t_s = bebop::get_f64(data + 12);
+  for (int i = 0; i < 3; ++i) m.p_w[i] = bebop::get_f64(data + 20 + 8 * i);
+  m.q_wb = Eigen::Quaterniond(bebop::get_f64(data + 44), bebop::get_f64(data + 52), bebop::get_f64(data + 60),
+                              bebop::get_f64(data + 68));
+  for (int i = 0; i < 3; ++i) m.v_w[i] = bebop::get_f64(data + 76 + 8 * i);
   m.covariance_dim = n;
   m.covariance.setZero();
   for (int r = 0; r < n; ++r) {
-    for (int c = 0; c < n; ++c) m.covariance(r, c) = get_f64(data + kPoseHeaderSize + 8 * (r * n + c));
+    for (int c = 0; c < n; ++c) m.covariance(r, c) = bebop::get_f64(data + kPoseHeaderSize + 8 * (r * n + c));
   }
   if (!std::isfinite(m.t_s) || !m.p_w.allFinite() || !m.q_wb.coeffs().allFinite() ||
       !m.v_w.allFinite() || !m.covariance.allFinite()) {

@@ -1,0 +1,121 @@
+#include "dodge/pipeline/pipeline.hpp"
+
+#include <cmath>
+
+#include "dodge/math/symmetric.hpp"
+#include "dodge/plan/fallback.hpp"
+#include "dodge/validate.hpp"
+
+namespace dodge {
+
+plan::FovParams fov_from_camera(const CameraIntrinsics& k, int width, int height,
+                                const plan::FovParams& base) {
+  plan::FovParams fov = base;
+  // Pixel centres run from 0 to width - 1; the image edge is half a pixel further out.
+  const double left = k.cx + 0.5, right = width - 0.5 - k.cx;
+  const double top = k.cy + 0.5, bottom = height - 0.5 - k.cy;
+  fov.half_angle_horizontal_rad = std::atan(std::fmin(left, right) / k.fx);
+  fov.half_angle_vertical_rad = std::atan(std::fmin(top, bottom) / k.fy);
+  return fov;
+}
+
+namespace {
+// The parameters with the MPC's FOV half-angles taken from the camera.
+PipelineParams with_camera_fov(const PipelineParams& params) {
+  PipelineParams p = params;
+  if (validate(p.intrinsics) == Status::Ok && p.image_width > 0 && p.image_height > 0)
+    p.mpc.fov = fov_from_camera(p.intrinsics, p.image_width, p.image_height, p.mpc.fov);
+  return p;
+}
+}  // namespace
+
+Status validate(const PipelineParams& p) {
+  if (validate(p.intrinsics) != Status::Ok) return Status::InvalidInput;
+  if (p.image_width < 1 || p.image_width > kMaxImageWidth || p.image_height < 1 ||
+      p.image_height > kMaxImageHeight)
+    return Status::InvalidInput;
+  // The principal point inside the image, so both FOV half-angles are positive.
+  if (!(p.intrinsics.cx > -0.5 && p.intrinsics.cx < p.image_width - 0.5 &&
+        p.intrinsics.cy > -0.5 && p.intrinsics.cy < p.image_height - 0.5))
+    return Status::InvalidInput;
+  if (validate(p.detector) != Status::Ok || validate(p.tracker) != Status::Ok)
+    return Status::InvalidInput;
+  return plan::validate(with_camera_fov(p).mpc);
+}
+
+Pipeline::Pipeline(const PipelineParams& params)
+    : params_(with_camera_fov(params)),
+      init_status_(validate(params)),
+      detector_(params_.detector),
+      tracker_(params_.tracker),
+      mpc_(params_.mpc) {
+  if (detector_.configuration_status() != Status::Ok || tracker_.init_status() != Status::Ok ||
+      mpc_.init_status() != Status::Ok)
+    init_status_ = Status::InvalidInput;
+}
+
+void Pipeline::reset() {
+  tracker_.reset();
+  mpc_.reset();
+  detections_.clear();
+  obstacles_.clear();
+  command_.setZero();
+  info_ = PipelineInfo{};
+}
+
+Status Pipeline::on_depth(const DepthImageView& frame, const PoseEstimate& pose) {
+  if (init_status_ != Status::Ok) return info_.depth_status = Status::InvalidInput;
+  if (validate(frame) != Status::Ok || validate(pose) != Status::Ok ||
+      frame.width != params_.image_width || frame.height != params_.image_height)
+    return info_.depth_status = Status::InvalidInput;
+  // The detector and tracker validate again and change nothing on InvalidInput.
+  DetectionList found;
+  const Status ds = detector_.detect(frame, params_.intrinsics, pose, found);
+  info_.detect_status = ds;
+  if (ds == Status::InvalidInput) return info_.depth_status = ds;
+  const Status ts =
+      tracker_.update(found, pose, params_.intrinsics, params_.image_width, params_.image_height);
+  info_.track_status = ts;
+  if (ts == Status::InvalidInput) return info_.depth_status = ts;
+  detections_ = found;
+  ++info_.frames;
+  info_.num_detections = found.size();
+  info_.num_tracks = tracker_.tracks().size();
+  return info_.depth_status = (ds != Status::Ok ? ds : ts);
+}
+
+Status Pipeline::on_control(double t_s, const MavState& state, const Goal& goal,
+                            InputVector* command) {
+  ++info_.controls;
+  const plan::MpcParams& mp = params_.mpc;
+  obstacles_.clear();
+  if (init_status_ != Status::Ok || info_.frames == 0 || !std::isfinite(t_s)) {
+    const Status s = init_status_ != Status::Ok || !std::isfinite(t_s) ? Status::InvalidInput
+                                                                       : Status::NotReady;
+    // The MPC is not run: brake on the state if it is usable, else level and hold.
+    command_ = validate(state) == Status::Ok ? plan::braking_command(state.x, mp.limits)
+                                             : InputVector::Zero();
+    command_ = plan::clamp_command(command_, mp.limits);
+    *command = command_;
+    info_.num_obstacles = 0;
+    return info_.control_status = s;
+  }
+  // Rank the tracks against where the MAV will be: the last plan, one stage on, else the state.
+  mav_path_.clear();
+  if (mpc_.has_plan() && validate(state) == Status::Ok) {
+    const plan::MpcPlan& p = mpc_.plan();
+    for (int k = 0; k <= mp.num_stages; ++k)
+      mav_path_.push_back(p.x[k + 1 <= p.num_stages ? k + 1 : p.num_stages].segment<3>(kPx));
+  } else {
+    mav_path_.push_back(all_finite(state.x) ? Vec3(state.x.segment<3>(kPx)) : Vec3::Zero());
+  }
+  info_.select_status = tracker_.select_relevant(t_s, mp.num_stages, mp.dt_s, mav_path_,
+                                                 params_.tracker.num_relevant, obstacles_);
+  if (info_.select_status != Status::Ok) obstacles_.clear();
+  info_.num_obstacles = obstacles_.size();
+  const Status s = mpc_.step(state, goal, obstacles_, &command_);
+  *command = command_;
+  return info_.control_status = s;
+}
+
+}  // namespace dodge

@@ -1,0 +1,104 @@
+#pragma once
+// Pipeline: the one object a port or the harness calls (DESIGN.md "Data flow"). It owns the
+// U-depth detector, the tracker and the chance-constrained MPC.
+//
+//   Pipeline pipeline(params);                        // ~5 MB: static storage or the heap
+//   pipeline.on_depth(frame, pose);                   // every depth frame (60 Hz)
+//   pipeline.on_control(t, state, goal, &command);    // every MPC step (60 ms)
+//
+// on_depth: detections (UDepthDetector::detect) and tracks (Tracker::update) from one frame and
+// the camera pose it was taken at. on_control: the K most relevant tracks predicted over the
+// horizon from time t (Tracker::select_relevant, ranked against the last plan), one MPC step,
+// the command and the plan. No clocks, threads or allocation; identical calls give
+// bit-identical results. The command is always finite and within the input bounds, whatever
+// the status.
+#include "dodge/detect/detection.hpp"
+#include "dodge/detect/detector_params.hpp"
+#include "dodge/detect/u_depth_detector.hpp"
+#include "dodge/plan/cc_mpc.hpp"
+#include "dodge/plan/mpc_params.hpp"
+#include "dodge/prediction.hpp"
+#include "dodge/status.hpp"
+#include "dodge/track/tracker.hpp"
+#include "dodge/track/tracker_params.hpp"
+#include "dodge/types.hpp"
+
+namespace dodge {
+
+struct PipelineParams {
+  DetectorParams detector{};
+  TrackerParams tracker{};   // tracker.num_relevant is K, the obstacles fed to the MPC
+  plan::MpcParams mpc{};     // its FOV angles are replaced by those derived from the camera
+  CameraIntrinsics intrinsics{424.0 / 0.9490, 240.0 / 0.5543, 423.5, 239.5};  // D435 848x480
+  int image_width = 848;
+  int image_height = 480;
+};
+
+// Horizontal and vertical FOV half-angles of the depth image (the smaller side of the principal
+// point: conservative), as eq. 16's side planes need them.
+plan::FovParams fov_from_camera(const CameraIntrinsics& k, int width, int height,
+                                const plan::FovParams& base);
+
+Status validate(const PipelineParams& params);
+
+struct PipelineInfo {
+  Status depth_status = Status::NotReady;    // of the last on_depth
+  Status detect_status = Status::NotReady;
+  Status track_status = Status::NotReady;
+  Status control_status = Status::NotReady;  // of the last on_control
+  Status select_status = Status::NotReady;
+  long frames = 0;        // depth frames accepted
+  long controls = 0;      // on_control calls
+  int num_detections = 0;
+  int num_tracks = 0;
+  int num_obstacles = 0;  // fed to the MPC in the last on_control
+};
+
+class Pipeline {
+ public:
+  explicit Pipeline(const PipelineParams& params = PipelineParams{});
+  Pipeline(const Pipeline&) = delete;
+  Pipeline& operator=(const Pipeline&) = delete;
+
+  // Ok, or InvalidInput when the parameters (or a component's) failed validation; then every
+  // on_depth is refused and every on_control brakes.
+  Status init_status() const { return init_status_; }
+  const PipelineParams& params() const { return params_; }
+
+  // InvalidInput (nothing changes) for an invalid frame or pose, or a frame whose size is not
+  // params().image_width x image_height. Otherwise the detector's status (Ok, CapacityExceeded)
+  // or the tracker's when that is worse.
+  Status on_depth(const DepthImageView& frame, const PoseEstimate& pose);
+
+  // The MPC step at time t_s from the state estimate toward the goal; writes the command.
+  // NotReady (braking command) before the first depth frame: the MPC never flies blind.
+  // InvalidInput for a non-finite t_s or invalid state / goal (the MPC's fallback command).
+  Status on_control(double t_s, const MavState& state, const Goal& goal, InputVector* command);
+
+  void reset();
+
+  const DetectionList& detections() const { return detections_; }
+  const TrackList& tracks() const { return tracker_.tracks(); }
+  const PredictedObstacleList& obstacles() const { return obstacles_; }
+  const plan::MpcPlan& plan() const { return mpc_.plan(); }
+  const plan::MpcInfo& mpc_info() const { return mpc_.info(); }
+  const PipelineInfo& info() const { return info_; }
+  const InputVector& command() const { return command_; }
+  const UDepthDetector& detector() const { return detector_; }
+  const Tracker& tracker() const { return tracker_; }
+  const plan::CcMpc& mpc() const { return mpc_; }
+
+ private:
+  PipelineParams params_;
+  Status init_status_ = Status::Ok;
+  UDepthDetector detector_;
+  Tracker tracker_;
+  plan::CcMpc mpc_;
+  DetectionList detections_;
+  PredictedObstacleList obstacles_;
+  MavPath mav_path_;
+  InputVector command_ = InputVector::Zero();
+  PipelineInfo info_;
+};
+
+}  // namespace dodge

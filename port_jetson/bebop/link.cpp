@@ -1,5 +1,7 @@
 #include "link.hpp"
 
+#include <pthread.h>
+#include <sched.h>
 #include <sys/socket.h>
 #include <time.h>
 #include <unistd.h>
@@ -401,6 +403,13 @@ void BebopLink::service_senders(std::int64_t now_ms) {
 }
 
 void BebopLink::pcmd_loop() {
+  if (config_.pcmd_realtime_priority > 0) {
+    // A steady 40 Hz matters more than anything else on the link; without the right this
+    // fails and the thread runs at normal priority.
+    sched_param sp{};
+    sp.sched_priority = config_.pcmd_realtime_priority;
+    pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
+  }
   const std::int64_t period_ns = static_cast<std::int64_t>(config_.pcmd_period_ms) * 1000000LL;
   std::int64_t slot_ns = net::monotonic_ns();
   while (running_.load()) {

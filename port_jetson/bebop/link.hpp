@@ -26,6 +26,8 @@ struct LinkConfig {
   int handshake_timeout_ms = 5000;
   int link_loss_timeout_ms = 5000;
   int pcmd_period_ms = 25;  // 40 Hz
+  // SCHED_FIFO priority of the PCMD thread where permitted (root or CAP_SYS_NICE); 0: normal.
+  int pcmd_realtime_priority = 50;
   int ping_period_ms = 500;
   RetryPolicy ack_policy{150, 5};
   RetryPolicy high_priority_policy{150, -1};  // emergency: until acknowledged

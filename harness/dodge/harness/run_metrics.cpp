@@ -27,14 +27,17 @@ double RunMonitor::on_plant_step(double t_s, const Vec3& p_w, const Vec3& v_w) {
   return nearest;
 }
 
-void RunMonitor::on_tracks(double t_s, const std::vector<TrackSample>& tracks) {
-  world_.obstacles_at(t_s, obstacles_);
+void score_tracks(const std::vector<world::ObstacleState>& obstacles,
+                  const std::vector<TrackSample>& tracks, double match_gate_m,
+                  const WorkspaceBounds* workspace, RunResult& result,
+                  std::vector<TrackError>* frame_errors) {
+  if (frame_errors) frame_errors->clear();
   for (const TrackSample& tr : tracks) {
     if (!tr.confirmed) continue;
     double nearest_surface = 1e9;
     const world::ObstacleState* walker = nullptr;
     double walker_dist = 1e9;
-    for (const world::ObstacleState& o : obstacles_) {
+    for (const world::ObstacleState& o : obstacles) {
       nearest_surface = std::min(nearest_surface, world::World::separation(o, tr.p_w));
       if (o.kind == world::ObstacleKind::Walker) {
         const double d = (o.center - tr.p_w).norm();
@@ -42,15 +45,28 @@ void RunMonitor::on_tracks(double t_s, const std::vector<TrackSample>& tracks) {
       }
     }
     if (nearest_surface <= match_gate_m) {
-      result_.true_track_ids.insert(tr.id);
+      result.true_track_ids.insert(tr.id);
       if (walker != nullptr && world::World::separation(*walker, tr.p_w) <= match_gate_m) {
-        result_.track_pos_err_m.push_back((tr.p_w - walker->center).norm());
-        result_.track_vel_err_mps.push_back((tr.v_w - walker->velocity).norm());
+        const TrackError e{tr.id, walker->id, (tr.p_w - walker->center).norm(),
+                           (tr.v_w - walker->velocity).norm()};
+        result.track_pos_err_m.push_back(e.pos_err_m);
+        result.track_vel_err_mps.push_back(e.vel_err_mps);
+        if (frame_errors) frame_errors->push_back(e);
       }
-    } else if (world_.wall_clearance(tr.p_w) > match_gate_m) {
-      result_.false_track_ids.insert(tr.id);
+      continue;
     }
+    const bool near_wall =
+        workspace != nullptr &&
+        std::min((tr.p_w - workspace->min_w).minCoeff(), (workspace->max_w - tr.p_w).minCoeff()) <=
+            match_gate_m;
+    if (!near_wall) result.false_track_ids.insert(tr.id);
   }
+}
+
+void RunMonitor::on_tracks(double t_s, const std::vector<TrackSample>& tracks) {
+  world_.obstacles_at(t_s, obstacles_);
+  const WorkspaceBounds bounds{world_.scenario().bounds_min, world_.scenario().bounds_max};
+  score_tracks(obstacles_, tracks, match_gate_m, &bounds, result_);
 }
 
 bool RunMonitor::check_goal(double t_s, const Vec3& p_w) {

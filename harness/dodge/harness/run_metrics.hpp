@@ -43,11 +43,27 @@ struct RunResult {
   std::set<int> true_track_ids;
 
   // Runtimes of the pipeline's calls, microseconds.
-  std::vector<double> detect_us, track_us, mpc_us;
+  std::vector<double> detect_us, mpc_us;  // detect_us: on_depth (detection + tracking)
   std::map<std::string, int> mpc_status;  // ok / max_iterations / infeasible / fallback / ...
   std::uint64_t saturated_commands = 0;
   std::uint64_t rejected_commands = 0;
 };
+
+// Scores one frame's tracks against the true obstacles at that time (see RunMonitor::on_tracks).
+// `workspace`, when given, exempts tracks near its walls from counting as false.
+struct WorkspaceBounds {
+  Vec3 min_w, max_w;
+};
+struct TrackError {
+  int track_id = 0;
+  int obstacle_id = 0;
+  double pos_err_m = 0.0;
+  double vel_err_mps = 0.0;
+};
+void score_tracks(const std::vector<world::ObstacleState>& obstacles,
+                  const std::vector<TrackSample>& tracks, double match_gate_m,
+                  const WorkspaceBounds* workspace, RunResult& result,
+                  std::vector<TrackError>* frame_errors = nullptr);
 
 // Feeds a RunResult from the truth: call on_plant_step() at every plant step and
 // on_tracks() at every frame. Also used on hand-made trajectories by the tests.

@@ -78,7 +78,7 @@ Summary summarise(const std::string& scenario, const std::vector<RunResult>& run
   s.runs = static_cast<int>(runs.size());
   s.min_separation_m = runs.empty() ? kNaN : 1e9;
   s.min_wall_clearance_m = runs.empty() ? kNaN : 1e9;
-  std::vector<double> separations, detect, track, mpc;
+  std::vector<double> separations, detect, mpc;
   std::vector<const std::vector<double>*> pos_err, vel_err;
   double time_sum = 0.0, flight_s = 0.0;
   int false_tracks = 0;
@@ -101,10 +101,8 @@ Summary summarise(const std::string& scenario, const std::vector<RunResult>& run
     for (int id : r.false_track_ids)
       if (!r.true_track_ids.count(id)) ++false_tracks;
     flight_s += r.end_time_s;
-    const std::vector<double> d = scaled(r.detect_us, 1e-3), t = scaled(r.track_us, 1e-3),
-                              m = scaled(r.mpc_us, 1e-3);
+    const std::vector<double> d = scaled(r.detect_us, 1e-3), m = scaled(r.mpc_us, 1e-3);
     detect.insert(detect.end(), d.begin(), d.end());
-    track.insert(track.end(), t.begin(), t.end());
     mpc.insert(mpc.end(), m.begin(), m.end());
     for (const auto& [status, n] : r.mpc_status) s.mpc_status[status] += n;
   }
@@ -115,7 +113,6 @@ Summary summarise(const std::string& scenario, const std::vector<RunResult>& run
   s.track_vel_rmse_mps = rmse(vel_err);
   s.false_tracks_per_min = flight_s > 0.0 ? false_tracks / (flight_s / 60.0) : 0.0;
   s.detect_ms = percentiles(detect);
-  s.track_ms = percentiles(track);
   s.mpc_ms = percentiles(mpc);
   return s;
 }
@@ -123,7 +120,7 @@ Summary summarise(const std::string& scenario, const std::vector<RunResult>& run
 void write_summary_json(const std::string& path, const Summary& s) {
   port::AtomicFile f(path);
   std::ostream& o = f.stream();
-  o << "{\n  \"scenario\": " << json_string(s.scenario) << ",\n  \"runs\": " << s.runs
+  o << "{\n  \"scenario\": " << json_string(s.scenario) << ",\n  \"mav_radius_m\": " << json_number(s.mav_radius_m) << ",\n  \"runs\": " << s.runs
     << ",\n  \"collisions\": " << s.collisions << ",\n  \"goal_reached\": " << s.goal_reached
     << ",\n  \"min_separation_m\": " << json_number(s.min_separation_m)
     << ",\n  \"separation_p5_m\": " << json_number(s.separation_p5_m)
@@ -133,7 +130,6 @@ void write_summary_json(const std::string& path, const Summary& s) {
     << ",\n  \"track_vel_rmse_mps\": " << json_number(s.track_vel_rmse_mps)
     << ",\n  \"false_tracks_per_min\": " << json_number(s.false_tracks_per_min)
     << ",\n  \"detect_ms\": " << json_percentiles(s.detect_ms)
-    << ",\n  \"track_ms\": " << json_percentiles(s.track_ms)
     << ",\n  \"mpc_ms\": " << json_percentiles(s.mpc_ms) << ",\n  \"mpc_status\": {";
   bool first = true;
   for (const auto& [k, n] : s.mpc_status) {
@@ -141,6 +137,7 @@ void write_summary_json(const std::string& path, const Summary& s) {
     first = false;
   }
   o << "},\n  \"min_wall_clearance_m\": " << json_number(s.min_wall_clearance_m)
+    << ",\n  \"real_time_factor\": " << json_number(s.real_time_factor)
     << ",\n  \"failed_runs\": [";
   for (std::size_t i = 0; i < s.failed_runs.size(); ++i)
     o << (i ? ", " : "") << json_string(s.failed_runs[i]);
@@ -151,7 +148,7 @@ void write_summary_json(const std::string& path, const Summary& s) {
 std::string format_summary_table(const Summary& s) {
   std::ostringstream o;
   const auto row = [&](const std::string& name, const std::string& value) {
-    o << "  " << std::left << std::setw(24) << name << value << "\n";
+    o << "  " << std::left << std::setw(32) << name << value << "\n";
   };
   const auto num = [](double v, int digits) {
     if (!std::isfinite(v)) return std::string("n/a");
@@ -173,8 +170,7 @@ std::string format_summary_table(const Summary& s) {
   row("track position RMSE", num(s.track_pos_rmse_m, 3) + " m");
   row("track velocity RMSE", num(s.track_vel_rmse_mps, 3) + " m/s");
   row("false tracks", num(s.false_tracks_per_min, 2) + " per min");
-  row("detect ms p50/75/99/max", pct(s.detect_ms));
-  row("track ms p50/75/99/max", pct(s.track_ms));
+  row("detect+track ms p50/75/99/max", pct(s.detect_ms));
   row("mpc ms p50/75/99/max", pct(s.mpc_ms));
   std::string statuses;
   for (const auto& [k, n] : s.mpc_status) statuses += (statuses.empty() ? "" : ", ") + k + " " + std::to_string(n);

@@ -19,6 +19,7 @@ Percentiles percentiles(const std::vector<double>& values);
 
 struct Summary {
   std::string scenario;
+  double mav_radius_m = 0.4;     // the collision threshold of the separation
   int runs = 0;
   int collisions = 0;             // runs whose separation fell below the MAV radius
   int goal_reached = 0;           // runs
@@ -29,9 +30,10 @@ struct Summary {
   double track_pos_rmse_m = 0.0;     // NaN without matched samples
   double track_vel_rmse_mps = 0.0;
   double false_tracks_per_min = 0.0;
-  Percentiles detect_ms, track_ms, mpc_ms;
+  Percentiles detect_ms, mpc_ms;  // detect_ms: on_depth, detection and tracking together
   std::map<std::string, int> mpc_status;
   double min_wall_clearance_m = 0.0;
+  double real_time_factor = 0.0;  // simulated / wall seconds per run on one core (set by the caller)
   std::vector<std::string> failed_runs;  // "seed: reason" for runs with a collision or no goal
 };
 

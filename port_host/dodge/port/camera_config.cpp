@@ -64,7 +64,7 @@ void write_camera_config(const std::string& path, const CameraConfig& c) {
 PoseEstimate camera_pose(const PoseEstimate& body, const CameraConfig& config) {
   PoseEstimate cam = body;
   cam.p_w = body.p_w + body.q_wb * config.t_bc;
-  cam.q_wb = (body.q_wb * config.q_bc).normalized();
+  cam.q_wb = body.q_wb * config.q_bc;  // unit times unit; no renormalising, so an identity mount keeps the pose bit-exact
   return cam;
 }
 

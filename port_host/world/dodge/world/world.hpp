@@ -11,7 +11,8 @@
 
 namespace dodge::world {
 
-enum class ObstacleKind : unsigned char { Box, Cylinder, Walker };
+// The numeric values are the `kind` column of obstacles_truth.csv.
+enum class ObstacleKind : unsigned char { Box = 0, Cylinder = 1, Walker = 2 };
 const char* to_string(ObstacleKind kind);
 
 struct ObstacleState {

@@ -1,0 +1,20 @@
+#pragma once
+// The parameters YAML of the host tools and the Jetson port: one file with the sections
+// detector, tracker, mpc (with weights, fov, limits, model, workspace) and camera, each key the
+// name of the parameter struct's field. Absent keys keep their documented defaults; unknown
+// keys, wrong types and non-finite values are errors naming the file, line and key; after
+// reading, each section is checked by its component's validate() and a rejected section is
+// named. write_pipeline_params() writes every field, so its output is a complete, commented
+// defaults file that read_pipeline_params() reads back to identical structs.
+#include <string>
+
+#include "dodge/pipeline/pipeline.hpp"
+
+namespace dodge::params {
+
+// Throws YamlError.
+PipelineParams read_pipeline_params(const std::string& path);
+// Throws std::runtime_error on I/O failure; the file appears complete or not at all.
+void write_pipeline_params(const std::string& path, const PipelineParams& params);
+
+}  // namespace dodge::params

@@ -1,0 +1,159 @@
+// The closed loop end to end on a short, small-image scenario: deterministic per seed, logs
+// complete, and its --save-frames output replays (dodge-replay) to the same detections.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "dodge/harness/closed_loop.hpp"
+#include "dodge/params/pipeline_params_yaml.hpp"
+#include "dodge/params/yaml_reader.hpp"
+#include "dodge/port/csv_reader.hpp"
+#include "temp_dir.hpp"
+
+using namespace dodge;
+using namespace dodge::harness;
+namespace fs = std::filesystem;
+
+namespace {
+
+// A person crossing 2.5 m ahead; a 424x240 camera (f = 215, the same 87 deg field of view) to
+// keep the test fast; 1.5 s of flight.
+world::Scenario short_crossing() {
+  world::Scenario s;
+  s.name = "short_crossing";
+  s.duration_s = 1.5;
+  s.bounds_min = Vec3(-1, -3, 0);
+  s.bounds_max = Vec3(8, 3, 3);
+  s.mav.start = Vec3(0, 0, 1.2);
+  s.mav.goal = Vec3(7, 0, 1.2);
+  world::WalkerSpec w;
+  w.waypoints = {Vec3(2.5, -2, 0.9), Vec3(2.5, 2, 0.9)};
+  s.walkers.push_back(w);
+  s.sensor.width = 424;
+  s.sensor.height = 240;
+  s.sensor.fx = s.sensor.fy = 215;
+  s.sensor.cx = 211.5;
+  s.sensor.cy = 119.5;
+  return s;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+RunResult run(const world::Scenario& s, std::uint64_t seed, const std::string& dir, bool frames) {
+  RunOptions o;
+  o.out_dir = dir;
+  o.save_frames = frames;
+  return run_closed_loop(s, pipeline_params_for(s, PipelineParams{}), seed, o);
+}
+
+}  // namespace
+
+TEST_CASE("a closed-loop run writes complete logs and is deterministic per seed", "[closed_loop]") {
+  dodge::test::TempDir dir;
+  const world::Scenario s = short_crossing();
+  const RunResult a = run(s, 7, dir.file("a"), false);
+  const RunResult b = run(s, 7, dir.file("b"), false);
+  const RunResult c = run(s, 8, dir.file("c"), false);
+  for (const char* f : {"trajectory.csv", "obstacles_truth.csv", "detections.csv", "tracks.csv",
+                        "plans.csv", "timing.csv"}) {
+    INFO(f);
+    CHECK(fs::exists(fs::path(dir.file("a")) / f));
+    CHECK(slurp(fs::path(dir.file("a")) / f).size() > 0);
+  }
+  CHECK_FALSE(fs::exists(dir.file("a") + ".partial"));
+  // Same seed, same run: the logged states are bit-identical (timings are not logged there).
+  CHECK(slurp(fs::path(dir.file("a")) / "trajectory.csv") == slurp(fs::path(dir.file("b")) / "trajectory.csv"));
+  CHECK(slurp(fs::path(dir.file("a")) / "tracks.csv") == slurp(fs::path(dir.file("b")) / "tracks.csv"));
+  CHECK(slurp(fs::path(dir.file("a")) / "trajectory.csv") != slurp(fs::path(dir.file("c")) / "trajectory.csv"));
+  CHECK(a.end_time_s == Approx(1.5).margin(2e-3));
+  CHECK(a.end_reason == "timeout");
+  // 60 Hz frames and 60 ms control steps over 1.5 s.
+  CHECK(a.detect_us.size() == 90);
+  CHECK(a.mpc_us.size() == 25);
+  CHECK(a.min_separation_m < 10.0);
+  CHECK(a.max_speed_mps > 0.3);  // it moved toward the goal
+  const port::CsvTable traj = port::read_csv((fs::path(dir.file("a")) / "trajectory.csv").string());
+  CHECK(traj.rows.size() == 150);
+  (void)b;
+  (void)c;
+}
+
+TEST_CASE("sim --save-frames output replays to the same detections", "[closed_loop]") {
+  dodge::test::TempDir dir;
+  const world::Scenario s = short_crossing();
+  run(s, 3, dir.file("run"), true);
+  const fs::path frames = fs::path(dir.file("run")) / "frames";
+  REQUIRE(fs::exists(frames / "camera.yaml"));
+  REQUIRE(fs::exists(frames / "depth" / "000089.png"));
+  const std::string cmd = std::string(DODGE_REPLAY_EXE) + " --input '" + frames.string() +
+                          "' --out '" + dir.file("replay") + "' > /dev/null";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  const std::string sim = slurp(fs::path(dir.file("run")) / "detections.csv");
+  const std::string replay = slurp(fs::path(dir.file("replay")) / "detections.csv");
+  CHECK(sim.size() > 200);  // the crossing person is detected
+  CHECK(sim == replay);
+  CHECK(slurp(fs::path(dir.file("run")) / "tracks.csv") == slurp(fs::path(dir.file("replay")) / "tracks.csv"));
+}
+
+TEST_CASE("dodge-replay refuses bad input with one line and leaves no output", "[closed_loop]") {
+  dodge::test::TempDir dir;
+  const world::Scenario s = short_crossing();
+  run(s, 3, dir.file("run"), true);
+  const fs::path frames = fs::path(dir.file("run")) / "frames";
+  // A pose file that ends before the last frame.
+  std::ofstream(frames / "poses.csv") << "t_s,px,py,pz,qw,qx,qy,qz\n0,0,0,1.2,1,0,0,0\n0.5,0,0,1.2,1,0,0,0\n";
+  const std::string err = dir.file("stderr.txt");
+  const std::string cmd = std::string(DODGE_REPLAY_EXE) + " --input '" + frames.string() +
+                          "' --out '" + dir.file("replay") + "' 2> '" + err + "'";
+  CHECK(std::system(cmd.c_str()) != 0);
+  const std::string message = slurp(err);
+  CHECK_THAT(message, Catch::Contains("poses.csv: no pose for frame time"));
+  CHECK(std::count(message.begin(), message.end(), '\n') == 1);
+  CHECK_FALSE(fs::exists(dir.file("replay")));
+  CHECK_FALSE(fs::exists(dir.file("replay") + ".partial"));
+}
+
+TEST_CASE("the parameters file round-trips and names its mistakes", "[params]") {
+  dodge::test::TempDir dir;
+  PipelineParams p;
+  p.detector.obstacle_height_threshold_m = 0.45;
+  p.tracker.num_relevant = 3;
+  p.mpc.weights.goal_terminal = 5.5;
+  p.mpc.workspace.min_w = Vec3(-1, -2, 0.3);
+  p.mpc.limits.max_vxy_mps = 2.4;
+  params::write_pipeline_params(dir.file("p.yaml"), p);
+  const PipelineParams q = params::read_pipeline_params(dir.file("p.yaml"));
+  CHECK(q.detector.obstacle_height_threshold_m == 0.45);
+  CHECK(q.tracker.num_relevant == 3);
+  CHECK(q.mpc.weights.goal_terminal == 5.5);
+  CHECK(q.mpc.workspace.min_w == Vec3(-1, -2, 0.3));
+  CHECK(q.mpc.workspace.max_w == p.mpc.workspace.max_w);
+  CHECK(q.mpc.limits.max_vxy_mps == 2.4);
+  CHECK(q.mpc.fov.half_angle_vertical_rad == p.mpc.fov.half_angle_vertical_rad);
+  CHECK(q.intrinsics.fx == p.intrinsics.fx);
+
+  const auto error_of = [&](const std::string& text) -> std::string {
+    std::ofstream(dir.file("bad.yaml")) << text;
+    try {
+      params::read_pipeline_params(dir.file("bad.yaml"));
+    } catch (const params::YamlError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  CHECK_THAT(error_of("detector: {near_mm: 0.3}\n"), Catch::Contains("bad.yaml:1: detector.near_mm: unknown key"));
+  CHECK_THAT(error_of("mpc:\n  weights:\n    goal: 1\n"), Catch::Contains(":3: mpc.weights.goal: unknown key"));
+  CHECK_THAT(error_of("tracker: {confirm_hits: many}\n"), Catch::Contains("tracker.confirm_hits: expected a number"));
+  CHECK_THAT(error_of("tracker: {prediction_covariance: magic}\n"),
+             Catch::Contains("expected one of paper_eq8, exact_kalman, got 'magic'"));
+  CHECK_THAT(error_of("detector: {far_m: -5}\n"), Catch::Contains("detector: rejected by the component's validate()"));
+  CHECK_THAT(error_of("planner: {}\n"), Catch::Contains("planner: unknown key"));
+}

@@ -1,0 +1,167 @@
+// Pipeline (issue 6, step 7): detector -> tracker -> MPC behind on_depth / on_control.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+#include <memory>
+
+#include "dodge/pipeline/pipeline.hpp"
+#include "dodge/plan/discretization.hpp"
+#include "support/allocation_counter.hpp"
+#include "support/determinism.hpp"
+#include "plan/plan_test_support.hpp"
+#include "synthetic_scene.hpp"
+
+using namespace dodge;
+
+namespace {
+using test::command_within_bounds;
+
+// Frames at 60 Hz and an MPC step every 60 ms (every 3.6 frames: on the first frame at or after
+// each control time), the model at 1 kHz as the plant, one person standing 4 m ahead.
+struct Flight {
+  std::unique_ptr<Pipeline> pipeline = std::make_unique<Pipeline>();
+  test::SyntheticCamera camera{pipeline->params().intrinsics, pipeline->params().image_width,
+                               pipeline->params().image_height};
+  std::vector<test::BoxPerson> people{{Vec3(4.0, 0.3, 0.85)}};
+  StateVector x = StateVector::Zero();
+  Goal goal;
+  double t = 0.0, next_control = 0.0;
+  long frame = 0;
+  int controls = 0, max_obstacles = 0, out_of_bounds = 0, mpc_failures = 0;
+  double camera_rate_hz = 60.0;
+  explicit Flight(double rate_hz = 60.0) : camera_rate_hz(rate_hz) {
+    x[kPz] = 1.5;
+    goal.p_w = Vec3(8.0, 0.0, 1.5);
+  }
+  // Renders before the counted block is impossible (the camera's buffer is reused, no
+  // allocation): render() writes into a preallocated vector.
+  void frame_step(InputVector* u) {
+    t = frame / camera_rate_hz;
+    const DepthImageView img = camera.render(x, people, t);
+    pipeline->on_depth(img, test::SyntheticCamera::pose(x, t));
+    if (t + 1e-9 >= next_control) {
+      MavState s;
+      s.t_s = t;
+      s.x = x;
+      pipeline->on_control(t, s, goal, u);
+      ++controls;
+      if (pipeline->mpc_info().fallback) ++mpc_failures;
+      if (!command_within_bounds(*u, pipeline->params().mpc.limits)) ++out_of_bounds;
+      max_obstacles = std::max(max_obstacles, pipeline->info().num_obstacles);
+      next_control += pipeline->params().mpc.dt_s;
+    }
+    x = plan::rk4_step(x, *u, 1.0 / camera_rate_hz, 16, pipeline->params().mpc.model);
+    ++frame;
+  }
+};
+}  // namespace
+
+TEST_CASE("pipeline: a person ahead is detected, tracked and fed to the MPC", "[pipeline]") {
+  Flight f;
+  REQUIRE(f.pipeline->init_status() == Status::Ok);
+  InputVector u = InputVector::Zero();
+  for (int i = 0; i < 240; ++i) f.frame_step(&u);
+  INFO("controls " << f.controls << " max obstacles " << f.max_obstacles);
+  REQUIRE(f.pipeline->info().frames == 240);
+  REQUIRE(f.controls == 67);
+  REQUIRE(f.max_obstacles >= 1);
+  REQUIRE(f.out_of_bounds == 0);
+  REQUIRE(f.mpc_failures == 0);
+  // The FOV half-angles come from the intrinsics (D435: about 87 x 58 deg).
+  REQUIRE(rad_to_deg(f.pipeline->params().mpc.fov.half_angle_horizontal_rad) ==
+          Approx(43.5).margin(0.2));
+  REQUIRE(rad_to_deg(f.pipeline->params().mpc.fov.half_angle_vertical_rad) ==
+          Approx(29.0).margin(0.2));
+}
+
+TEST_CASE("pipeline: bad inputs are refused with a safe bounded command", "[pipeline]") {
+  auto p = std::make_unique<Pipeline>();
+  const BebopLimits& lim = p->params().mpc.limits;
+  MavState s;
+  s.x[kPz] = 1.5;
+  s.x[kVx] = 1.0;
+  Goal g;
+  g.p_w = Vec3(8.0, 0.0, 1.5);
+  InputVector u;
+  SECTION("control before any depth frame: NotReady, braking") {
+    REQUIRE(p->on_control(0.0, s, g, &u) == Status::NotReady);
+    REQUIRE(command_within_bounds(u, lim));
+    REQUIRE(u[kThetaCmd] < 0.0);
+  }
+  test::SyntheticCamera cam(p->params().intrinsics, p->params().image_width,
+                            p->params().image_height);
+  const DepthImageView img = cam.render(s.x, {}, 0.0);
+  SECTION("bad frames and poses change nothing") {
+    DepthImageView bad = img;
+    bad.data = nullptr;
+    REQUIRE(p->on_depth(bad, test::SyntheticCamera::pose(s.x, 0.0)) == Status::InvalidInput);
+    bad = img;
+    bad.width = 424;
+    bad.stride = 848;
+    REQUIRE(p->on_depth(bad, test::SyntheticCamera::pose(s.x, 0.0)) == Status::InvalidInput);
+    PoseEstimate pose = test::SyntheticCamera::pose(s.x, 0.0);
+    pose.q_wb.coeffs() *= 2.0;
+    REQUIRE(p->on_depth(img, pose) == Status::InvalidInput);
+    pose = test::SyntheticCamera::pose(s.x, 0.0);
+    pose.sigma_p_w(1, 1) = -1.0;
+    REQUIRE(p->on_depth(img, pose) == Status::InvalidInput);
+    REQUIRE(p->info().frames == 0);
+  }
+  SECTION("after a frame: NaN state, NaN time, NaN goal") {
+    REQUIRE(p->on_depth(img, test::SyntheticCamera::pose(s.x, 0.0)) == Status::Ok);
+    MavState bad = s;
+    bad.x[kVz] = std::numeric_limits<double>::quiet_NaN();
+    REQUIRE(p->on_control(0.0, bad, g, &u) == Status::InvalidInput);
+    REQUIRE(command_within_bounds(u, lim));
+    REQUIRE(p->on_control(std::numeric_limits<double>::quiet_NaN(), s, g, &u) ==
+            Status::InvalidInput);
+    REQUIRE(command_within_bounds(u, lim));
+    Goal bad_goal = g;
+    bad_goal.p_w.x() = std::numeric_limits<double>::infinity();
+    REQUIRE(p->on_control(0.0, s, bad_goal, &u) == Status::InvalidInput);
+    REQUIRE(command_within_bounds(u, lim));
+    REQUIRE(p->on_control(0.0, s, g, &u) == Status::Ok);
+  }
+  SECTION("invalid parameters") {
+    PipelineParams params;
+    params.intrinsics.fx = -1.0;
+    auto bad = std::make_unique<Pipeline>(params);
+    REQUIRE(bad->init_status() == Status::InvalidInput);
+    REQUIRE(bad->on_control(0.0, s, g, &u) == Status::InvalidInput);
+    REQUIRE(command_within_bounds(u, lim));
+  }
+}
+
+static void run_without_allocations(int frames, double camera_rate_hz) {
+  Flight f(camera_rate_hz);
+  InputVector u = InputVector::Zero();
+  for (int i = 0; i < 30; ++i) f.frame_step(&u);  // first frames, tracks born
+  REQUIRE_NO_ALLOCATIONS({
+    for (int i = 0; i < frames; ++i) f.frame_step(&u);
+  });
+  REQUIRE(f.out_of_bounds == 0);
+}
+
+TEST_CASE("pipeline: no allocation over 600 frames and 167 control steps", "[pipeline]") {
+  run_without_allocations(600, 60.0);
+}
+
+TEST_CASE("pipeline: no allocation over 10 000 control steps", "[pipeline][slow]") {
+  // One frame per control step (16.7 Hz camera) keeps the test to the MPC's pace.
+  run_without_allocations(10000, 1.0 / 0.06);
+}
+
+TEST_CASE("pipeline: identical inputs give bit-identical detections, tracks and commands",
+          "[pipeline]") {
+  REQUIRE_DETERMINISTIC([](test::ByteRecorder& rec) {
+    Flight f;
+    InputVector u = InputVector::Zero();
+    for (int i = 0; i < 150; ++i) {
+      f.frame_step(&u);
+      rec.add(u);
+      rec.add(f.pipeline->info().num_obstacles);
+      for (const PredictedObstacle& o : f.pipeline->obstacles()) rec.add(o.p_w[5]);
+      for (int k = 0; k <= f.pipeline->plan().num_stages; ++k) rec.add(f.pipeline->plan().x[k]);
+    }
+  });
+}

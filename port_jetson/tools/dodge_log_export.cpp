@@ -4,6 +4,7 @@
 //   dodge-log-export LOG OUTDIR
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -32,6 +33,13 @@ int main(int argc, char** argv) {
     return 1;
   }
   try {
+    std::error_code ec;
+    std::filesystem::create_directories(out, ec);
+    if (ec) {
+      std::fprintf(stderr, "dodge-log-export: %s: cannot create: %s\n", out.c_str(),
+                   ec.message().c_str());
+      return 1;
+    }
     std::unique_ptr<port::DepthSequenceWriter> frames;
     std::map<std::uint64_t, PoseEstimate> pose_of_frame;  // poses wait for their frame
     port::CsvWriter control(out + "/control.csv",

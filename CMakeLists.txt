@@ -8,7 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(DODGE_BUILD_TESTS "Build the Catch2 test suites" ON)
 option(DODGE_BUILD_BENCH "Build the Google Benchmark programs" ON)
-option(DODGE_BUILD_HOST_TOOLS "Build port_host and harness (need OpenCV)" ON)
+option(DODGE_BUILD_HOST_TOOLS "Build the harness (needs OpenCV)" ON)
 option(DODGE_BUILD_JETSON_PORT "Build port_jetson (Bebop link, executive)" ON)
 option(DODGE_EIGEN_NO_MALLOC "Define EIGEN_RUNTIME_NO_MALLOC so tests can forbid Eigen heap use" ON)
 option(DODGE_STATIC_EXECUTABLES "Link executables statically (the jetson toolchain turns this on)" OFF)
@@ -55,7 +55,7 @@ endfunction()
 
 add_subdirectory(core)
 # The renderer and the sim world (port_host/sim) are pure C++ without OpenCV: tests and
-# benchmarks use them on the Jetson build too. The rest of port_host and harness need OpenCV.
+# benchmarks use them on the Jetson build too. Only the harness needs OpenCV.
 add_optional_subdirectory(port_host/sim)
 # Parameter and scenario YAML (yaml-cpp, no OpenCV): shared by the host tools and the Jetson port.
 add_optional_subdirectory(port_host/params)
@@ -63,8 +63,10 @@ add_optional_subdirectory(port_host/params)
 add_optional_subdirectory(port_host/world)
 # 16-bit PNG depth frames through libpng (no OpenCV): golden inputs and the Jetson replay source.
 add_optional_subdirectory(port_host/png16)
+# Depth sequences on disk, pose tracks, CSV logs (libpng + yaml-cpp, no OpenCV): the Jetson build's
+# replay source, dodge-log-export and dodge-budget read recordings through it too.
+add_optional_subdirectory(port_host)
 if(DODGE_BUILD_HOST_TOOLS)
-  add_optional_subdirectory(port_host)
   add_optional_subdirectory(harness)
 endif()
 if(DODGE_BUILD_JETSON_PORT)

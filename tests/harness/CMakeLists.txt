@@ -10,7 +10,8 @@ if(TARGET dodge_world)
     LIBS dodge_world
     LABELS unit property)
 endif()
-if(TARGET dodge_port_host)
+# test_port_host writes its bad-input images with OpenCV: host builds only.
+if(TARGET dodge_port_host AND DODGE_BUILD_HOST_TOOLS)
   find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
   dodge_add_catch_test(NAME test_port_host
     SOURCES test_depth_sequence.cpp

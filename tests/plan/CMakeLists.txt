@@ -23,7 +23,9 @@ find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND AND NOT CMAKE_CROSSCOMPILING)
   pkg_check_modules(IPOPT QUIET IMPORTED_TARGET ipopt)
 endif()
-if(IPOPT_FOUND)
+# TARGET, not IPOPT_FOUND: pkg-config caches IPOPT_FOUND globally (tests/qp may have set it),
+# while the imported target exists only where this directory created it.
+if(TARGET PkgConfig::IPOPT)
   dodge_add_catch_test(NAME test_plan_ipopt
     SOURCES plan_test_support.cpp test_ipopt_crosscheck.cpp
     LIBS PkgConfig::IPOPT

@@ -1,0 +1,11 @@
+# dodge-budget: the 2-core runtime budget runner (reads recorded sequences through port_host).
+if(TARGET dodge_port_host)
+  add_library(dodge_budget_support STATIC latency_stats.cpp budget_config.cpp realtime.cpp)
+  target_include_directories(dodge_budget_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  target_link_libraries(dodge_budget_support PUBLIC dodge_params)
+  find_package(Threads REQUIRED)
+  add_executable(dodge-budget budget_runner.cpp)
+  target_link_libraries(dodge-budget PRIVATE dodge_budget_support dodge_port_host dodge::core Threads::Threads)
+  target_compile_options(dodge-budget PRIVATE -Wall -Wextra -Werror)
+  dodge_static_link(dodge-budget)
+endif()

@@ -33,6 +33,7 @@ namespace {
 
 using dodge::bench::monotonic_ns;
 using dodge::bench::ns_to_ms;
+using dodge::bench::sleep_until_ns;
 
 struct Options {
   std::string input;

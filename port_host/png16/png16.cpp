@@ -28,50 +28,79 @@ bool is_little_endian() {
   return *reinterpret_cast<const unsigned char*>(&probe) == 1;
 }
 
+// Why decode() failed. Plain values only: between setjmp and longjmp no object with a
+// destructor or heap storage may be touched (-Wclobbered), so the message is built afterwards.
+struct DecodeProblem {
+  const char* what = nullptr;
+  int bit_depth = 0;
+};
+
 // The libpng part of read(), free of C++ objects with destructors between setjmp and longjmp.
-bool decode(std::FILE* file, Image& out, std::string& problem) {
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &problem, on_png_error,
+// `out` is sized before setjmp's scope is entered again only through plain pointers.
+bool decode(std::FILE* file, Image& out, DecodeProblem& problem, std::string& png_message) {
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &png_message, on_png_error,
                                            on_png_warning);
   if (png == nullptr) {
-    problem = "out of memory";
+    problem.what = "out of memory";
     return false;
   }
   png_infop info = png_create_info_struct(png);
-  if (info == nullptr || setjmp(png_jmpbuf(png))) {
+  if (info == nullptr) {
+    png_destroy_read_struct(&png, nullptr, nullptr);
+    problem.what = "out of memory";
+    return false;
+  }
+  png_uint_32 width = 0, height = 0;
+  if (setjmp(png_jmpbuf(png))) {
     png_destroy_read_struct(&png, &info, nullptr);
-    if (problem.empty()) problem = "corrupt PNG";
+    problem.what = "corrupt PNG";
     return false;
   }
   png_init_io(png, file);
   png_read_info(png, info);
-  const png_uint_32 width = png_get_image_width(png, info);
-  const png_uint_32 height = png_get_image_height(png, info);
+  width = png_get_image_width(png, info);
+  height = png_get_image_height(png, info);
   const int bit_depth = png_get_bit_depth(png, info);
   const int colour = png_get_color_type(png, info);
   if (colour != PNG_COLOR_TYPE_GRAY) {
-    problem = "not a single-channel grayscale PNG (depth must be 16-bit grayscale)";
-    png_destroy_read_struct(&png, &info, nullptr);
-    return false;
+    problem.what = "not a single-channel grayscale PNG (depth must be 16-bit grayscale)";
+  } else if (bit_depth != 16) {
+    problem.what = "-bit PNG (depth must be 16-bit grayscale)";
+    problem.bit_depth = bit_depth;
+  } else if (width == 0 || height == 0 || width > 16384 || height > 16384) {
+    problem.what = "implausible image size";
   }
-  if (bit_depth != 16) {
-    problem = std::to_string(bit_depth) + "-bit PNG (depth must be 16-bit grayscale)";
-    png_destroy_read_struct(&png, &info, nullptr);
-    return false;
-  }
-  if (width == 0 || height == 0 || width > 16384 || height > 16384) {
-    problem = "implausible image size";
+  if (problem.what != nullptr) {
     png_destroy_read_struct(&png, &info, nullptr);
     return false;
   }
   if (is_little_endian()) png_set_swap(png);  // PNG stores 16-bit samples big-endian
   png_read_update_info(png, info);
-  out.width = static_cast<int>(width);
-  out.height = static_cast<int>(height);
-  out.pixels.assign(static_cast<std::size_t>(width) * height, 0);
+  std::uint16_t* pixels = out.pixels.data();  // sized by the caller from read_header()
+  if (out.pixels.size() != static_cast<std::size_t>(width) * height) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    problem.what = "image size changed while reading";
+    return false;
+  }
   for (png_uint_32 row = 0; row < height; ++row)
-    png_read_row(png, reinterpret_cast<png_bytep>(out.pixels.data() + row * width), nullptr);
+    png_read_row(png, reinterpret_cast<png_bytep>(pixels + row * width), nullptr);
   png_read_end(png, nullptr);
   png_destroy_read_struct(&png, &info, nullptr);
+  out.width = static_cast<int>(width);
+  out.height = static_cast<int>(height);
+  return true;
+}
+
+// Reads only the IHDR size, so the pixel buffer can be allocated before decode()'s setjmp.
+bool read_size(std::FILE* file, png_uint_32& width, png_uint_32& height) {
+  unsigned char header[24] = {};
+  if (std::fread(header, 1, sizeof header, file) != sizeof header) return false;
+  std::rewind(file);
+  if (header[12] != 'I' || header[13] != 'H' || header[14] != 'D' || header[15] != 'R') return false;
+  width = (png_uint_32(header[16]) << 24) | (png_uint_32(header[17]) << 16) |
+          (png_uint_32(header[18]) << 8) | png_uint_32(header[19]);
+  height = (png_uint_32(header[20]) << 24) | (png_uint_32(header[21]) << 16) |
+           (png_uint_32(header[22]) << 8) | png_uint_32(header[23]);
   return true;
 }
 
@@ -118,9 +147,23 @@ bool read(const std::string& path, Image& out, std::string& error) {
     return false;
   }
   std::rewind(file.get());
-  std::string problem;
-  if (!decode(file.get(), out, problem)) {
-    error = path + ": " + problem;
+  png_uint_32 width = 0, height = 0;
+  if (!read_size(file.get(), width, height)) {
+    error = path + ": corrupt PNG (no IHDR)";
+    return false;
+  }
+  if (width > 16384 || height > 16384) {
+    error = path + ": implausible image size";
+    return false;
+  }
+  out.pixels.assign(static_cast<std::size_t>(width) * height, 0);
+  DecodeProblem problem;
+  std::string png_message;
+  if (!decode(file.get(), out, problem, png_message)) {
+    error = path + ": ";
+    if (problem.bit_depth != 0) error += std::to_string(problem.bit_depth);
+    error += problem.what;
+    if (!png_message.empty()) error += " (" + png_message + ")";
     return false;
   }
   return true;

@@ -17,7 +17,7 @@ target_link_options(dodge_test_support INTERFACE
 # dodge_add_catch_test(NAME <exe> SOURCES <files...> [LIBS <targets...>]
 #                      [LABELS <unit|property|golden|slow ...>] [TIMEOUT <s>])
 # Builds one test executable and registers one ctest entry per label: each entry runs the test
-# cases carrying that Catch2 tag ([unit] is every case without [property], [golden] or [slow]),
+# cases carrying that Catch2 tag ([unit] is every visible case without [property], [golden] or [slow]),
 # so every case runs exactly once and `ctest -L property` selects what it says.
 function(dodge_add_catch_test)
   cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
@@ -33,7 +33,8 @@ function(dodge_add_catch_test)
   dodge_static_link(${T_NAME})
   foreach(label IN LISTS T_LABELS)
     if(label STREQUAL "unit")
-      set(spec "~[property]~[golden]~[slow]")
+      # "~[.]": an exclusion-only spec would also match hidden ([.]) test cases.
+      set(spec "~[.]~[property]~[golden]~[slow]")
     elseif(label STREQUAL "property")
       set(spec "[property]~[slow]")
     else()

@@ -7,7 +7,11 @@
 if(TARGET dodge::yaml_cpp)
   return()
 endif()
-find_package(yaml-cpp 0.6 CONFIG QUIET)
+# Static executables (the Jetson build): the package config names libyaml-cpp.so, which a static
+# link refuses; find_library below then picks libyaml-cpp.a (.a is the only suffix searched there).
+if(NOT DODGE_STATIC_EXECUTABLES)
+  find_package(yaml-cpp 0.6 CONFIG QUIET)
+endif()
 if(yaml-cpp_FOUND AND TARGET yaml-cpp)
   add_library(dodge::yaml_cpp INTERFACE IMPORTED GLOBAL)
   target_link_libraries(dodge::yaml_cpp INTERFACE yaml-cpp)
@@ -19,6 +23,7 @@ if(yaml-cpp_FOUND AND TARGET yaml-cpp)
 endif()
 find_path(DODGE_YAML_CPP_INCLUDE_DIR yaml-cpp/yaml.h)
 find_library(DODGE_YAML_CPP_LIBRARY NAMES yaml-cpp libyaml-cpp.so.0.7 libyaml-cpp.so.0.8)
+# (with DODGE_STATIC_EXECUTABLES only "yaml-cpp" -> libyaml-cpp.a can match)
 if(NOT DODGE_YAML_CPP_INCLUDE_DIR OR NOT DODGE_YAML_CPP_LIBRARY)
   message(FATAL_ERROR "yaml-cpp not found (headers: '${DODGE_YAML_CPP_INCLUDE_DIR}', "
                       "library: '${DODGE_YAML_CPP_LIBRARY}'); run scripts/setup")

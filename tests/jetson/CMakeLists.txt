@@ -38,7 +38,9 @@ if(DODGE_CLANG14 AND NOT CMAKE_CROSSCOMPILING AND NOT DODGE_SANITIZE)
 endif()
 
 # dodge-onboard --dry-run end to end (needs the pipeline and the replay layout's reader).
-if(TARGET dodge-onboard AND TARGET dodge-log-export AND TARGET dodge_port_host)
+# Host builds only: the script starts the programs directly, not through the cross build's
+# qemu emulator (the executive itself is tested under qemu by test_executive).
+if(TARGET dodge-onboard AND TARGET dodge-log-export AND TARGET dodge_port_host AND NOT CMAKE_CROSSCOMPILING)
   add_executable(make_test_sequence make_test_sequence.cpp)
   target_link_libraries(make_test_sequence PRIVATE dodge_port_host)
   add_test(NAME dodge_onboard_dry_run

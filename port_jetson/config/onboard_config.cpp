@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <exception>
 
+#include "dodge/params/pipeline_params_yaml.hpp"
 #include "dodge/params/yaml_reader.hpp"
 
 namespace dodge::onboard {
@@ -57,6 +58,16 @@ bool read_onboard_config(const std::string& path, OnboardConfig& out, std::strin
               "land_input_age_s", "must be longer than the hover thresholds");
     m.finish();
     out = c;
+  } catch (const std::exception& e) {
+    error = e.what();
+    return false;
+  }
+  return true;
+}
+
+bool read_pipeline_sections(const std::string& path, PipelineParams& out, std::string& error) {
+  try {
+    out = params::read_pipeline_params(path, {"onboard"});
   } catch (const std::exception& e) {
     error = e.what();
     return false;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 
+#include "dodge/pipeline/pipeline.hpp"
 #include "safety/safety_policy.hpp"
 
 namespace dodge::onboard {
@@ -32,6 +33,11 @@ struct OnboardConfig {
 
 // Reads the onboard section of path. False with a one-line "file:line: key: problem" on error.
 bool read_onboard_config(const std::string& path, OnboardConfig& out, std::string& error);
+
+// The pipeline sections (detector, tracker, mpc, camera) of the same file, read by the core's
+// parameter loader with `onboard` as a section it leaves alone. False with a one-line
+// "file:line: key: problem" on error; `out` is untouched then.
+bool read_pipeline_sections(const std::string& path, PipelineParams& out, std::string& error);
 
 // "x,y,z" in metres; false unless three finite numbers.
 bool parse_goal(const std::string& text, Vec3& out);

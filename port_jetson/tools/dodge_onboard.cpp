@@ -112,6 +112,10 @@ int main(int argc, char** argv) {
   OnboardConfig config;
   std::string error;
   if (!read_onboard_config(args.params, config, error)) fail(error, 2);
+  // The core's sections of the same file; the camera section is then overridden by what the
+  // depth source reports (the device's or the recording's intrinsics and size).
+  PipelineParams params;
+  if (!read_pipeline_sections(args.params, params, error)) fail(error, 2);
   Goal goal;
   if (!parse_goal(args.goal, goal.p_w)) usage_error("--goal '" + args.goal + "' is not x,y,z in metres");
   if (!args.drone.empty()) config.drone_address = args.drone;
@@ -122,7 +126,6 @@ int main(int argc, char** argv) {
 
   // The depth source: a recorded sequence in place of the camera, or the D435i.
   std::unique_ptr<DepthSource> source;
-  PipelineParams params;
   if (!args.replay.empty()) {
 #ifdef DODGE_HAVE_REPLAY
     auto replay = std::make_unique<ReplaySource>();

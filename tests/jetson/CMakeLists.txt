@@ -18,6 +18,9 @@ dodge_add_catch_test(NAME test_safety_policy
 dodge_add_catch_test(NAME test_onboard_inputs
   SOURCES test_onboard_inputs.cpp
   LIBS dodge_onboard dodge_fake_bebop)
+dodge_add_catch_test(NAME test_onboard_config
+  SOURCES test_onboard_config.cpp
+  LIBS dodge_onboard_config)
 dodge_add_catch_test(NAME test_executive
   SOURCES test_executive.cpp
   LIBS dodge_onboard dodge_fake_bebop

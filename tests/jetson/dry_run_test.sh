@@ -18,7 +18,16 @@ onboard:
   d2c_port: 0
   pose_bind: 127.0.0.1
   pose_port: 0
+mpc:
+  collision_probability: 0.03
 YAML
+# A typo in a pipeline section must stop dodge-onboard before it touches the drone.
+sed 's/^mpc:/mcp:/' "$work/params.yaml" >"$work/typo.yaml"
+if "$bin/dodge-onboard" --params "$work/typo.yaml" --goal 3,0,1 --dry-run --replay "$work/seq" \
+     >"$work/typo.txt" 2>&1; then
+  echo "dry_run_test: a parameter file with an unknown section was accepted"; exit 1
+fi
+grep -q "typo.yaml.*mcp" "$work/typo.txt" || { echo "dry_run_test: unclear error:"; cat "$work/typo.txt"; exit 1; }
 set +e
 "$bin/dodge-onboard" --params "$work/params.yaml" --goal 3,0,1 --dry-run --replay "$work/seq" \
   --drone 127.0.0.1 --discovery-port "$port" --log "$work/onboard.log" --no-pin >"$work/out.txt" 2>&1

@@ -240,8 +240,10 @@ void check(Status status, const MapReader& root, const char* section) {
 
 }  // namespace
 
-PipelineParams read_pipeline_params(const std::string& path) {
+PipelineParams read_pipeline_params(const std::string& path,
+                                    const std::vector<std::string>& other_sections) {
   Reader root(MapReader(load_yaml_file(path), path, ""));
+  for (const std::string& key : other_sections) root.map().skip(key);
   PipelineParams p;
   root.section("detector", p.detector);
   root.section("tracker", p.tracker);

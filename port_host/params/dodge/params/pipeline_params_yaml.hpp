@@ -7,13 +7,16 @@
 // named. write_pipeline_params() writes every field, so its output is a complete, commented
 // defaults file that read_pipeline_params() reads back to identical structs.
 #include <string>
+#include <vector>
 
 #include "dodge/pipeline/pipeline.hpp"
 
 namespace dodge::params {
 
-// Throws YamlError.
-PipelineParams read_pipeline_params(const std::string& path);
+// Throws YamlError. `other_sections` are top-level keys another reader owns (dodge-onboard
+// passes "onboard"); any other unknown key is still an error.
+PipelineParams read_pipeline_params(const std::string& path,
+                                    const std::vector<std::string>& other_sections = {});
 // Throws std::runtime_error on I/O failure; the file appears complete or not at all.
 void write_pipeline_params(const std::string& path, const PipelineParams& params);
 

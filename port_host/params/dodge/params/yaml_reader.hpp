@@ -47,6 +47,10 @@ class MapReader {
   // Each element of the sequence under `key` (absent: none), as a map.
   std::vector<MapReader> map_list(const std::string& key);
 
+  // Marks `key` as belonging to another reader (e.g. dodge-onboard's `onboard:` section), so
+  // finish() accepts it without this reader looking inside.
+  void skip(const std::string& key) { read_.insert(key); }
+
   // Throws for keys that no read asked for, naming them and the keys that are allowed.
   void finish() const;
 

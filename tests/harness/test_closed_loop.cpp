@@ -11,7 +11,7 @@
 #include "dodge/params/pipeline_params_yaml.hpp"
 #include "dodge/params/yaml_reader.hpp"
 #include "dodge/port/csv_reader.hpp"
-#include "temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 using namespace dodge;
 using namespace dodge::harness;

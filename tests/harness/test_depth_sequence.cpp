@@ -12,7 +12,7 @@
 #include "dodge/port/depth_sequence.hpp"
 #include "dodge/port/csv_writer.hpp"
 #include "png16/png16.hpp"
-#include "temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 using namespace dodge;
 using namespace dodge::port;

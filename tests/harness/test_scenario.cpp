@@ -8,7 +8,7 @@
 #include "dodge/math/angles.hpp"
 #include "dodge/params/yaml_reader.hpp"
 #include "dodge/world/scenario.hpp"
-#include "temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 using namespace dodge;
 using namespace dodge::world;

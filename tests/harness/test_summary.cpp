@@ -8,7 +8,7 @@
 
 #include "dodge/harness/run_metrics.hpp"
 #include "dodge/harness/summary.hpp"
-#include "temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 using namespace dodge;
 using namespace dodge::harness;

@@ -4,6 +4,9 @@ find_package(Catch2 2 REQUIRED)
 # One compiled Catch2 main for every test executable (it is slow to compile).
 add_library(dodge_catch_main STATIC support/catch_main.cpp)
 target_link_libraries(dodge_catch_main PUBLIC Catch2::Catch2)
+# Catch2's runner is not under test: no optimisation, debug info or sanitizers for it (it took
+# 100 s to compile with ASan + UBSan at -O1 -g). Sanitized tests link an uninstrumented runner.
+target_compile_options(dodge_catch_main PRIVATE -O0 -g0 $<$<BOOL:${DODGE_SANITIZE}>:-fno-sanitize=all>)
 
 # Allocation counter and determinism helper. An OBJECT library, so the replacement global
 # operator new and the malloc wrappers are always linked, whether or not a test names them.

@@ -8,6 +8,7 @@ add_library(dodge_port_host STATIC
   dodge/port/camera_config.cpp
   dodge/port/pose_track.cpp
   dodge/port/depth_sequence.cpp
+  dodge/port/state_from_poses.cpp
 )
 target_include_directories(dodge_port_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dodge_port_host PUBLIC dodge::core dodge_params dodge_png16)

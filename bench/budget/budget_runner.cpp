@@ -23,11 +23,11 @@
 #include "budget/budget_config.hpp"
 #include "budget/latency_stats.hpp"
 #include "budget/realtime.hpp"
-#include "dodge/math/rotation.hpp"
 #include "dodge/params/pipeline_params_yaml.hpp"
 #include "dodge/pipeline/pipeline.hpp"
 #include "dodge/port/atomic_file.hpp"
 #include "dodge/port/depth_sequence.hpp"
+#include "dodge/port/state_from_poses.hpp"
 
 namespace {
 
@@ -87,29 +87,6 @@ Options parse_options(int argc, char** argv) {
   }
   if (o.input.empty()) usage_error("--input DIR is required");
   return o;
-}
-
-// The MAV state estimate at sequence time t from the recorded poses: position and attitude from
-// the pose, velocity by a central difference over +-50 ms, covariance from the pose's Σp and
-// the simulator's default velocity and attitude noise.
-dodge::MavState state_from_poses(const dodge::port::PoseTrack& poses, double t) {
-  dodge::PoseEstimate now, before, after;
-  poses.lookup(t, now);
-  const bool has_before = poses.lookup(t - 0.05, before);
-  const bool has_after = poses.lookup(t + 0.05, after);
-  dodge::MavState s;
-  s.t_s = t;
-  s.x.segment<3>(dodge::kPx) = now.p_w;
-  if (has_before && has_after) s.x.segment<3>(dodge::kVx) = (after.p_w - before.p_w) / 0.1;
-  const dodge::EulerZyx e = dodge::euler_from_quaternion(now.q_wb);
-  s.x[dodge::kPhi] = e.roll;
-  s.x[dodge::kTheta] = e.pitch;
-  s.x[dodge::kPsi] = e.yaw;
-  s.gamma.setZero();
-  s.gamma.block<3, 3>(0, 0) = now.sigma_p_w;
-  s.gamma.block<3, 3>(3, 3) = dodge::Mat3::Identity() * 0.05 * 0.05;
-  s.gamma.block<3, 3>(6, 6) = dodge::Mat3::Identity() * std::pow(dodge::deg_to_rad(0.5), 2);
-  return s;
 }
 
 struct Frame {
@@ -224,7 +201,7 @@ int main(int argc, char** argv) {
       const long loop = static_cast<long>(elapsed_s / loop_length_s);
       const double t = frames[0].t_s + elapsed_s;
       const dodge::MavState state =
-          state_from_poses(sequence.poses(), t - static_cast<double>(loop) * loop_length_s);
+          dodge::port::state_from_poses(sequence.poses(), t - static_cast<double>(loop) * loop_length_s);
       dodge::MavState shifted = state;
       shifted.t_s = t;
       std::int64_t locked, done;

@@ -15,10 +15,10 @@
 #include "dodge/harness/run_metrics.hpp"
 #include "dodge/harness/summary.hpp"
 #include "dodge/harness/truth_table.hpp"
-#include "dodge/math/rotation.hpp"
 #include "dodge/params/pipeline_params_yaml.hpp"
 #include "dodge/port/csv_writer.hpp"
 #include "dodge/port/depth_sequence.hpp"
+#include "dodge/port/state_from_poses.hpp"
 
 namespace fs = std::filesystem;
 using namespace dodge;
@@ -36,22 +36,6 @@ Vec3 parse_goal(const std::string& text) {
   if (!(in >> g.x() >> c1 >> g.y() >> c2 >> g.z()) || c1 != ',' || c2 != ',' || !g.allFinite())
     throw std::invalid_argument("--goal expects x,y,z in metres, got '" + text + "'");
   return g;
-}
-
-// The MAV state the open-loop MPC starts from: the pose, the velocity from the last two poses.
-MavState state_from_poses(const PoseEstimate& now, const PoseEstimate* before) {
-  MavState s;
-  s.t_s = now.t_s;
-  s.x.segment<3>(kPx) = now.p_w;
-  if (before != nullptr && now.t_s > before->t_s)
-    s.x.segment<3>(kVx) = (now.p_w - before->p_w) / (now.t_s - before->t_s);
-  const EulerZyx e = euler_from_quaternion(now.q_wb);
-  s.x[kPhi] = e.roll;
-  s.x[kTheta] = e.pitch;
-  s.x[kPsi] = e.yaw;
-  s.gamma = StateCovariance::Identity() * 1e-3;
-  s.gamma.block<3, 3>(kPx, kPx) = now.sigma_p_w;
-  return s;
 }
 
 }  // namespace
@@ -105,8 +89,6 @@ int main(int argc, char** argv) {
     std::vector<harness::TrackSample> samples;
     std::vector<harness::TrackError> frame_errors;
     std::vector<double> depth_us;
-    PoseEstimate previous;
-    bool have_previous = false;
     double next_control_t = seq.frames().empty() ? 0.0 : seq.frames().front().t_s;
     const std::size_t n = seq.frames().size();
     for (std::size_t i = 0; i < n; ++i) {
@@ -127,7 +109,7 @@ int main(int argc, char** argv) {
         next_control_t += kControlPeriodS;
         InputVector u;
         const auto s0 = std::chrono::steady_clock::now();
-        const Status cs = pipeline->on_control(f.t_s, state_from_poses(pose, have_previous ? &previous : nullptr), goal, &u);
+        const Status cs = pipeline->on_control(f.t_s, port::state_from_poses(seq.poses(), f.t_s), goal, &u);
         mpc_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - s0).count();
         const plan::MpcPlan& p = pipeline->plan();
         for (int k = 0; k <= p.num_stages; ++k)
@@ -152,8 +134,6 @@ int main(int argc, char** argv) {
         std::snprintf(name, sizeof name, "viz/%06d.png", f.index);
         harness::write_overlay((fs::path(partial) / name).string(), view, seq.camera().intrinsics, pose, *pipeline);
       }
-      previous = pose;
-      have_previous = true;
       if (n > 100 && (i % 50 == 0 || i + 1 == n))
         std::fprintf(stderr, "\rdodge-replay: frame %zu/%zu", i + 1, n);
     }

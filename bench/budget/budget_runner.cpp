@@ -9,6 +9,7 @@
 // Both share the one Pipeline under a mutex (as dodge-onboard does); the time a thread waits for
 // the other is reported apart from the compute time. It prints a table, writes budget.json, and
 // exits 1 when a budget of the budgets file is broken (2 for bad input).
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -200,8 +201,10 @@ int main(int argc, char** argv) {
       const double elapsed_s = ns_to_ms(begin - start_ns) * 1e-3;
       const long loop = static_cast<long>(elapsed_s / loop_length_s);
       const double t = frames[0].t_s + elapsed_s;
-      const dodge::MavState state =
-          dodge::port::state_from_poses(sequence.poses(), t - static_cast<double>(loop) * loop_length_s);
+      // The loop is one frame period longer than the poses cover: hold the last pose there.
+      const double t_in_loop =
+          std::min(t - static_cast<double>(loop) * loop_length_s, frames.back().t_s);
+      const dodge::MavState state = dodge::port::state_from_poses(sequence.poses(), t_in_loop);
       dodge::MavState shifted = state;
       shifted.t_s = t;
       std::int64_t locked, done;

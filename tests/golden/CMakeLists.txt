@@ -21,7 +21,7 @@ if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_compile_definitions(test_golden PRIVATE DODGE_GOLDEN_EXACT=1)
 else()
   target_compile_definitions(test_golden PRIVATE DODGE_GOLDEN_EXACT=0
-    DODGE_GOLDEN_ABS_TOL=1e-9 DODGE_GOLDEN_REL_TOL=1e-9)
+    DODGE_GOLDEN_ABS_TOL=1e-10 DODGE_GOLDEN_REL_TOL=1e-10)
 endif()
 
 # Determinism across processes: dodge-golden twice, then byte-for-byte equal tables.

@@ -44,17 +44,17 @@ int main(int argc, char** argv) {
   }
   if (input.empty() || out.empty()) usage_error("--input and --out are required");
   const std::string partial = out + ".partial";
+  double gx = 0.0, gy = 0.0, gz = 0.0;
+  if (!goal_text.empty()) {
+    char tail;
+    if (std::sscanf(goal_text.c_str(), "%lf,%lf,%lf%c", &gx, &gy, &gz, &tail) != 3 ||
+        !std::isfinite(gx) || !std::isfinite(gy) || !std::isfinite(gz))
+      usage_error("--goal: expected x,y,z in metres, got '" + goal_text + "'");
+  }
   try {
     const dodge::golden::Recording rec = dodge::golden::load_recording(input);
     dodge::Goal goal = dodge::golden::default_goal(rec);
-    if (!goal_text.empty()) {
-      double x, y, z;
-      char tail;
-      if (std::sscanf(goal_text.c_str(), "%lf,%lf,%lf%c", &x, &y, &z, &tail) != 3 ||
-          !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z))
-        usage_error("--goal: expected x,y,z in metres, got '" + goal_text + "'");
-      goal.p_w = dodge::Vec3(x, y, z);
-    }
+    if (!goal_text.empty()) goal.p_w = dodge::Vec3(gx, gy, gz);
     dodge::golden::GoldenRun run(rec, goal);
     run.run();
     const dodge::golden::GoldenTables tables = run.tables();

@@ -74,7 +74,8 @@ GoldenRun::GoldenRun(const Recording& recording, const Goal& goal) : rec_(record
   params.image_height = rec_.camera.height;
   pipeline_ = std::make_unique<Pipeline>(params);
   if (!ok(pipeline_->init_status()))
-    throw std::runtime_error(rec_.dir + ": the default pipeline parameters are invalid for this camera");
+    throw std::runtime_error(rec_.dir +
+                             ": the default pipeline parameters are invalid for this camera");
   tables_[kFrames] = header({"frame", "t_s", "depth_status", "detect_status", "track_status",
                              "detections", "tracks"});
   tables_[kDetections] = header(

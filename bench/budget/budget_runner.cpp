@@ -9,6 +9,7 @@
 // Both share the one Pipeline under a mutex (as dodge-onboard does); the time a thread waits for
 // the other is reported apart from the compute time. It prints a table, writes budget.json, and
 // exits 1 when a budget of the budgets file is broken (2 for bad input).
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -23,11 +24,11 @@
 #include "budget/budget_config.hpp"
 #include "budget/latency_stats.hpp"
 #include "budget/realtime.hpp"
-#include "dodge/math/rotation.hpp"
 #include "dodge/params/pipeline_params_yaml.hpp"
 #include "dodge/pipeline/pipeline.hpp"
 #include "dodge/port/atomic_file.hpp"
 #include "dodge/port/depth_sequence.hpp"
+#include "dodge/port/state_from_poses.hpp"
 
 namespace {
 
@@ -87,29 +88,6 @@ Options parse_options(int argc, char** argv) {
   }
   if (o.input.empty()) usage_error("--input DIR is required");
   return o;
-}
-
-// The MAV state estimate at sequence time t from the recorded poses: position and attitude from
-// the pose, velocity by a central difference over +-50 ms, covariance from the pose's Σp and
-// the simulator's default velocity and attitude noise.
-dodge::MavState state_from_poses(const dodge::port::PoseTrack& poses, double t) {
-  dodge::PoseEstimate now, before, after;
-  poses.lookup(t, now);
-  const bool has_before = poses.lookup(t - 0.05, before);
-  const bool has_after = poses.lookup(t + 0.05, after);
-  dodge::MavState s;
-  s.t_s = t;
-  s.x.segment<3>(dodge::kPx) = now.p_w;
-  if (has_before && has_after) s.x.segment<3>(dodge::kVx) = (after.p_w - before.p_w) / 0.1;
-  const dodge::EulerZyx e = dodge::euler_from_quaternion(now.q_wb);
-  s.x[dodge::kPhi] = e.roll;
-  s.x[dodge::kTheta] = e.pitch;
-  s.x[dodge::kPsi] = e.yaw;
-  s.gamma.setZero();
-  s.gamma.block<3, 3>(0, 0) = now.sigma_p_w;
-  s.gamma.block<3, 3>(3, 3) = dodge::Mat3::Identity() * 0.05 * 0.05;
-  s.gamma.block<3, 3>(6, 6) = dodge::Mat3::Identity() * std::pow(dodge::deg_to_rad(0.5), 2);
-  return s;
 }
 
 struct Frame {
@@ -223,8 +201,10 @@ int main(int argc, char** argv) {
       const double elapsed_s = ns_to_ms(begin - start_ns) * 1e-3;
       const long loop = static_cast<long>(elapsed_s / loop_length_s);
       const double t = frames[0].t_s + elapsed_s;
-      const dodge::MavState state =
-          state_from_poses(sequence.poses(), t - static_cast<double>(loop) * loop_length_s);
+      // The loop is one frame period longer than the poses cover: hold the last pose there.
+      const double t_in_loop =
+          std::min(t - static_cast<double>(loop) * loop_length_s, frames.back().t_s);
+      const dodge::MavState state = dodge::port::state_from_poses(sequence.poses(), t_in_loop);
       dodge::MavState shifted = state;
       shifted.t_s = t;
       std::int64_t locked, done;

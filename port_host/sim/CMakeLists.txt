@@ -4,6 +4,9 @@
 add_library(dodge_sim STATIC
   scene.cpp
   ray_intersect.cpp
+  plane_raster.cpp
+  object_raster.cpp
+  pixel_random.cpp
   depth_noise.cpp
   depth_renderer.cpp
 )

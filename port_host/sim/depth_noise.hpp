@@ -5,11 +5,13 @@
 // D435 has B = 0.05 m and about 0.08 px), plus random dropouts and missing data in the band
 // next to depth discontinuities, where only one imager sees the background.
 //
-// The random numbers are drawn from std::mt19937_64 (whose output the standard fixes) through
-// our own uniform and Box-Muller transforms, not the std:: distributions (whose algorithms
-// differ between standard libraries), so one seed renders the same image on every build.
+// The random numbers: one key per frame drawn from the caller's std::mt19937_64 (whose output
+// the standard fixes), then one 64-bit value per pixel from pixel_random.hpp's counter-based
+// generator, split into a 16-bit uniform for the edge dropout, a 24-bit uniform for the
+// random dropout and 24 bits for the Gaussian (a tabulated inverse CDF). Integer arithmetic
+// and a table: one seed renders the same image on every build, and cheaply (the simulator
+// renders 60 frames of 848 x 480 per simulated second).
 #include <cstdint>
-#include <random>
 
 namespace dodge::sim {
 
@@ -28,11 +30,27 @@ struct DepthNoise {
   double sigma_m(double z_m, double f_px) const { return z_m * z_m * subpixel / (f_px * baseline_m); }
 };
 
-// Uniform in [0, 1) with 53 random bits.
-inline double uniform01(std::mt19937_64& rng) {
-  return static_cast<double>(rng() >> 11) * (1.0 / 9007199254740992.0);
+bool valid(const DepthNoise& noise);
+
+// The measured image (w x h): depth_mm[i] from exact_m[i] (+inf = no hit: 0), with the noise
+// model applied using `key`'s random numbers (pixel i uses pixel_random(key, i)) when
+// noise.enabled, else rounded to mm. The noise: a valid hit reads 0 when out of range, in the
+// band of edge_band_px pixels on the far side of a horizontal or vertical depth edge (with
+// edge_dropout_prob), or at random (dropout_prob); otherwise z + sigma_z * N(0, 1).
+// Scratch: band w x h bytes, edge_scratch w doubles. Returns the number of valid hits the
+// noise set to 0, and the number of hits in `hits`.
+int measure_depth(const double* exact_m, int w, int h, const DepthNoise& noise, double f_px,
+                  std::uint64_t key, std::uint8_t* band, double* edge_scratch,
+                  std::uint16_t* depth_mm, int& hits);
+
+// Metres to millimetres, rounded half away from zero; 0 for no data (non-positive, NaN, or
+// beyond 65.535 m), at least 1 for a valid depth. x + 0.5 truncated equals std::lround(x)
+// for x >= 0.5 (no carry past an integer: the sum is exact or rounds within its binade), and
+// below that both end at the floor of 1.
+inline std::uint16_t to_mm(double z_m) {
+  if (!(z_m > 0.0) || z_m > 65.535) return 0;
+  const long mm = static_cast<long>(z_m * 1000.0 + 0.5);
+  return static_cast<std::uint16_t>(mm < 1 ? 1 : (mm > 65535 ? 65535 : mm));
 }
-// Standard normal (Box-Muller, one value per call).
-double standard_normal(std::mt19937_64& rng);
 
 }  // namespace dodge::sim

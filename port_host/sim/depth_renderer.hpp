@@ -14,6 +14,11 @@
 //   std::mt19937_64 rng(seed);
 //   sim::render(scene, intrinsics, pose, noise, rng, image);   // image.view() -> detector
 // render() allocates nothing once the image has its size.
+//
+// How: the planes row by row (plane_raster.hpp), then each other primitive over its screen
+// bounds (object_raster.hpp), both as a z-buffer over exact depths; then the measurement
+// (depth_noise.hpp). The result is what casting every pixel's ray at every primitive
+// (ray_intersect.hpp) gives, which the tests check.
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -65,6 +70,8 @@ class DepthImage {
   std::vector<double> exact_m_;
   std::vector<std::int16_t> label_;
   std::vector<std::uint8_t> edge_band_;  // scratch: pixels beside a depth edge
+  std::vector<double> edge_rows_;        // scratch: a row of edge flags
+  std::vector<double> ray_a_, ray_b_;     // scratch: per-column and per-row ray directions
 };
 
 // Renders `scene` into `out` (whose size must be set). InvalidInput, `out` unchanged, when the

@@ -118,15 +118,20 @@ PreparedPrimitive prepare(const Primitive& primitive, const Vec3& ray_origin_w) 
 }
 
 double intersect(const PreparedPrimitive& p, const Vec3& dir_w, double t_min) {
+  if (p.kind == PrimitiveKind::Plane) return intersect_plane(p, dir_w, t_min);
+  return intersect_in_object_frame(p, p.to_local * dir_w, t_min);
+}
+
+double intersect_in_object_frame(const PreparedPrimitive& p, const Vec3& d, double t_min) {
   switch (p.kind) {
     case PrimitiveKind::Plane:
-      return intersect_plane(p, dir_w, t_min);
+      return kNoHit;
     case PrimitiveKind::Box:
-      return intersect_box(p, p.to_local * dir_w, t_min);
+      return intersect_box(p, d, t_min);
     case PrimitiveKind::Ellipsoid:
-      return intersect_ellipsoid(p, p.to_local * dir_w, t_min);
+      return intersect_ellipsoid(p, d, t_min);
     case PrimitiveKind::Cylinder:
-      return intersect_cylinder(p, dir_w, t_min);
+      return intersect_cylinder(p, d, t_min);  // to_local is the identity
   }
   return kNoHit;
 }

@@ -25,6 +25,12 @@ struct PreparedPrimitive {
 PreparedPrimitive prepare(const Primitive& primitive, const Vec3& ray_origin_w);
 
 // The smallest t > t_min where the ray origin + t * dir_w meets the primitive, or kNoHit.
+// One ray at a time: the tests' reference renderer; the renderer itself rasterises
+// (plane_raster.hpp, object_raster.hpp).
 double intersect(const PreparedPrimitive& p, const Vec3& dir_w, double t_min);
+
+// The same for a box, ellipsoid or cylinder, with the direction already in the object frame
+// (to_local * dir_w).
+double intersect_in_object_frame(const PreparedPrimitive& p, const Vec3& dir_local, double t_min);
 
 }  // namespace dodge::sim

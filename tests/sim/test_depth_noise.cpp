@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "sim/depth_renderer.hpp"
 
@@ -102,4 +103,70 @@ TEST_CASE("noise: data goes missing beside depth edges and beyond the range limi
   REQUIRE(render(scene, kK, level_camera(), noise, rng, image) == Status::Ok);
   CHECK(image.depth_mm(10, 240) == 0);  // the wall at 6 m is beyond range
   CHECK(image.depth_mm(424, 240) > 0);
+}
+
+namespace {
+
+// The band's definition, pixel by pixel: beside every horizontal and vertical depth edge of the
+// exact depth, edge_band_px pixels on the far side.
+std::vector<std::uint8_t> reference_band(const DepthImage& image, int band_px, double ratio) {
+  const int w = image.width(), h = image.height();
+  std::vector<std::uint8_t> band(static_cast<std::size_t>(w) * h, 0);
+  auto edge = [&](double a, double b) {
+    if (std::isinf(a) != std::isinf(b)) return true;
+    if (std::isinf(a)) return false;
+    return std::abs(a - b) > ratio * std::min(a, b);
+  };
+  auto mark = [&](int u, int v) {
+    if (u >= 0 && u < w && v >= 0 && v < h) band[static_cast<std::size_t>(v) * w + u] = 1;
+  };
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) {
+      const double d = image.exact_depth_m(u, v);
+      if (u + 1 < w && edge(d, image.exact_depth_m(u + 1, v))) {
+        const bool far = image.exact_depth_m(u + 1, v) > d;
+        for (int k = 0; k < band_px; ++k) mark(far ? u + 1 + k : u - k, v);
+      }
+      if (v + 1 < h && edge(d, image.exact_depth_m(u, v + 1))) {
+        const bool far = image.exact_depth_m(u, v + 1) > d;
+        for (int k = 0; k < band_px; ++k) mark(u, far ? v + 1 + k : v - k);
+      }
+    }
+  return band;
+}
+
+}  // namespace
+
+TEST_CASE("noise: the missing data is exactly the band beside the depth edges") {
+  Scene scene;
+  scene.add_room(-1, 8, -4, 4, 3);
+  scene.add_person(3.0, 0.5);
+  scene.add_person(2.0, -0.4);
+  scene.add_box(Vec3(4.0, -1.5, 0.5), Vec3(0.6, 0.8, 1.0), 0.4);
+  scene.add_cylinder(5.0, 1.5, 0.0, 0.3, 2.0);
+  auto band_px = GENERATE(0, 1, 2, 3);
+  DepthNoise noise;
+  noise.enabled = true;
+  noise.subpixel = 0.0;  // exact depth where not dropped
+  noise.dropout_prob = 0.0;
+  noise.edge_dropout_prob = 1.0;
+  noise.edge_band_px = band_px;
+  DepthImage image(848, 480);
+  std::mt19937_64 rng(8);
+  RenderInfo info;
+  REQUIRE(render(scene, kK, level_camera(), noise, rng, image, info) == Status::Ok);
+  const auto band = reference_band(image, band_px, noise.edge_jump_ratio);
+  int wrong = 0, dropped = 0;
+  for (int v = 0; v < 480; ++v)
+    for (int u = 0; u < 848; ++u) {
+      const double z = image.exact_depth_m(u, v);
+      const bool hit = std::isfinite(z);
+      const bool in_band = band[static_cast<std::size_t>(v) * 848 + u] != 0;
+      const int expected = !hit || in_band || z > noise.max_range_m ? 0 : to_mm(z);
+      wrong += image.depth_mm(u, v) != expected;
+      dropped += hit && image.depth_mm(u, v) == 0;
+    }
+  CHECK(wrong == 0);
+  CHECK(info.pixels_dropped == dropped);
+  if (band_px > 0) CHECK(dropped > 1000);
 }

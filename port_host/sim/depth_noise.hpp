@@ -6,11 +6,12 @@
 // next to depth discontinuities, where only one imager sees the background.
 //
 // The random numbers: one key per frame drawn from the caller's std::mt19937_64 (whose output
-// the standard fixes), then one 64-bit value per pixel from pixel_random.hpp's counter-based
-// generator, split into a 16-bit uniform for the edge dropout, a 24-bit uniform for the
-// random dropout and 24 bits for the Gaussian (a tabulated inverse CDF). Integer arithmetic
-// and a table: one seed renders the same image on every build, and cheaply (the simulator
-// renders 60 frames of 848 x 480 per simulated second).
+// the standard fixes), then pixel_random.hpp's counter-based generator: 24 bits per pixel for
+// the Gaussian (a tabulated inverse CDF; two pixels per 64-bit value), 16 bits for the edge
+// dropout of a pixel in the band, and the random dropouts as geometric gaps between them (one
+// value per dropped pixel, not one per pixel). Integer arithmetic and a table: one seed
+// renders the same image on every build, and cheaply (the simulator renders 60 frames of
+// 848 x 480 per simulated second).
 #include <cstdint>
 
 namespace dodge::sim {
@@ -33,7 +34,7 @@ struct DepthNoise {
 bool valid(const DepthNoise& noise);
 
 // The measured image (w x h): depth_mm[i] from exact_m[i] (+inf = no hit: 0), with the noise
-// model applied using `key`'s random numbers (pixel i uses pixel_random(key, i)) when
+// model applied using `key`'s random numbers (the streams of depth_noise.cpp) when
 // noise.enabled, else rounded to mm. The noise: a valid hit reads 0 when out of range, in the
 // band of edge_band_px pixels on the far side of a horizontal or vertical depth edge (with
 // edge_dropout_prob), or at random (dropout_prob); otherwise z + sigma_z * N(0, 1).

@@ -62,19 +62,21 @@ VerticalExtent vertical_extent(const DepthImageView& image, const UDepthMap& map
                                int u_right, double range_lo_m, double range_hi_m,
                                const double* scales, const DetectorParams& params,
                                int* window_mm, int* row_counts) {
-  // The range window as a depth window per column, so the pixel loop compares integers.
+  // The range window as a depth window per column, so the pixel loop compares integers; lower
+  // and upper bounds in separate arrays, so the loop vectorises.
+  int* lo = window_mm;
+  int* hi = window_mm + image.width;
   for (int u = u_left; u <= u_right; ++u) {
-    window_mm[2 * u] = std::max(1, static_cast<int>(std::ceil(1000.0 * range_lo_m / scales[u])));
-    window_mm[2 * u + 1] = std::min(65535, static_cast<int>(std::floor(1000.0 * range_hi_m / scales[u])));
+    lo[u] = std::max(1, static_cast<int>(std::ceil(1000.0 * range_lo_m / scales[u])));
+    hi[u] = std::min(65535, static_cast<int>(std::floor(1000.0 * range_hi_m / scales[u])));
   }
-  const int* window = window_mm;
   for (int v = 0; v < image.height; ++v) {
     const std::uint16_t* row = image.data + static_cast<long>(v) * image.stride;
     const std::uint8_t* bins = map.pixel_bins_row(v);
     int n = 0;
     for (int u = u_left; u <= u_right; ++u) {
       const int mm = row[u];
-      n += (mm >= window[2 * u]) & (mm <= window[2 * u + 1]) & (bins[u] != DepthBins::kOutside);
+      n += (mm >= lo[u]) & (mm <= hi[u]) & (bins[u] != DepthBins::kOutside);
     }
     row_counts[v] = n;
   }

@@ -58,7 +58,8 @@ struct VerticalExtent {
 // Eq. 3's grouping: rows of the columns [u_left, u_right] with enough pixels whose horizontal
 // range is in [range_lo_m, range_hi_m], among the pixels the U-map counted (not the ground);
 // see DetectorParams, vertical extent. `scales` are the
-// column_range_scales; window_mm (2 x image.width) and row_counts (image.height) are scratch.
+// column_range_scales; window_mm (2 x image.width: lower bounds, then upper bounds) and
+// row_counts (image.height) are scratch.
 VerticalExtent vertical_extent(const DepthImageView& image, const UDepthMap& map, int u_left,
                                int u_right, double range_lo_m, double range_hi_m,
                                const double* scales, const DetectorParams& params,

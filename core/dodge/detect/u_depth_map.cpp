@@ -54,7 +54,6 @@ void UDepthMap::build(const DepthImageView& image, const DepthBins& bins,
         bin_row[u] = b;
         if (b == DepthBins::kOutside) continue;
         ++counts[(u >> shift) * nbins + b];
-        ++in_range;
       }
       continue;
     }
@@ -63,9 +62,10 @@ void UDepthMap::build(const DepthImageView& image, const DepthBins& bins,
       bin_row[u] = b;
       if (b == DepthBins::kOutside) continue;
       ++counts[(u >> shift) * nbins + b];
-      ++in_range;
     }
   }
+  // Every in-range pixel was counted once (cheaper than a counter in the pixel loops).
+  for (int i = 0; i < columns_ * bins_; ++i) in_range += counts[i];
   pixels_in_range_ = in_range;
 
   // Eq. 1, per column group; capped because no surface can show more rows than the image has.

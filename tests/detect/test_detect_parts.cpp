@@ -134,3 +134,49 @@ TEST_CASE("uncertainty covers the measured error of noisy detections", "[propert
     }
   CHECK(checked == 9);
 }
+
+TEST_CASE("a box cut at the top or bottom: its position covariance covers its height") {
+  DetectorParams p;
+  const Mat3 none = cut_box_covariance_b(false, p);
+  const Mat3 cut = cut_box_covariance_b(true, p);
+  CHECK(none.isZero());
+  CHECK(cut(2, 2) == p.cut_position_sigma_m * p.cut_position_sigma_m);
+  CHECK(cut(0, 0) == 0.0);  // the depth is measured, cut or not
+  CHECK(cut(1, 1) == 0.0);
+
+  // A person close to the camera shows neither head nor feet: the centre of its visible rows is
+  // not its centre, and the reported covariance must say so (all three axes checked).
+  const CameraIntrinsics k = d435_848x480();
+  auto detector = std::make_unique<UDepthDetector>();
+  for (double range : {1.0, 1.3}) {
+    sim::Scene scene;
+    add_far_room(scene);
+    const Placement place{range, 0.0};
+    add_person(scene, place);
+    const auto frame = render_frame(scene, k, 848, 480, camera_pose(), true, 32);
+    DetectionList out;
+    REQUIRE(detector->detect(frame->image.view(), k, frame->pose, out) == Status::Ok);
+    const Detection* d = nearest_obstacle(out, place.center_w());
+    REQUIRE(d != nullptr);
+    REQUIRE(d->touches_image_border);
+    const Vec3 e = d->p_w - place.center_w();
+    const double mahalanobis = std::sqrt(e.dot(d->sigma_p_w.ldlt().solve(e)));
+    INFO("range " << range << " error " << e.transpose() << " mahalanobis " << mahalanobis);
+    CHECK(std::abs(e.z()) > 0.05);  // the cut biases the height: the case this covers
+    CHECK(mahalanobis < 3.4);
+    CHECK(std::sqrt(d->sigma_p_w(2, 2)) >= p.cut_position_sigma_m);
+    CHECK(std::sqrt(d->sigma_p_w(1, 1)) < 0.1);  // not cut at the sides
+  }
+  // Fully in view: no inflation.
+  sim::Scene scene;
+  add_far_room(scene);
+  const Placement place{3.0, 0.0};
+  add_person(scene, place);
+  const auto frame = render_frame(scene, k, 848, 480, camera_pose(), true, 33);
+  DetectionList out;
+  REQUIRE(detector->detect(frame->image.view(), k, frame->pose, out) == Status::Ok);
+  const Detection* d = nearest_obstacle(out, place.center_w());
+  REQUIRE(d != nullptr);
+  CHECK_FALSE(d->touches_image_border);
+  CHECK(std::sqrt(d->sigma_p_w(2, 2)) < 0.1);
+}

@@ -107,6 +107,7 @@ TEST_CASE("invalid parameters make every detect() fail") {
   SECTION("unordered quantiles") { p.front_quantile = 0.99; }
   SECTION("column group not a power of two") { p.column_group = 3; }
   SECTION("NaN floor") { p.depth_sigma_floor_m = std::numeric_limits<double>::quiet_NaN(); }
+  SECTION("negative cut-box sigma") { p.cut_position_sigma_m = -0.1; }
   auto detector = std::make_unique<UDepthDetector>(p);
   CHECK(detector->configuration_status() == Status::InvalidInput);
   const auto frame = person_frame(false);

@@ -21,6 +21,11 @@ Mat3 position_covariance_b(const Vec3& p_b, const CameraIntrinsics& k, const Det
   return sigma;
 }
 
+Mat3 cut_box_covariance_b(bool cut_vertical, const DetectorParams& p) {
+  const double s = cut_vertical ? p.cut_position_sigma_m : 0.0;
+  return Vec3(0.0, 0.0, s * s).asDiagonal();
+}
+
 Mat3 size_covariance_b(const Vec3& p_b, const CameraIntrinsics& k, const DetectorParams& p) {
   const double x = p_b.x();
   const double sigma_l =

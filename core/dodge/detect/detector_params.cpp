@@ -40,7 +40,8 @@ Status validate(const DetectorParams& p) {
                         finite_positive(p.lateral_sigma_floor_m) &&
                         finite_positive(p.size_sigma_floor_m) &&
                         finite_non_negative(p.size_sigma_gain) &&
-                        finite_non_negative(p.size_pixel_sigma_px);
+                        finite_non_negative(p.size_pixel_sigma_px) &&
+                        finite_non_negative(p.cut_position_sigma_m);
   return (ground_ok && group_ok && poi_ok && filter_ok && extent_ok && flags_ok && sigma_ok)
              ? Status::Ok
              : Status::InvalidInput;

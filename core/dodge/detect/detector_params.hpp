@@ -88,6 +88,12 @@ struct DetectorParams {
   double size_sigma_floor_m = 0.05;
   double size_sigma_gain = 2.0;         // thickness: gain * sigma_z(d); width, height: pixels
   double size_pixel_sigma_px = 3.0;
+  // A box cut by the top or bottom image border is centred on its visible rows, not on the
+  // obstacle (a person near the camera shows no feet: its centre reads ~0.35 m high): this
+  // sigma is added to its vertical position, so the tracker leans on its motion model there
+  // (harness, lab_two_walkers: track position RMSE 0.51 -> 0.39 m with it; the tracks' z had
+  // followed the cut and grown a z velocity their coasting extrapolated).
+  double cut_position_sigma_m = 0.5;
 };
 
 // Ok when every field is finite and in range (near < far <= 10 m, bins positive and at most

@@ -209,12 +209,13 @@ bool UDepthDetector::measure(const DepthImageView& image, const CameraIntrinsics
   d.d_bottom_m = bins_.upper_m(region.bin_bottom);
   d.pixel_count = static_cast<int>(total);
   const int m = params_.border_margin_px;
-  d.touches_image_border = u_l <= m || u_r >= image.width - 1 - m || rows.v_top <= m ||
-                           rows.v_bottom >= image.height - 1 - m;
+  const bool cut_vertical = rows.v_top <= m || rows.v_bottom >= image.height - 1 - m;
+  d.touches_image_border = u_l <= m || u_r >= image.width - 1 - m || cut_vertical;
   d.touches_range_limit = region.bin_top == 0 || region.bin_bottom == map_.bins() - 1;
 
-  to_world(position_covariance_b(d.p_b, k, params_), size_covariance_b(d.p_b, k, params_), pose,
-           d);  // eq. 4
+  const Mat3 sigma_p_b =
+      position_covariance_b(d.p_b, k, params_) + cut_box_covariance_b(cut_vertical, params_);
+  to_world(sigma_p_b, size_covariance_b(d.p_b, k, params_), pose, d);  // eq. 4
   d.structure = d.size_w.x() > params_.structure_min_thickness_m ||
                 d.size_w.y() > params_.structure_min_width_m ||
                 d.size_w.z() > params_.structure_min_height_m;

@@ -47,6 +47,7 @@ template <class V> void visit(V& v, DetectorParams& p) {
   v("size_sigma_floor_m", p.size_sigma_floor_m);
   v("size_sigma_gain", p.size_sigma_gain);
   v("size_pixel_sigma_px", p.size_pixel_sigma_px);
+  v("cut_position_sigma_m", p.cut_position_sigma_m);
 }
 
 template <class V> void visit(V& v, TrackerParams& p) {

@@ -148,35 +148,34 @@ TEST_CASE("a box cut at the top or bottom: its position covariance covers its he
   // not its centre, and the reported covariance must say so (all three axes checked).
   const CameraIntrinsics k = d435_848x480();
   auto detector = std::make_unique<UDepthDetector>();
-  for (double range : {1.0, 1.3}) {
+  // The detection of a person straight ahead at `range` and its error.
+  auto detect_person = [&](double range, unsigned seed, Detection& d, Vec3& error) {
     sim::Scene scene;
     add_far_room(scene);
     const Placement place{range, 0.0};
     add_person(scene, place);
-    const auto frame = render_frame(scene, k, 848, 480, camera_pose(), true, 32);
+    const auto frame = render_frame(scene, k, 848, 480, camera_pose(), true, seed);
     DetectionList out;
     REQUIRE(detector->detect(frame->image.view(), k, frame->pose, out) == Status::Ok);
-    const Detection* d = nearest_obstacle(out, place.center_w());
-    REQUIRE(d != nullptr);
-    REQUIRE(d->touches_image_border);
-    const Vec3 e = d->p_w - place.center_w();
-    const double mahalanobis = std::sqrt(e.dot(d->sigma_p_w.ldlt().solve(e)));
+    const Detection* found = nearest_obstacle(out, place.center_w());
+    REQUIRE(found != nullptr);
+    d = *found;
+    error = d.p_w - place.center_w();
+  };
+  Detection d;
+  Vec3 e;
+  for (double range : {1.0, 1.3}) {
+    detect_person(range, 32, d, e);
+    REQUIRE(d.touches_image_border);
+    const double mahalanobis = std::sqrt(e.dot(d.sigma_p_w.ldlt().solve(e)));
     INFO("range " << range << " error " << e.transpose() << " mahalanobis " << mahalanobis);
     CHECK(std::abs(e.z()) > 0.05);  // the cut biases the height: the case this covers
     CHECK(mahalanobis < 3.4);
-    CHECK(std::sqrt(d->sigma_p_w(2, 2)) >= p.cut_position_sigma_m);
-    CHECK(std::sqrt(d->sigma_p_w(1, 1)) < 0.1);  // not cut at the sides
+    CHECK(std::sqrt(d.sigma_p_w(2, 2)) >= p.cut_position_sigma_m);
+    CHECK(std::sqrt(d.sigma_p_w(1, 1)) < 0.1);  // not cut at the sides
   }
   // Fully in view: no inflation.
-  sim::Scene scene;
-  add_far_room(scene);
-  const Placement place{3.0, 0.0};
-  add_person(scene, place);
-  const auto frame = render_frame(scene, k, 848, 480, camera_pose(), true, 33);
-  DetectionList out;
-  REQUIRE(detector->detect(frame->image.view(), k, frame->pose, out) == Status::Ok);
-  const Detection* d = nearest_obstacle(out, place.center_w());
-  REQUIRE(d != nullptr);
-  CHECK_FALSE(d->touches_image_border);
-  CHECK(std::sqrt(d->sigma_p_w(2, 2)) < 0.1);
+  detect_person(3.0, 33, d, e);
+  CHECK_FALSE(d.touches_image_border);
+  CHECK(std::sqrt(d.sigma_p_w(2, 2)) < 0.1);
 }

@@ -45,6 +45,8 @@ NormalTable::NormalTable() {
     step_[j] = (x1 - x0) * cell_frac;
     base_[j] = x0 + 0.5 * step_[j];
   }
+  for (std::uint32_t k = 0; k < (kExactCells << kFractionBits); ++k)
+    lower_tail_[k] = inverse_normal_cdf((static_cast<double>(k) + 0.5) * (1.0 / 16777216.0));
 }
 
 const NormalTable& NormalTable::instance() {
@@ -52,8 +54,10 @@ const NormalTable& NormalTable::instance() {
   return table;
 }
 
-double NormalTable::tail(std::uint32_t bits24) {
-  return inverse_normal_cdf((static_cast<double>(bits24) + 0.5) * (1.0 / 16777216.0));
+double NormalTable::tail(std::uint32_t bits24) const {
+  // inverse_normal_cdf(p) = -inverse_normal_cdf(1 - p), and 1 - p is value 2^24 - 1 - bits24's p.
+  if (bits24 < (kExactCells << kFractionBits)) return lower_tail_[bits24];
+  return -lower_tail_[(1u << 24) - 1u - bits24];
 }
 
 }  // namespace dodge::sim

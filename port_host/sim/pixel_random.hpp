@@ -30,8 +30,9 @@ double inverse_normal_cdf(double p);
 
 // A standard normal value from 24 uniform bits: the inverse normal CDF at
 // p = (bits + 0.5) / 2^24, interpolated linearly in 4096 cells (exact at the cell edges), and
-// computed exactly in the kExactCells outermost cells at each end (|x| > 2.88, 1 pixel in 256),
-// where the curve bends too much for a chord. Error (tests/sim/test_pixel_random.cpp): below
+// exact in the kExactCells outermost cells at each end (|x| > 2.88, 1 pixel in 256), where the
+// curve bends too much for a chord: tabulated per value there (inverse_normal_cdf() at build
+// time; the upper tail by symmetry), as computing them took 4 % of a simulation. Error (tests/sim/test_pixel_random.cpp): below
 // 5e-4 anywhere, 3e-6 for |x| < 1.86. |x| <= 5.42.
 class NormalTable {
  public:
@@ -51,10 +52,12 @@ class NormalTable {
   static constexpr int kFractionBits = 24 - kCellBits;
   static constexpr std::uint32_t kExactCells = 8;
   NormalTable();
-  static double tail(std::uint32_t bits24);
+  double tail(std::uint32_t bits24) const;
   // Within cell j: x = base_[j] + step_[j] * frac, frac the low bits (the cell's midpoints).
   double base_[kCells]{};
   double step_[kCells]{};
+  // The lower tail's values: lower_tail_[k] for bits24 = k < kExactCells cells.
+  double lower_tail_[kExactCells << kFractionBits]{};
 };
 
 }  // namespace dodge::sim

@@ -97,12 +97,10 @@ class DropoutGaps {
       : log_keep_(std::log1p(-p)), never_(p <= 0.0), counter_(key ^ kGapStream), limit_(pixels) {
     next_ = never_ ? limit_ : gap();
   }
-  // True when pixel i (visited in increasing order, each once) is dropped.
-  bool dropped(std::int64_t i) {
-    if (i != next_) return false;
-    next_ += 1 + gap();
-    return true;
-  }
+  // The next dropped pixel index (pixels are visited in increasing order); advance() moves on
+  // to the one after.
+  std::int64_t next() const { return next_; }
+  void advance() { next_ += 1 + gap(); }
 
  private:
   std::int64_t gap() {
@@ -128,56 +126,99 @@ struct RowNoise {
   bool in_encodable_range = false;
 };
 
-// One pixel: 0 (no hit, dropped) or its noisy depth in mm, from its 24 Gaussian bits.
-inline void measure_pixel(const double* exact_m, const std::uint8_t* band, int i,
-                          std::uint32_t bits, const RowNoise& rn, DropoutGaps& gaps,
-                          std::uint16_t* depth_mm, int& hit, int& dropped) {
-  const bool random_drop = gaps.dropped(i);
-  const double z = exact_m[i];
-  if (!(z < kNoHitDepth)) {
-    depth_mm[i] = 0;
-    return;
-  }
-  ++hit;
-  const bool edge_drop =
-      band[i] != 0 &&
-      static_cast<std::uint32_t>(pixel_random(rn.key ^ kEdgeStream, i) >> 48) < rn.edge_threshold;
-  if (z < rn.z_min || z > rn.z_max || edge_drop || random_drop) {
-    depth_mm[i] = 0;
-    ++dropped;
-    return;
-  }
-  const double z_noisy = z + rn.sigma_per_z2 * (z * z) * rn.normal->normal(bits);
-  if (rn.in_encodable_range) {
-    depth_mm[i] = static_cast<std::uint16_t>(static_cast<std::int32_t>(z_noisy * 1000.0 + 0.5));
-    return;
-  }
-  depth_mm[i] = to_mm(z_noisy);
-}
+// Row scratch of measure_row().
+struct RowScratch {
+  double* normals;      // w
+  double* hit;          // w: 1 for a hit (a double, so the depth loop vectorises)
+  std::int32_t* mm;     // w
+};
 
-// Pixels [i0, i0 + w) with the noise model; returns the dropped ones, counts hits. Pixels 2j
-// and 2j + 1 take the high and the middle 24 bits of pixel_random(key, j).
-int measure_row(const double* exact_m, const std::uint8_t* band, int i0, int w,
-                const RowNoise& rn, DropoutGaps& gaps, std::uint16_t* depth_mm, int& hits) {
-  int dropped = 0, hit = 0;
-  int i = i0;
-  const int end = i0 + w;
-  auto bits_of = [](std::uint64_t r, int odd) {
-    return static_cast<std::uint32_t>(odd ? (r >> 16) & 0xFFFFFFu : r >> 40);
-  };
-  if (i & 1) {
-    measure_pixel(exact_m, band, i, bits_of(pixel_random(rn.key, i >> 1), 1), rn, gaps, depth_mm,
-                  hit, dropped);
-    ++i;
+// Pixels [i0, i0 + w) with the noise model; returns the dropped ones, counts hits. In passes
+// over the row: the Gaussians (scalar: hash and table; pixels 2j and 2j + 1 take the high and
+// the middle 24 bits of pixel_random(key, j)); the noisy depths of the pixels in
+// [z_min, z_max] (branch-free: the loop vectorises); then the sparse dropouts: the band's edge
+// dropouts (band bytes set to 2 when dropped: the row's band is final) and the random ones
+// from the gaps.
+int measure_row(const double* exact_m, std::uint8_t* band, int i0, int w, const RowNoise& rn,
+                DropoutGaps& gaps, const RowScratch& scratch, std::uint16_t* depth_mm,
+                int& hits) {
+  const double* z = exact_m + i0;
+  std::uint8_t* b = band + i0;
+  std::uint16_t* out = depth_mm + i0;
+  double* __restrict normals = scratch.normals;
+  double* __restrict hit_flag = scratch.hit;
+  std::int32_t* __restrict mm = scratch.mm;
+  const NormalTable& table = *rn.normal;
+  auto middle = [](std::uint64_t r) { return static_cast<std::uint32_t>((r >> 16) & 0xFFFFFFu); };
+  auto high = [](std::uint64_t r) { return static_cast<std::uint32_t>(r >> 40); };
+  int u = 0;
+  if (i0 & 1) {
+    normals[0] = table.normal(middle(pixel_random(rn.key, static_cast<std::uint64_t>(i0) >> 1)));
+    u = 1;
   }
-  for (; i + 1 < end; i += 2) {
-    const std::uint64_t r = pixel_random(rn.key, static_cast<std::uint64_t>(i) >> 1);
-    measure_pixel(exact_m, band, i, bits_of(r, 0), rn, gaps, depth_mm, hit, dropped);
-    measure_pixel(exact_m, band, i + 1, bits_of(r, 1), rn, gaps, depth_mm, hit, dropped);
+  for (; u + 1 < w; u += 2) {
+    const std::uint64_t r = pixel_random(rn.key, static_cast<std::uint64_t>(i0 + u) >> 1);
+    normals[u] = table.normal(high(r));
+    normals[u + 1] = table.normal(middle(r));
   }
-  if (i < end)
-    measure_pixel(exact_m, band, i, bits_of(pixel_random(rn.key, i >> 1), 0), rn, gaps, depth_mm,
-                  hit, dropped);
+  if (u < w) normals[u] = table.normal(high(pixel_random(rn.key, static_cast<std::uint64_t>(i0 + u) >> 1)));
+
+  const double z_min = rn.z_min, z_max = rn.z_max, s = rn.sigma_per_z2;
+  int hit = 0, kept = 0;
+  if (rn.in_encodable_range) {
+    for (int k = 0; k < w; ++k) {
+      const double zk = z[k];
+      const double keep = (zk >= z_min ? 1.0 : 0.0) * (zk <= z_max ? 1.0 : 0.0);
+      // Kept: z itself (x 1); otherwise 0, also for +inf (clamped to z_max first, x 0).
+      const double zc = (zk <= z_max ? zk : z_max) * keep;
+      // to_mm(z + sigma_z N) without its tests (no noise value leaves (0.5 mm, 65.535 m]):
+      // at least 1 when kept, 0 when not.
+      mm[k] = static_cast<std::int32_t>((zc + s * (zc * zc) * normals[k]) * 1000.0 + keep * 0.5);
+      hit_flag[k] = zk < kNoHitDepth ? 1.0 : 0.0;
+    }
+    for (int k = 0; k < w; ++k) {
+      out[k] = static_cast<std::uint16_t>(mm[k]);
+      kept += mm[k] != 0 ? 1 : 0;
+    }
+    double hits_in_row = 0.0;  // exact: a sum of at most w ones
+    for (int k = 0; k < w; ++k) hits_in_row += hit_flag[k];
+    hit = static_cast<int>(hits_in_row);
+  } else {
+    for (int k = 0; k < w; ++k) {
+      const bool keep = z[k] >= z_min && z[k] <= z_max;
+      out[k] = keep ? to_mm(z[k] + s * (z[k] * z[k]) * normals[k]) : std::uint16_t{0};
+      kept += keep ? 1 : 0;
+      hit += z[k] < kNoHitDepth ? 1 : 0;
+    }
+  }
+  int dropped = hit - kept;  // the hits out of range
+  auto kept_pixel = [&](int k) { return z[k] >= z_min && z[k] <= z_max; };
+  // Edge dropouts: band pixels, eight bytes at a time (zero but beside edges).
+  for (int k = 0; k < w; ++k) {
+    if ((k & 7) == 0 && k + 8 <= w) {
+      std::uint64_t word;
+      std::memcpy(&word, b + k, sizeof word);
+      if (word == 0) {
+        k += 7;
+        continue;
+      }
+    }
+    if (b[k] == 0 || !kept_pixel(k)) continue;
+    const auto draw = static_cast<std::uint32_t>(pixel_random(rn.key ^ kEdgeStream, i0 + k) >> 48);
+    if (draw < rn.edge_threshold) {
+      out[k] = 0;
+      b[k] = 2;
+      ++dropped;
+    }
+  }
+  // Random dropouts of this row.
+  for (std::int64_t i = gaps.next(); i < i0 + w; gaps.advance(), i = gaps.next()) {
+    const int k = static_cast<int>(i - i0);
+    if (kept_pixel(k) && b[k] != 2) {
+      out[k] = 0;
+      ++dropped;
+    }
+  }
   hits += hit;
   return dropped;
 }
@@ -185,8 +226,10 @@ int measure_row(const double* exact_m, const std::uint8_t* band, int i0, int w,
 }  // namespace
 
 int measure_depth(const double* exact_m, int w, int h, const DepthNoise& noise, double f_px,
-                  std::uint64_t key, std::uint8_t* band, double* edge_scratch,
-                  std::uint16_t* depth_mm, int& hits) {
+                  std::uint64_t key, std::uint8_t* band, double* row_scratch,
+                  std::int32_t* int_scratch, std::uint16_t* depth_mm, int& hits) {
+  double* edge_flags = row_scratch;
+  const RowScratch scratch{row_scratch + w, row_scratch + 2 * w, int_scratch};
   const int pixels = w * h;
   hits = 0;
   if (!noise.enabled) {
@@ -230,10 +273,12 @@ int measure_depth(const double* exact_m, int w, int h, const DepthNoise& noise, 
   for (int s = 0; s < h + lag; ++s) {
     if (s < h && n > 0) {
       clear_band_row(s + n);
-      mark_row_edges(exact_m, w, h, s, noise, band, edge_scratch);
+      mark_row_edges(exact_m, w, h, s, noise, band, edge_flags);
     }
     const int r = s - lag;
-    if (r >= 0) dropped += measure_row(exact_m, band, static_cast<int>(r * ws), w, rn, gaps, depth_mm, hits);
+    if (r >= 0)
+      dropped += measure_row(exact_m, band, static_cast<int>(r * ws), w, rn, gaps, scratch,
+                             depth_mm, hits);
   }
   return dropped;
 }

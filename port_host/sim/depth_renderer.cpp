@@ -18,7 +18,8 @@ void DepthImage::resize(int width, int height) {
   exact_m_.assign(n, kNoHit);
   label_.assign(n, -1);
   edge_band_.assign(n, 0);
-  edge_rows_.assign(static_cast<std::size_t>(width_), 0.0);
+  noise_rows_.assign(3 * static_cast<std::size_t>(width_), 0.0);
+  noise_ints_.assign(static_cast<std::size_t>(width_), 0);
   ray_a_.assign(static_cast<std::size_t>(width_), 0.0);
   ray_b_.assign(static_cast<std::size_t>(height_), 0.0);
 }
@@ -67,7 +68,7 @@ Status render(const Scene& scene, const CameraIntrinsics& k, const PoseEstimate&
   const std::uint64_t key = noise.enabled ? rng() : 0;
   info.pixels_dropped =
       measure_depth(out.exact_m_.data(), w, h, noise, k.fx, key, out.edge_band_.data(),
-                    out.edge_rows_.data(), out.depth_mm_.data(), info.pixels_hit);
+                    out.noise_rows_.data(), out.noise_ints_.data(), out.depth_mm_.data(), info.pixels_hit);
   return Status::Ok;
 }
 

@@ -170,3 +170,30 @@ TEST_CASE("noise: the missing data is exactly the band beside the depth edges") 
   CHECK(info.pixels_dropped == dropped);
   if (band_px > 0) CHECK(dropped > 1000);
 }
+
+TEST_CASE("noise: noise too large for the mm range reads 0 where negative, not as a dropout") {
+  // sigma_z = 25 * 8 / (430 * 0.05) = 9.3 m at 5 m: some noisy depths fall below zero.
+  Scene scene;
+  scene.add_plane(Vec3(5.0, 0, 0), Vec3::UnitX());
+  DepthNoise noise;
+  noise.enabled = true;
+  noise.subpixel = 8.0;
+  noise.dropout_prob = 0.0;
+  noise.edge_dropout_prob = 0.0;
+  DepthImage image(848, 480);
+  std::mt19937_64 rng(9);
+  RenderInfo info;
+  REQUIRE(render(scene, kK, level_camera(), noise, rng, image, info) == Status::Ok);
+  int zeros = 0;
+  double sum = 0.0;
+  for (int v = 0; v < 480; ++v)
+    for (int u = 0; u < 848; ++u) {
+      zeros += image.depth_mm(u, v) == 0;
+      sum += image.depth_mm(u, v);
+    }
+  // P(5 + 9.3 N < 0) = P(N < -0.54) = 0.295.
+  CHECK(std::abs(zeros / (848.0 * 480.0) - 0.295) < 0.01);
+  CHECK(info.pixels_dropped == 0);
+  CHECK(info.pixels_hit == 848 * 480);
+  CHECK(sum > 0.0);
+}

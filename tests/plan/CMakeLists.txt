@@ -18,9 +18,11 @@ if(TARGET dodge_world)
     LABELS unit slow)
 endif()
 
-# Against Ipopt (host only, test-only dependency): skipped where pkg-config finds no ipopt.
+# Against Ipopt (host only, test-only dependency): skipped where pkg-config finds no ipopt, and in
+# the sanitizer build: a numerical cross-check of code paths the other plan tests already run
+# under ASan there, which took 150 s of the suite's 20 minutes.
 find_package(PkgConfig QUIET)
-if(PkgConfig_FOUND AND NOT CMAKE_CROSSCOMPILING)
+if(PkgConfig_FOUND AND NOT CMAKE_CROSSCOMPILING AND NOT DODGE_SANITIZE)
   pkg_check_modules(IPOPT QUIET IMPORTED_TARGET ipopt)
 endif()
 # TARGET, not IPOPT_FOUND: pkg-config caches IPOPT_FOUND globally (tests/qp may have set it),

@@ -12,16 +12,18 @@ dodge_add_catch_test(NAME test_qp
 target_include_directories(test_qp PRIVATE ${QP_BENCH_DIR})
 target_compile_definitions(test_qp PRIVATE DODGE_QP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-# Cross-check against Ipopt, where pkg-config finds it (the host; not the aarch64 build).
+# Cross-check against Ipopt, where pkg-config finds it (the host Release build: not the aarch64
+# build, and not the sanitizer build, where it would only repeat a numerical comparison whose
+# code paths test_qp already runs under ASan).
 find_package(PkgConfig QUIET)
 if(PKG_CONFIG_FOUND)
   pkg_check_modules(IPOPT QUIET IMPORTED_TARGET ipopt)
 endif()
-if(IPOPT_FOUND AND NOT CMAKE_CROSSCOMPILING)
+if(IPOPT_FOUND AND NOT CMAKE_CROSSCOMPILING AND NOT DODGE_SANITIZE)
   dodge_add_catch_test(NAME test_qp_ipopt
     SOURCES test_qp_ipopt.cpp
     LIBS PkgConfig::IPOPT
     LABELS unit property)
 else()
-  message(STATUS "QP: Ipopt not found (or cross-compiling): the Ipopt cross-check is left out")
+  message(STATUS "QP: Ipopt not found (or cross-compiling, or sanitizing): the Ipopt cross-check is left out")
 endif()

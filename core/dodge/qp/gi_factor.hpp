@@ -11,6 +11,7 @@
 #include <Eigen/Core>
 #include <Eigen/Householder>
 
+#include "dodge/qp/dense_kernels.hpp"
 #include "dodge/qp/inline_matrix.hpp"
 
 namespace dodge::qp {
@@ -21,29 +22,51 @@ class GiFactor {
   using Vec = Eigen::Matrix<double, NMax, 1>;
   using Mat = InlineMatrix<NMax, NMax>;
 
-  // Cholesky H = L Lᵀ of the top-left n x n and J = L⁻ᵀ; no constraint active. False when a
-  // pivot is not positive or lost all but ~14 digits (H not numerically positive definite).
-  bool factorise(const Mat& H, int n) {
+  // Cholesky of H (top-left n x n) and J with no constraint active, or, when count > 0, with the
+  // bounds sign[i] · x_{var[i]} >= · (i < count, distinct variables) already active as
+  // constraints 0..count-1. Why: a bound's normal is a unit vector, so if its variable is ordered
+  // last in the Cholesky factorisation P H Pᵀ = L Lᵀ, the row of J = Pᵀ L⁻ᵀ for it is zero left
+  // of its own column: the factorisation of the active bounds comes out of L⁻ᵀ for free (no
+  // Householder reflection per bound). With var[i] at position n-1-i and J's columns reordered
+  // as [L⁻ᵀ's columns n-1, n-2, .., n-count | 0, 1, .., n-count-1], Jᵀ N_bounds = [R; 0] with
+  //   R(r, i) = sign[i] · L⁻ᵀ(n-1-i, n-1-r),   r <= i,
+  // upper triangular. False when a pivot is not positive or lost all but ~14 digits (H not
+  // numerically positive definite).
+  bool factorise(const Mat& H, int n, const int* var = nullptr, const double* sign = nullptr,
+                 int count = 0) {
     n_ = n;
     q_ = 0;
-    for (int j = 0; j < n; ++j) L_.col(j).segment(j, n - j) = H.col(j).segment(j, n - j);
-    for (int k = 0; k < n; ++k) {
-      const double pivot = L_(k, k);
-      if (!(pivot > kPivotFloor * std::abs(H(k, k))) || !(pivot > 0.0)) return false;
-      const double lkk = std::sqrt(pivot);
-      L_(k, k) = lkk;
-      L_.col(k).segment(k + 1, n - k - 1) /= lkk;
-      // Right-looking update, one contiguous column at a time.
-      for (int j = k + 1; j < n; ++j)
-        L_.col(j).segment(j, n - j) -= L_(j, k) * L_.col(k).segment(j, n - j);
+    // perm_[a]: the variable at Cholesky position a (the free ones in order, then var reversed).
+    for (int i = 0; i < n; ++i) position_of_[i] = 0;
+    for (int i = 0; i < count; ++i) position_of_[var[i]] = -1;
+    int a = 0;
+    for (int i = 0; i < n; ++i)
+      if (position_of_[i] == 0) perm_[a++] = i;
+    for (int i = 0; i < count; ++i) perm_[n - 1 - i] = var[i];
+    for (int p = 0; p < n; ++p) position_of_[perm_[p]] = p;
+    // L's lower triangle = P H Pᵀ, then factorised in place.
+    for (int b = 0; b < n; ++b) {
+      const double* h = &H(0, perm_[b]);
+      double* l = &L_(0, b);
+      for (int p = b; p < n; ++p) l[p] = h[perm_[p]];
+      tmp_(b) = std::abs(l[b]);
     }
-    // Column j of J = L⁻ᵀ solves Lᵀ x = e_j; it is zero below row j (J is upper triangular).
-    for (int j = 0; j < n; ++j) {
-      J_.col(j).segment(j + 1, n - j - 1).setZero();
-      J_(j, j) = 1.0 / L_(j, j);
-      for (int k = j - 1; k >= 0; --k)
-        J_(k, j) = -L_.col(k).segment(k + 1, j - k).dot(J_.col(j).segment(k + 1, j - k)) / L_(k, k);
+    if (kernels::cholesky_lower(&L_(0, 0), kLd, n, tmp_.data(), kPivotFloor, work_.data()) >= 0)
+      return false;
+    // Row a of L⁻ᵀ is column a of L⁻¹: computed contiguously, stored into row perm_[a] of J.
+    const int first_bound = n - count;
+    for (int p = 0; p < n; ++p) column_of_[p] = p >= first_bound ? n - 1 - p : count + p;
+    for (int p = 0; p < n; ++p) {
+      kernels::lower_inverse_column(&L_(0, 0), kLd, n, p, work_.data());
+      double* row = &J_(perm_[p], 0);
+      for (int b = 0; b < p; ++b) row[static_cast<long>(column_of_[b]) * kLd] = 0.0;
+      for (int b = p; b < n; ++b) row[static_cast<long>(column_of_[b]) * kLd] = work_(b);
     }
+    for (int i = 0; i < count; ++i) {
+      // Jᵀ(sign · e_var) is row var of J times sign: nonzero in columns 0..i only.
+      for (int r = 0; r <= i; ++r) R_(r, i) = sign[i] * J_(var[i], r);
+    }
+    q_ = count;
     return true;
   }
 
@@ -53,11 +76,12 @@ class GiFactor {
   const Mat& R() const { return R_; }
 
   // x = -H⁻¹ g, by the triangular factor (more accurate than J Jᵀ after rotations).
-  void unconstrained_minimiser(const Vec& g, Vec& x) const {
-    x.head(n_) = -g.head(n_);
-    L_.topLeftCorner(n_, n_).template triangularView<Eigen::Lower>().solveInPlace(x.head(n_));
+  void unconstrained_minimiser(const Vec& g, Vec& x) {
+    for (int p = 0; p < n_; ++p) tmp_(p) = -g(perm_[p]);
+    L_.topLeftCorner(n_, n_).template triangularView<Eigen::Lower>().solveInPlace(tmp_.head(n_));
     L_.topLeftCorner(n_, n_).transpose().template triangularView<Eigen::Upper>().solveInPlace(
-        x.head(n_));
+        tmp_.head(n_));
+    for (int p = 0; p < n_; ++p) x(perm_[p]) = tmp_(p);
   }
 
   // d = Jᵀ a for a dense normal a.
@@ -153,9 +177,12 @@ class GiFactor {
     ja = tmp_.head(n_);
   }
 
+  static constexpr int kLd = NMax;  // leading dimension of the InlineMatrix storage
+
   int n_ = 0, q_ = 0;
   Mat L_, J_, R_;
-  Vec tmp_ = Vec::Zero();
+  Vec tmp_ = Vec::Zero(), work_ = Vec::Zero();
+  int perm_[NMax] = {}, position_of_[NMax] = {}, column_of_[NMax] = {};
 };
 
 }  // namespace dodge::qp

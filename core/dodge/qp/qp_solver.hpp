@@ -13,8 +13,10 @@
 // Bounds are handled as bounds: their normal is a unit vector, so the projection Jᵀe_i is a row
 // of J (O(n), not O(n²)) and their slacks are read off x directly.
 //
-// Warm start: the equalities and then the warm-start constraints enter the factorisation while
-// linearly independent; x and the multipliers then solve the equality-constrained QP on that set,
+// Warm start: fixed variables and the warm start's bounds enter with the Cholesky factorisation
+// itself (ordered last, their rows of J = L⁻ᵀ are already triangular: gi_factor.hpp), then the
+// equality rows and the warm start's rows while linearly independent; x and the multipliers
+// then solve the equality-constrained QP on that set,
 // and inequalities whose multipliers have the wrong sign are dropped (most negative first) until
 // the pair is dual feasible — the state the main loop needs.
 //
@@ -22,6 +24,7 @@
 // index (bounds 0..n-1, then rows n..n+m-1). No clocks, no randomness, no allocation.
 #include <cmath>
 
+#include "dodge/qp/dense_kernels.hpp"
 #include "dodge/qp/gi_factor.hpp"
 #include "dodge/qp/qp_types.hpp"
 #include "dodge/qp/qp_validate.hpp"
@@ -51,7 +54,10 @@ class QpSolver {
     m_ = data.m;
     info_ = QpInfo{};
     pending_ = -1;
-    if (!factor_.factorise(data.H, n_)) {
+    for (int k = 0; k < n_ + m_; ++k) position_[k] = -1;
+    // Fixed variables and the warm start's bounds enter with the factorisation itself.
+    const int bounds = initial_bounds(warm_start);
+    if (!factor_.factorise(data.H, n_, active_, bound_sign_, bounds)) {
       solution_.x.head(n_).setZero();
       solution_.y_bounds.head(n_).setZero();
       if (m_ > 0) solution_.y_rows.head(m_).setZero();
@@ -60,8 +66,7 @@ class QpSolver {
       info_.primal_residual = info_.dual_residual = INFINITY;
       return info_.status;
     }
-    for (int i = 0; i < m_; ++i) row_norm_(i) = data.C.row(i).head(n_).norm();
-    for (int k = 0; k < n_ + m_; ++k) position_[k] = -1;
+    prepare_constraints();
     factor_.unconstrained_minimiser(data.g, x_unconstrained_);
 
     start_working_set(warm_start);
@@ -129,14 +134,44 @@ class QpSolver {
     return factor_.tail_norm(d) > settings_.dependence_tolerance * d.head(n_).norm();
   }
 
-  // --- initial working set: equalities, then the warm start; then the equality-constrained
+  // --- initial working set: fixed variables and the warm start's bounds (inside the
+  // factorisation), then equality rows and the warm start's rows; then the equality-constrained
   // solution and a dual-feasible set.
+  // Lists the initial bounds in active_/side_/equality_/bound_sign_ and returns their number.
+  int initial_bounds(const ActiveSet* warm) {
+    int count = 0;
+    auto list = [&](int k, int side, bool equality) {
+      active_[count] = k;
+      side_[count] = static_cast<signed char>(side);
+      equality_[count] = equality;
+      bound_sign_[count] = double(side);
+      u_(count) = 0.0;
+      position_[k] = count;
+      ++count;
+    };
+    for (int k = 0; k < n_; ++k)
+      if (is_equality(k)) list(k, 1, true);
+    if (warm) {
+      for (int k = 0; k < n_; ++k) {
+        const ActiveState s = warm->bounds[k];
+        if (s == ActiveState::Inactive || is_equality(k)) continue;
+        const int side = s == ActiveState::AtLower ? 1 : -1;
+        if (!std::isfinite(limit(k, side))) {
+          ++info_.warm_start_dropped;
+          continue;
+        }
+        list(k, side, false);
+        ++info_.warm_start_kept;
+      }
+    }
+    return count;
+  }
   void start_working_set(const ActiveSet* warm) {
-    for (int k = 0; k < n_ + m_; ++k)
+    for (int k = n_; k < n_ + m_; ++k)
       if (is_equality(k)) try_add_initial(k, 1, false);
     if (warm) {
-      for (int k = 0; k < n_ + m_; ++k) {
-        const ActiveState s = k < n_ ? warm->bounds[k] : warm->rows[k - n_];
+      for (int k = n_; k < n_ + m_; ++k) {
+        const ActiveState s = warm->rows[k - n_];
         if (s == ActiveState::Inactive || is_equality(k)) continue;
         const int side = s == ActiveState::AtLower ? 1 : -1;
         if (!std::isfinite(limit(k, side))) {
@@ -191,34 +226,78 @@ class QpSolver {
     return q > 0 ? u_.head(q).cwiseAbs().maxCoeff() : 0.0;
   }
 
+  // --- per-solve constraint data: each column's nonzero row range (the MPC's condensed C is
+  // block lower triangular: about half of it is zero), the rows' norms, and each side's
+  // tolerance and scale for most_violated().
+  void prepare_constraints() {
+    for (int i = 0; i < m_; ++i) row_norm_(i) = 0.0;
+    for (int j = 0; j < n_; ++j) {
+      const double* c = &data_->C(0, j);
+      int b = 0, e = m_;
+      while (b < e && c[b] == 0.0) ++b;
+      while (e > b && c[e - 1] == 0.0) --e;
+      col_begin_[j] = b;
+      col_end_[j] = e;
+      double* sq = row_norm_.data();
+      for (int i = b; i < e; ++i) sq[i] += c[i] * c[i];
+    }
+    for (int i = 0; i < m_; ++i) row_norm_(i) = std::sqrt(row_norm_(i));
+    for (int k = 0; k < n_ + m_; ++k) {
+      tol_lower_[k] = tolerance(lower(k));
+      tol_upper_[k] = tolerance(upper(k));
+      const double nk = norm(k);
+      inverse_norm_[k] = 1.0 / (nk > 1e-300 ? nk : 1e-300);
+    }
+  }
+
   // --- the main loop of Goldfarb–Idnani.
+  // cx = C x, column by column over each column's nonzero rows, four columns at a time.
   void compute_row_values() {
-    if (m_ > 0) cx_.head(m_).noalias() = data_->C.topLeftCorner(m_, n_) * x_.head(n_);
+    if (m_ == 0) return;
+    double* cx = cx_.data();
+    for (int i = 0; i < m_; ++i) cx[i] = 0.0;
+    const double* x = x_.data();
+    int j = 0;
+    for (; j + 4 <= n_; j += 4) {
+      if (x[j] == 0.0 && x[j + 1] == 0.0 && x[j + 2] == 0.0 && x[j + 3] == 0.0) continue;
+      int b = col_begin_[j], e = col_end_[j];
+      for (int t = 1; t < 4; ++t) {
+        b = col_begin_[j + t] < b ? col_begin_[j + t] : b;
+        e = col_end_[j + t] > e ? col_end_[j + t] : e;
+      }
+      if (b < e) kernels::add_matvec(cx + b, &data_->C(b, j), MMax, e - b, x + j, 4);
+    }
+    for (; j < n_; ++j)
+      if (x[j] != 0.0 && col_begin_[j] < col_end_[j])
+        kernels::add_matvec(cx + col_begin_[j], &data_->C(col_begin_[j], j), MMax,
+                            col_end_[j] - col_begin_[j], x + j, 1);
   }
   double value(int k) const { return k < n_ ? x_(k) : cx_(k - n_); }
   double tolerance(double bound) const {
-    return settings_.primal_tolerance * std::fmax(1.0, std::abs(bound));
+    const double a = std::abs(bound);
+    return settings_.primal_tolerance * (a > 1.0 ? a : 1.0);
   }
   // The most violated inactive constraint (violation scaled by its normal's norm), lowest index
   // on ties; false when all hold to tolerance.
   bool most_violated(int& k_out, int& side_out) const {
     double best = 0.0;
     k_out = -1;
-    for (int k = 0; k < n_ + m_; ++k) {
-      if (position_[k] >= 0) continue;
-      const double v = value(k), lo = lower(k), hi = upper(k);
-      const double scale = 1.0 / std::fmax(norm(k), 1e-300);
-      if (lo > -INFINITY && lo - v > tolerance(lo) && (lo - v) * scale > best) {
-        best = (lo - v) * scale;
+    auto consider = [&](int k, double v, double lo, double hi) {
+      if (position_[k] >= 0) return;
+      if (lo > -INFINITY && lo - v > tol_lower_[k] && (lo - v) * inverse_norm_[k] > best) {
+        best = (lo - v) * inverse_norm_[k];
         k_out = k;
         side_out = 1;
       }
-      if (hi < INFINITY && v - hi > tolerance(hi) && (v - hi) * scale > best) {
-        best = (v - hi) * scale;
+      if (hi < INFINITY && v - hi > tol_upper_[k] && (v - hi) * inverse_norm_[k] > best) {
+        best = (v - hi) * inverse_norm_[k];
         k_out = k;
         side_out = -1;
       }
-    }
+    };
+    const Data& d = *data_;
+    for (int k = 0; k < n_; ++k) consider(k, x_(k), d.lb(k), d.ub(k));
+    for (int i = 0; i < m_; ++i) consider(n_ + i, cx_(i), d.l(i), d.u(i));
     return k_out >= 0;
   }
 
@@ -243,7 +322,7 @@ class QpSolver {
         const double r_floor = 1e-13 * (q > 0 ? r_.head(q).cwiseAbs().maxCoeff() : 0.0);
         for (int i = 0; i < q; ++i) {
           if (equality_[i] || !(r_(i) > r_floor)) continue;
-          const double t = std::fmax(u_(i), 0.0) / r_(i);
+          const double t = (u_(i) > 0.0 ? u_(i) : 0.0) / r_(i);
           if (t < t1 || (t == t1 && block >= 0 && active_[i] < active_[block])) {
             t1 = t;
             block = i;
@@ -370,8 +449,11 @@ class QpSolver {
     }
     compute_row_values();
     double viol = 0.0;
-    for (int k = 0; k < n_ + m_; ++k)
-      viol = std::fmax(viol, std::fmax(lower(k) - value(k), value(k) - upper(k)));
+    for (int k = 0; k < n_ + m_; ++k) {
+      const double below = lower(k) - value(k), above = value(k) - upper(k);
+      viol = below > viol ? below : viol;
+      viol = above > viol ? above : viol;
+    }
     info_.primal_residual = viol;
     const auto x = x_.head(n_);
     info_.objective =
@@ -388,6 +470,7 @@ class QpSolver {
   int active_[NMax] = {};
   signed char side_[NMax] = {};
   bool equality_[NMax] = {};
+  double bound_sign_[NMax] = {};  // side_ of the initial bounds, for the factorisation
   VecN u_ = VecN::Zero();
   int position_[kConstraints] = {};  // position in the active list, -1 when inactive
   int pending_ = -1, pending_side_ = 1;
@@ -398,6 +481,9 @@ class QpSolver {
   VecN work_ = VecN::Zero(), rd_ = VecN::Zero();
   double kkt_scale_ = 1.0;
   VecM cx_ = VecM::Zero(), row_norm_ = VecM::Zero();
+  int col_begin_[NMax] = {}, col_end_[NMax] = {};  // nonzero rows of C's columns
+  double tol_lower_[kConstraints] = {}, tol_upper_[kConstraints] = {};
+  double inverse_norm_[kConstraints] = {};
 };
 
 }  // namespace dodge::qp

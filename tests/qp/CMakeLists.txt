@@ -7,6 +7,7 @@ dodge_add_catch_test(NAME test_qp
     test_qp_warm_start.cpp
     test_qp_maros_meszaros.cpp
     test_qp_robustness.cpp
+    test_qp_factor.cpp
     ${QP_BENCH_DIR}/qp_file.cpp
   LABELS unit property slow)
 target_include_directories(test_qp PRIVATE ${QP_BENCH_DIR})

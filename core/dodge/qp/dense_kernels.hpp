@@ -12,41 +12,74 @@
 
 namespace dodge::qp::kernels {
 
-// y[0..rows) -= A[0..rows, 0..cols) x, A column-major with leading dimension ld.
-inline void subtract_matvec(double* __restrict y, const double* __restrict a, int ld, int rows,
-                            const double* __restrict x, int cols) {
+// y[0..rows) += sign · A[0..rows, 0..cols) x, A column-major with leading dimension ld; eight
+// columns per pass (then four, then one), so y is loaded and stored once per eight products.
+template <int Sign>
+inline void accumulate_matvec(double* __restrict y, const double* __restrict a, int ld, int rows,
+                              const double* __restrict x, int cols) {
+  static_assert(Sign == 1 || Sign == -1, "sign is +1 or -1");
+  const long s = ld;
   int c = 0;
-  for (; c + 4 <= cols; c += 4) {
-    const double* a0 = a + static_cast<long>(c) * ld;
-    const double* a1 = a0 + ld;
-    const double* a2 = a1 + ld;
-    const double* a3 = a2 + ld;
+  for (; c + 8 <= cols; c += 8) {
+    const double* a0 = a + c * s;
     const double x0 = x[c], x1 = x[c + 1], x2 = x[c + 2], x3 = x[c + 3];
-    for (int r = 0; r < rows; ++r) y[r] -= ((a0[r] * x0 + a1[r] * x1) + (a2[r] * x2 + a3[r] * x3));
+    const double x4 = x[c + 4], x5 = x[c + 5], x6 = x[c + 6], x7 = x[c + 7];
+    for (int r = 0; r < rows; ++r) {
+      const double t = ((a0[r] * x0 + a0[r + s] * x1) + (a0[r + 2 * s] * x2 + a0[r + 3 * s] * x3)) +
+                       ((a0[r + 4 * s] * x4 + a0[r + 5 * s] * x5) +
+                        (a0[r + 6 * s] * x6 + a0[r + 7 * s] * x7));
+      if (Sign > 0) y[r] += t;
+      else y[r] -= t;
+    }
+  }
+  for (; c + 4 <= cols; c += 4) {
+    const double* a0 = a + c * s;
+    const double x0 = x[c], x1 = x[c + 1], x2 = x[c + 2], x3 = x[c + 3];
+    for (int r = 0; r < rows; ++r) {
+      const double t = (a0[r] * x0 + a0[r + s] * x1) + (a0[r + 2 * s] * x2 + a0[r + 3 * s] * x3);
+      if (Sign > 0) y[r] += t;
+      else y[r] -= t;
+    }
   }
   for (; c < cols; ++c) {
-    const double* a0 = a + static_cast<long>(c) * ld;
+    const double* a0 = a + c * s;
     const double x0 = x[c];
-    for (int r = 0; r < rows; ++r) y[r] -= a0[r] * x0;
+    for (int r = 0; r < rows; ++r) {
+      if (Sign > 0) y[r] += a0[r] * x0;
+      else y[r] -= a0[r] * x0;
+    }
   }
+}
+
+// y[0..rows) -= A[0..rows, 0..cols) x.
+inline void subtract_matvec(double* __restrict y, const double* __restrict a, int ld, int rows,
+                            const double* __restrict x, int cols) {
+  accumulate_matvec<-1>(y, a, ld, rows, x, cols);
 }
 
 // y[0..rows) += A[0..rows, 0..cols) x.
 inline void add_matvec(double* __restrict y, const double* __restrict a, int ld, int rows,
                        const double* __restrict x, int cols) {
+  accumulate_matvec<1>(y, a, ld, rows, x, cols);
+}
+
+// A[0..rows, c] -= w v[c] for c < cols (a rank-one update), two columns at a time.
+inline void subtract_outer(double* __restrict a, int ld, int rows, const double* __restrict w,
+                           const double* __restrict v, int cols) {
   int c = 0;
-  for (; c + 4 <= cols; c += 4) {
-    const double* a0 = a + static_cast<long>(c) * ld;
-    const double* a1 = a0 + ld;
-    const double* a2 = a1 + ld;
-    const double* a3 = a2 + ld;
-    const double x0 = x[c], x1 = x[c + 1], x2 = x[c + 2], x3 = x[c + 3];
-    for (int r = 0; r < rows; ++r) y[r] += ((a0[r] * x0 + a1[r] * x1) + (a2[r] * x2 + a3[r] * x3));
+  for (; c + 2 <= cols; c += 2) {
+    double* a0 = a + static_cast<long>(c) * ld;
+    double* a1 = a0 + ld;
+    const double v0 = v[c], v1 = v[c + 1];
+    for (int r = 0; r < rows; ++r) {
+      a0[r] -= w[r] * v0;
+      a1[r] -= w[r] * v1;
+    }
   }
   for (; c < cols; ++c) {
-    const double* a0 = a + static_cast<long>(c) * ld;
-    const double x0 = x[c];
-    for (int r = 0; r < rows; ++r) y[r] += a0[r] * x0;
+    double* a0 = a + static_cast<long>(c) * ld;
+    const double v0 = v[c];
+    for (int r = 0; r < rows; ++r) a0[r] -= w[r] * v0;
   }
 }
 
@@ -86,13 +119,13 @@ inline int cholesky_lower(double* a, int ld, int n, const double* floor_scale, d
 }
 
 // Column b of L⁻¹ (rows b..n-1) into w[b..n), by forward substitution in column (axpy) form,
-// four columns of L at a time; w[0..b) is left untouched.
+// four columns of L at a time (the 4 x 4 diagonal block, then the rows below it in one pass);
+// w[0..b) is left untouched.
 inline void lower_inverse_column(const double* l, int ld, int n, int b, double* w) {
   for (int r = b; r < n; ++r) w[r] = 0.0;
   w[b] = 1.0;
   int k = b;
   for (; k + 4 <= n; k += 4) {
-    // The 4 x 4 diagonal block, then the rows below it in one pass.
     const double* l0 = l + static_cast<long>(k) * ld;
     const double* l1 = l0 + ld;
     const double* l2 = l1 + ld;

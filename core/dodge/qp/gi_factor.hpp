@@ -97,7 +97,8 @@ class GiFactor {
 
   // z = J₂ d₂ (primal step direction) and r = R⁻¹ d₁ (dual step direction).
   void primal_direction(const Vec& d, Vec& z) const {
-    z.head(n_).noalias() = J_.block(0, q_, n_, n_ - q_) * d.segment(q_, n_ - q_);
+    for (int r = 0; r < n_; ++r) z(r) = 0.0;
+    kernels::add_matvec(z.data(), &J_(0, q_), kLd, n_, d.data() + q_, n_ - q_);
   }
   void dual_direction(const Vec& d, Vec& r) const {
     r.head(q_) = d.head(q_);
@@ -105,14 +106,32 @@ class GiFactor {
   }
 
   // Appends the constraint whose projected normal is d (destroyed): one Householder reflection
-  // of J's last n - q columns zeroes d below entry q (4n(n-q) flops, fewer than Givens'
-  // 6n(n-q)), and d's head becomes R's new column. The caller has checked independence.
-  void add(Vec& d) {
+  // P = I - tau v vᵀ of J's last n - q columns zeroes d below entry q (4n(n-q) flops, fewer
+  // than Givens' 6n(n-q)), and d's head becomes R's new column. The caller has checked
+  // independence. z, when given, is J₂d₂ for this d (the main loop's primal direction): since
+  // v = (d₂ - beta e₁) / (d₂[0] - beta), J₂v = (z - beta J(:, q)) / (d₂[0] - beta) costs O(n)
+  // instead of a second n x (n - q) product.
+  void add(Vec& d, const Vec* z = nullptr) {
     const int k = n_ - q_;
     if (k > 1) {
       double tau, beta;
+      const double c0 = d(q_);
       d.segment(q_, k).makeHouseholderInPlace(tau, beta);
-      J_.block(0, q_, n_, k).applyHouseholderOnTheRight(d.segment(q_ + 1, k - 1), tau, tmp_.data());
+      if (tau != 0.0) {  // tau = 0: the tail was already zero, P = I
+        double* jq = &J_(0, q_);
+        double* w = tmp_.data();
+        if (z) {
+          const double scale = 1.0 / (c0 - beta);
+          for (int r = 0; r < n_; ++r) w[r] = (z->coeff(r) - beta * jq[r]) * scale;
+        } else {
+          for (int r = 0; r < n_; ++r) w[r] = jq[r];
+          kernels::add_matvec(w, jq + kLd, kLd, n_, d.data() + q_ + 1, k - 1);
+        }
+        // J₂ -= (tau J₂v) vᵀ, v = [1; essential part in d(q+1..)].
+        for (int r = 0; r < n_; ++r) w[r] *= tau;
+        for (int r = 0; r < n_; ++r) jq[r] -= w[r];
+        kernels::subtract_outer(jq + kLd, kLd, n_, w, d.data() + q_ + 1, k - 1);
+      }
       d(q_) = beta;
     }
     R_.col(q_).head(q_ + 1) = d.head(q_ + 1);
@@ -170,11 +189,13 @@ class GiFactor {
 
   // (J_a, J_b) <- (c J_a + s J_b, c J_b - s J_a), on contiguous columns.
   void rotate_columns(int a, int b, double c, double s) {
-    auto ja = J_.col(a).head(n_);
-    auto jb = J_.col(b).head(n_);
-    tmp_.head(n_) = c * ja + s * jb;
-    jb = c * jb - s * ja;
-    ja = tmp_.head(n_);
+    double* __restrict ja = &J_(0, a);
+    double* __restrict jb = &J_(0, b);
+    for (int r = 0; r < n_; ++r) {
+      const double x = ja[r], y = jb[r];
+      ja[r] = c * x + s * y;
+      jb[r] = c * y - s * x;
+    }
   }
 
   static constexpr int kLd = NMax;  // leading dimension of the InlineMatrix storage

@@ -43,7 +43,8 @@ class QpSolver {
   // Solves data; warm_start = nullptr (or a cleared set) is a cold start. Returns info().status.
   // InvalidInput leaves solution() as it was.
   QpStatus solve(const Data& data, const ActiveSet* warm_start = nullptr) {
-    if (!valid_qp_data(data) || (warm_start && !valid_active_set(*warm_start, data.n, data.m)) ||
+    if (!valid_qp_data_except_c(data) ||
+        (warm_start && !valid_active_set(*warm_start, data.n, data.m)) ||
         settings_.max_iterations < 0) {
       info_ = QpInfo{};
       info_.status = QpStatus::InvalidInput;
@@ -52,6 +53,11 @@ class QpSolver {
     data_ = &data;
     n_ = data.n;
     m_ = data.m;
+    if (!prepare_constraints()) {  // C not finite
+      info_ = QpInfo{};
+      info_.status = QpStatus::InvalidInput;
+      return info_.status;
+    }
     info_ = QpInfo{};
     pending_ = -1;
     for (int k = 0; k < n_ + m_; ++k) position_[k] = -1;
@@ -66,7 +72,6 @@ class QpSolver {
       info_.primal_residual = info_.dual_residual = INFINITY;
       return info_.status;
     }
-    prepare_constraints();
     factor_.unconstrained_minimiser(data.g, x_unconstrained_);
 
     start_working_set(warm_start);
@@ -109,9 +114,9 @@ class QpSolver {
     }
   }
   // Adds k with projected normal d to the factorisation and the active list.
-  void push_active(int k, int side, VecN& d, double multiplier) {
+  void push_active(int k, int side, VecN& d, double multiplier, const VecN* z = nullptr) {
     const int q = factor_.q();
-    factor_.add(d);
+    factor_.add(d, z);
     active_[q] = k;
     side_[q] = static_cast<signed char>(side);
     equality_[q] = is_equality(k);
@@ -228,8 +233,9 @@ class QpSolver {
 
   // --- per-solve constraint data: each column's nonzero row range (the MPC's condensed C is
   // block lower triangular: about half of it is zero), the rows' norms, and each side's
-  // tolerance and scale for most_violated().
-  void prepare_constraints() {
+  // tolerance and scale for most_violated(). False when C has a NaN or an infinity (a squared
+  // norm that is not finite, confirmed entry by entry: huge finite entries overflow it too).
+  bool prepare_constraints() {
     for (int i = 0; i < m_; ++i) row_norm_(i) = 0.0;
     for (int j = 0; j < n_; ++j) {
       const double* c = &data_->C(0, j);
@@ -241,6 +247,9 @@ class QpSolver {
       double* sq = row_norm_.data();
       for (int i = b; i < e; ++i) sq[i] += c[i] * c[i];
     }
+    if (m_ > 0 && !std::isfinite(row_norm_.head(m_).sum()) &&
+        !all_finite(data_->C.topLeftCorner(m_, n_)))
+      return false;
     for (int i = 0; i < m_; ++i) row_norm_(i) = std::sqrt(row_norm_(i));
     for (int k = 0; k < n_ + m_; ++k) {
       tol_lower_[k] = tolerance(lower(k));
@@ -248,6 +257,7 @@ class QpSolver {
       const double nk = norm(k);
       inverse_norm_[k] = 1.0 / (nk > 1e-300 ? nk : 1e-300);
     }
+    return true;
   }
 
   // --- the main loop of Goldfarb–Idnani.
@@ -342,7 +352,7 @@ class QpSolver {
         }
         ++info_.iterations;
         if (t2 <= t1) {
-          push_active(p, side, d_, u_p);
+          push_active(p, side, d_, u_p, &z_);  // t2 finite: z_ is J₂d₂
           ++info_.adds;
           break;
         }

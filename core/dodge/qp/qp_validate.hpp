@@ -19,14 +19,13 @@ bool all_finite(const Eigen::MatrixBase<Derived>& m) {
   return (m.array() * 0.0).sum() == 0.0;
 }
 
-// Sizes within capacity; H, g and C finite; H symmetric to 1e-9 of its largest entry; limits
-// valid. Positive definiteness is checked by the factorisation (NumericalFailure).
+// valid_qp_data without C's finiteness (the solver checks C through its row norms, which it
+// computes anyway: one pass over C instead of two).
 template <int NMax, int MMax>
-bool valid_qp_data(const QpData<NMax, MMax>& d) {
+bool valid_qp_data_except_c(const QpData<NMax, MMax>& d) {
   if (d.n < 1 || d.n > NMax || d.m < 0 || d.m > MMax) return false;
   const int n = d.n, m = d.m;
   if (!all_finite(d.H.topLeftCorner(n, n)) || !all_finite(d.g.head(n))) return false;
-  if (m > 0 && !all_finite(d.C.topLeftCorner(m, n))) return false;
   const auto H = d.H.topLeftCorner(n, n);
   const double limit = 1e-9 * H.cwiseAbs().maxCoeff();
   for (int j = 1; j < n; ++j)  // column j against row j, both as vectors
@@ -36,6 +35,14 @@ bool valid_qp_data(const QpData<NMax, MMax>& d) {
   for (int i = 0; i < m; ++i)
     if (!valid_limits(d.l(i), d.u(i))) return false;
   return true;
+}
+
+// Sizes within capacity; H, g and C finite; H symmetric to 1e-9 of its largest entry; limits
+// valid. Positive definiteness is checked by the factorisation (NumericalFailure).
+template <int NMax, int MMax>
+bool valid_qp_data(const QpData<NMax, MMax>& d) {
+  if (!valid_qp_data_except_c(d)) return false;
+  return d.m == 0 || all_finite(d.C.topLeftCorner(d.m, d.n));
 }
 
 template <int NMax, int MMax>

@@ -7,6 +7,7 @@
 #include "dodge/plan/cc_mpc.hpp"
 #include "dodge/plan/discretization.hpp"
 #include "dodge/plan/fallback.hpp"
+#include "dodge/plan/speed_polygon.hpp"
 #include "plan_test_support.hpp"
 #include "support/allocation_counter.hpp"
 #include "support/determinism.hpp"
@@ -53,7 +54,7 @@ TEST_CASE("a nominal step reports its QP, slacks and margins", "[plan]") {
     REQUIRE(info.qp_status == qp::QpStatus::Solved);
     REQUIRE(info.sqp_iterations == 1);
     REQUIRE(info.qp_variables == 4 * 25 + 1 + 1);
-    REQUIRE(info.qp_rows == 25 * (1 + 4 + 5));  // chance, vx vy vz pz, FOV
+    REQUIRE(info.qp_rows == 25 * (1 + 6 + 5));  // chance, 4 speed facets vz pz, FOV
     REQUIRE(info.max_obstacle_slack >= 0.0);
     REQUIRE(info.fov_slack >= 0.0);
     REQUIRE(std::isfinite(info.min_chance_margin));
@@ -229,4 +230,34 @@ TEST_CASE("extra SQP iterations converge: the step shrinks to the tolerance", "[
   INFO("iterations " << mpc->info().sqp_iterations << " last step " << mpc->info().step_inf_norm);
   REQUIRE(mpc->info().sqp_iterations > 1);
   REQUIRE(mpc->info().step_inf_norm <= 1e-9);
+}
+
+TEST_CASE("the horizontal speed limit is a norm: a diagonal dash stays within max_vxy", "[plan]") {
+  // Goal 30 m away on the diagonal: the plan wants to fly as fast as allowed. A per-axis box
+  // |vx|, |vy| <= max_vxy would let it reach sqrt(2) max_vxy; the polygon keeps |v_xy| <= max_vxy
+  // and still allows its inscribed radius (speed_polygon.hpp) in every direction.
+  MpcParams p;
+  p.limits.max_vxy_mps = 1.0;
+  p.max_sqp_iterations = 40;  // converged: the linearised rows hold on the nonlinear plan
+  p.sqp_step_tolerance = 1e-10;
+  auto mpc = std::make_unique<CcMpc>(p);
+  MavState s = test::hover_state(Vec3(0.0, 0.0, 1.5), kPi / 4);
+  s.x[kVx] = s.x[kVy] = 0.6;
+  Goal g;
+  g.p_w = Vec3(21.0, 21.0, 1.5);
+  InputVector u;
+  double fastest = 0.0;
+  for (int step = 0; step < 30; ++step) {
+    REQUIRE(mpc->step(s, g, PredictedObstacleList{}, &u) == Status::Ok);
+    const MpcPlan& plan = mpc->plan();
+    for (int k = 1; k <= plan.num_stages; ++k) {
+      const double v = std::hypot(plan.x[k][kVx], plan.x[k][kVy]);
+      INFO("step " << step << " stage " << k << " speed " << v);
+      REQUIRE(v <= p.limits.max_vxy_mps + 1e-6);
+      fastest = std::fmax(fastest, v);
+    }
+    s.x = rk4_step(s.x, u, p.dt_s, 60, p.model);
+    s.t_s += p.dt_s;
+  }
+  CHECK(fastest >= speed_polygon_bound(p.limits.max_vxy_mps) - 1e-3);
 }

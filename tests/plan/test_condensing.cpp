@@ -6,6 +6,7 @@
 
 #include "dodge/plan/cc_mpc.hpp"
 #include "dodge/plan/chance_constraint.hpp"
+#include "dodge/plan/speed_polygon.hpp"
 #include "dodge/plan/stage_cost.hpp"
 #include "plan_test_support.hpp"
 
@@ -114,8 +115,9 @@ TEST_CASE("condensed rows are the linearisations of the chance and state constra
   StateVector x[kMaxHorizon + 1];
   x[0] = x0;
   roll_out(f.params, n, u, x);
-  const int r = L.state_row + (n - 1) * L.state_rows_per_stage;  // vx at stage N
-  REQUIRE(cqp.qp.u(r) == Approx(f.params.limits.max_vxy_mps - x[n][kVx]).margin(1e-12));
+  const int r = L.state_row + (n - 1) * L.state_rows_per_stage;  // the vx facet at stage N
+  REQUIRE(cqp.qp.u(r) ==
+          Approx(speed_polygon_bound(f.params.limits.max_vxy_mps) - x[n][kVx]).margin(1e-12));
 }
 
 TEST_CASE("condensed Hessian is symmetric positive definite", "[plan]") {

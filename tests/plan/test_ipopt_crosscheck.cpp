@@ -16,6 +16,7 @@
 
 #include "dodge/plan/bebop_model.hpp"
 #include "dodge/plan/cc_mpc.hpp"
+#include "dodge/plan/speed_polygon.hpp"
 #include "plan_test_support.hpp"
 
 using namespace dodge;
@@ -57,7 +58,8 @@ class MpcNlp : public Ipopt::TNLP {
   int xi(int k, int i) const { return 4 * n_ + 9 * (k - 1) + i; }  // k = 1..N
   int si(int s) const { return 13 * n_ + s; }
   int nvar() const { return 13 * n_ + k_ + 1; }
-  int ncon() const { return 9 * n_ + k_ * n_ + 5 * n_; }
+  int speed_row(int k, int j) const { return 9 * n_ + k_ * n_ + 5 * n_ + kSpeedPolygonRows * (k - 1) + j; }
+  int ncon() const { return 9 * n_ + k_ * n_ + 5 * n_ + kSpeedPolygonRows * n_; }
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac, Ipopt::Index& nnz_h,
                     IndexStyleEnum& style) override {
@@ -83,8 +85,6 @@ class MpcNlp : public Ipopt::TNLP {
         xu[ui(k, i)] = umax[i];
       }
     for (int k = 1; k <= n_; ++k) {
-      xl[xi(k, kVx)] = xl[xi(k, kVy)] = -p_.limits.max_vxy_mps;
-      xu[xi(k, kVx)] = xu[xi(k, kVy)] = p_.limits.max_vxy_mps;
       xl[xi(k, kVz)] = -p_.limits.max_vz_mps;
       xu[xi(k, kVz)] = p_.limits.max_vz_mps;
       for (int a = 0; a < 3; ++a) {
@@ -103,6 +103,12 @@ class MpcNlp : public Ipopt::TNLP {
         const int r = 9 * n_ + k_ * n_ + 5 * (k - 1) + j;
         gl[r] = -inf;
         gu[r] = pb_.fov.offset[j];
+      }
+    const double vb = speed_polygon_bound(p_.limits.max_vxy_mps);
+    for (int k = 1; k <= n_; ++k)
+      for (int j = 0; j < kSpeedPolygonRows; ++j) {
+        gl[speed_row(k, j)] = -vb;
+        gu[speed_row(k, j)] = vb;
       }
     return true;
   }
@@ -222,6 +228,11 @@ class MpcNlp : public Ipopt::TNLP {
         for (int a = 0; a < 3; ++a) s.emplace_back(r, xi(k, a));
         s.emplace_back(r, si(k_));
       }
+    for (int k = 1; k <= n_; ++k)
+      for (int j = 0; j < kSpeedPolygonRows; ++j) {
+        s.emplace_back(speed_row(k, j), xi(k, kVx));
+        s.emplace_back(speed_row(k, j), xi(k, kVy));
+      }
     return s;
   }
 
@@ -245,6 +256,10 @@ class MpcNlp : public Ipopt::TNLP {
       for (int o = 0; o < k_; ++o) g[9 * n_ + (k - 1) * k_ + o] = chance<double>(pk, k, o) + z[si(o)];
       for (int j = 0; j < 5; ++j)
         g[9 * n_ + k_ * n_ + 5 * (k - 1) + j] = pb_.fov.normal_w[j].dot(pk) - z[si(k_)];
+      for (int j = 0; j < kSpeedPolygonRows; ++j) {
+        const SpeedPolygonRow row = speed_polygon_row(j);
+        g[speed_row(k, j)] = row.cos_theta * z[xi(k, kVx)] + row.sin_theta * z[xi(k, kVy)];
+      }
     }
     return true;
   }
@@ -289,6 +304,12 @@ class MpcNlp : public Ipopt::TNLP {
       for (int j = 0; j < 5; ++j) {
         for (int a = 0; a < 3; ++a) values[e++] = pb_.fov.normal_w[j][a];
         values[e++] = -1.0;
+      }
+    for (int k = 1; k <= n_; ++k)
+      for (int j = 0; j < kSpeedPolygonRows; ++j) {
+        const SpeedPolygonRow row = speed_polygon_row(j);
+        values[e++] = row.cos_theta;
+        values[e++] = row.sin_theta;
       }
     REQUIRE(e == nele);
     return true;
@@ -360,7 +381,14 @@ void cross_check(int scenarios, std::uint64_t seed) {
     app->Options()->SetNumericValue("acceptable_tol", 1e-8);
     app->Options()->SetIntegerValue("max_iter", 5000);
     REQUIRE(app->Initialize() == Ipopt::Solve_Succeeded);
-    const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(nlp);
+    Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(nlp);
+    // Ipopt's restoration phase sometimes gives up near a solution: one restart from its own
+    // final inputs (the states re-simulated from them), as a user of Ipopt would do.
+    if (st != Ipopt::Solve_Succeeded && st != Ipopt::Solved_To_Acceptable_Level && !nlp->u_opt.empty()) {
+      Ipopt::SmartPtr<MpcNlp> restart = new MpcNlp(mpc->problem(), params, sc.state.x, nlp->u_opt);
+      st = app->OptimizeTNLP(restart);
+      nlp = restart;
+    }
     const double rel = std::fabs(info.objective - nlp->objective) / std::fabs(nlp->objective);
     // On a disagreement, tell a different local minimum from a different NLP: Ipopt started at
     // the SQP's solution must stay there if the SQP's point is a KKT point of this NLP.

@@ -28,7 +28,7 @@ struct BebopLimits {
   double max_tilt_rad = deg_to_rad(12.0);        // |phi_c|, |theta_c|
   double max_vz_cmd_mps = 1.0;                   // |vz_c|
   double max_yaw_rate_rad_s = deg_to_rad(90.0);  // |psi_rate_c|
-  double max_vxy_mps = 3.0;                      // |vx|, |vy|
+  double max_vxy_mps = 3.0;                      // |(vx, vy)| (speed_polygon.hpp)
   double max_vz_mps = 1.0;                       // |vz|
 };
 

@@ -322,7 +322,7 @@ void CcMpc::finish_success(const MavState& state) {
     if (problem_.fov_enabled) fov = std::fmin(fov, fov_margin(problem_.fov, p));
     for (int s = 0; s < layout.state_rows_per_stage; ++s) {
       // Against the true limits, not the relaxed ones: a relaxation shows here.
-      const double v = plan_.x[k][layout.state_index[s]];
+      const double v = state_row_value(layout, s, plan_.x[k]);
       state_violation = std::fmax(state_violation, std::fmax(layout.state_min[s] - v,
                                                              v - layout.state_max[s]));
     }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "dodge/plan/chance_constraint.hpp"
+#include "dodge/plan/speed_polygon.hpp"
 #include "dodge/plan/stage_cost.hpp"
 
 namespace dodge::plan {
@@ -22,17 +23,28 @@ QpLayout make_layout(const MpcParams& params, int num_stages, int num_obstacles)
   l.slack_fov = l.num_inputs + num_obstacles;
   l.num_vars = l.slack_fov + 1;
   int s = 0;
-  const double vmax[3] = {params.limits.max_vxy_mps, params.limits.max_vxy_mps,
-                          params.limits.max_vz_mps};
-  for (int i = 0; i < 3; ++i, ++s) {
-    l.state_index[s] = kVx + i;
-    l.state_min[s] = -vmax[i];
-    l.state_max[s] = vmax[i];
+  auto single = [&l](int row, int index, double lo, double hi) {
+    l.state_index[row] = index;
+    l.state_weight[row] = 1.0;
+    l.state_index_b[row] = index;
+    l.state_weight_b[row] = 0.0;
+    l.state_min[row] = lo;
+    l.state_max[row] = hi;
+  };
+  // |(vx, vy)| <= max_vxy as an inscribed polygon (speed_polygon.hpp), then |vz| <= max_vz.
+  const double vb = speed_polygon_bound(params.limits.max_vxy_mps);
+  for (int j = 0; j < kSpeedPolygonRows; ++j, ++s) {
+    const SpeedPolygonRow row = speed_polygon_row(j);
+    single(s, kVx, -vb, vb);
+    l.state_weight[s] = row.cos_theta;
+    l.state_index_b[s] = kVy;
+    l.state_weight_b[s] = row.sin_theta;
   }
+  single(s++, kVz, -params.limits.max_vz_mps, params.limits.max_vz_mps);
   for (int i = 0; i < 3; ++i) {
     const double lo = params.workspace.min_w[i], hi = params.workspace.max_w[i];
     if (!(std::fabs(lo) < kNoWall) && !(std::fabs(hi) < kNoWall)) continue;
-    l.state_index[s] = kPx + i;
+    single(s, kPx + i, 0.0, 0.0);
     l.state_min[s] = std::fabs(lo) < kNoWall ? lo : -kInfinity;
     l.state_max[s] = std::fabs(hi) < kNoWall ? hi : kInfinity;
     ++s;
@@ -151,18 +163,25 @@ void condense(const MpcProblem& problem, const MpcParams& params, const Lineariz
       out->u_base(r) = kInfinity;
     }
   }
-  // State rows: velocity, altitude and the workspace box, l <= x_k <= u.
+  // State rows: speed polygon, vertical speed, altitude and the workspace box, l <= a·x_k <= u.
   for (int k = 1; k <= n_stages; ++k) {
     const int cols = kInputDim * k;
     for (int s = 0; s < layout.state_rows_per_stage; ++s) {
       const int r = layout.state_row + (k - 1) * layout.state_rows_per_stage + s;
-      const int xi = layout.state_index[s];
+      const int xa = layout.state_index[s], xb = layout.state_index_b[s];
+      const double wa = layout.state_weight[s], wb = layout.state_weight_b[s];
       auto row = qp.C.row(r);
-      row.head(cols) = lin.dx_du[k].row(xi).head(cols);
+      if (wb == 0.0) {
+        row.head(cols) = wa * lin.dx_du[k].row(xa).head(cols);
+        out->row_dx0.row(r) = wa * lin.dx_dx0[k].row(xa);
+      } else {
+        row.head(cols) = wa * lin.dx_du[k].row(xa).head(cols) + wb * lin.dx_du[k].row(xb).head(cols);
+        out->row_dx0.row(r) = wa * lin.dx_dx0[k].row(xa) + wb * lin.dx_dx0[k].row(xb);
+      }
       row.segment(cols, nv - cols).setZero();
-      out->row_dx0.row(r) = lin.dx_dx0[k].row(xi);
-      out->l_base(r) = problem.state_min[k][s] - lin.x[k][xi];
-      out->u_base(r) = problem.state_max[k][s] - lin.x[k][xi];
+      const double value = state_row_value(layout, s, lin.x[k]);
+      out->l_base(r) = problem.state_min[k][s] - value;
+      out->u_base(r) = problem.state_max[k][s] - value;
     }
   }
 }

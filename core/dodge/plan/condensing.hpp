@@ -7,8 +7,8 @@
 //
 // Variables z = [du_0 .. du_{N-1} | s_1 .. s_K | s_fov]: one slack per obstacle and one for the
 // FOV, each shared by all stages (erratum 7: L1 + small quadratic penalty).
-// Rows, grouped: chance (stage-major, K per stage), state (velocity, then the finite sides of the
-// workspace box, per stage), FOV (5 per stage).
+// Rows, grouped: chance (stage-major, K per stage), state (horizontal speed polygon, vertical
+// speed, then the finite sides of the workspace box, per stage), FOV (5 per stage).
 #include <Eigen/Core>
 
 #include "dodge/plan/linearization.hpp"
@@ -29,10 +29,21 @@ struct QpLayout {
   int slack_fov = 0;
   int chance_row = 0, state_row = 0, fov_row = 0, num_rows = 0;
   int state_rows_per_stage = 0;
-  int state_index[kStateRowsPerStage] = {};  // which state each state row bounds
+  // State row s bounds state_weight[s] · x[state_index[s]] + state_weight_b[s] · x[state_index_b[s]]
+  // (the second term only in the horizontal speed rows; weight 0 elsewhere).
+  int state_index[kStateRowsPerStage] = {};
+  double state_weight[kStateRowsPerStage] = {};
+  int state_index_b[kStateRowsPerStage] = {};
+  double state_weight_b[kStateRowsPerStage] = {};
   double state_min[kStateRowsPerStage] = {};
   double state_max[kStateRowsPerStage] = {};
 };
+
+// The quantity state row s of layout bounds, at state x.
+inline double state_row_value(const QpLayout& layout, int s, const StateVector& x) {
+  return layout.state_weight[s] * x[layout.state_index[s]] +
+         layout.state_weight_b[s] * x[layout.state_index_b[s]];
+}
 
 QpLayout make_layout(const MpcParams& params, int num_stages, int num_obstacles);
 

@@ -11,13 +11,14 @@ namespace dodge::plan {
 
 // Condensed QP sizes. Variables: N x 4 input corrections, one slack per obstacle (shared by the
 // stages), one FOV slack (shared). Rows per stage: 5 FOV planes, 1 chance row per obstacle,
-// 3 velocity rows and 3 position (altitude / workspace box) rows.
+// 4 horizontal speed rows (speed_polygon.hpp), 1 vertical speed row and 3 position (altitude /
+// workspace box) rows.
 inline constexpr int kNumFovPlanes = 5;
-inline constexpr int kStateRowsPerStage = 6;
+inline constexpr int kStateRowsPerStage = 8;
 inline constexpr int kMaxInputVars = kMaxHorizon * kInputDim;                  // 100
 inline constexpr int kMaxQpVars = kMaxInputVars + kMaxMpcObstacles + 1;        // 109
 inline constexpr int kMaxQpRows =
-    kMaxHorizon * (kNumFovPlanes + kMaxMpcObstacles + kStateRowsPerStage);     // 475
+    kMaxHorizon * (kNumFovPlanes + kMaxMpcObstacles + kStateRowsPerStage);     // 525
 
 // Cost weights. Every cost term is a weighted square of a residual: J = w r^2.
 struct MpcWeights {

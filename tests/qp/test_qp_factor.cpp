@@ -160,3 +160,38 @@ TEST_CASE("huge finite entries of C are valid input; an infinite one is not", "[
   data->C(0, 1) = INFINITY;
   CHECK(solver->solve(*data) == QpStatus::InvalidInput);
 }
+
+TEST_CASE("prefactorise: the next solve reuses it bit-identically, and notices a changed H",
+          "[qp]") {
+  constexpr int kQN = 112, kQM = 480;
+  using S = QpSolver<kQN, kQM>;
+  auto data = std::make_unique<QpData<kQN, kQM>>();
+  dodge::qp::bench::MpcLikeScenario scenario(2);
+  scenario.build(*data);
+  auto plain = std::make_unique<S>(), pre = std::make_unique<S>();
+  REQUIRE(plain->solve(*data) == QpStatus::Solved);
+  const QpActiveSet<kQN, kQM> warm = plain->solution().active;
+  scenario.advance(plain->solution().x.head<4>());
+  scenario.build(*data);
+  for (const QpActiveSet<kQN, kQM>* start : {static_cast<const QpActiveSet<kQN, kQM>*>(nullptr), &warm}) {
+    REQUIRE(plain->solve(*data, start) == QpStatus::Solved);
+    REQUIRE(pre->prefactorise(*data, start));
+    REQUIRE(pre->solve(*data, start) == QpStatus::Solved);
+    const int n = data->n, m = data->m;
+    CHECK(pre->solution().x.head(n) == plain->solution().x.head(n));
+    CHECK(pre->solution().y_rows.head(m) == plain->solution().y_rows.head(m));
+    CHECK(pre->info().iterations == plain->info().iterations);
+  }
+  // H changed after prefactorise: the solve must factorise the new H.
+  REQUIRE(pre->prefactorise(*data, &warm));
+  for (int i = 0; i < 20; ++i) data->H(i, i) *= 3.0;
+  REQUIRE(pre->solve(*data, &warm) == QpStatus::Solved);
+  REQUIRE(plain->solve(*data, &warm) == QpStatus::Solved);
+  CHECK(pre->solution().x.head(data->n) == plain->solution().x.head(data->n));
+  CHECK(dodge::qp::test::check_kkt(*data, pre->solution()).worst() <= 1e-8);
+  // A different warm start (other bounds) after prefactorise: the same.
+  REQUIRE(pre->prefactorise(*data, &warm));
+  REQUIRE(pre->solve(*data) == QpStatus::Solved);
+  REQUIRE(plain->solve(*data) == QpStatus::Solved);
+  CHECK(pre->solution().x.head(data->n) == plain->solution().x.head(data->n));
+}

@@ -213,6 +213,9 @@ Status CcMpc::prepare(const MavState& latest, const Goal& goal,
   setup_problem(latest, goal, obstacles);
   condense(problem_, params_, lin_, &cqp_);
   shift_warm_start();
+  // H and the bounds are final here (feedback changes g, l, u and the FOV rows only): the QP's
+  // factorisation moves from the feedback phase to the preparation.
+  solver_.prefactorise(cqp_.qp, &warm_);
   prepared_ = true;
   return prepare_status_ = Status::Ok;
 }

@@ -61,9 +61,12 @@ class QpSolver {
     info_ = QpInfo{};
     pending_ = -1;
     for (int k = 0; k < n_ + m_; ++k) position_[k] = -1;
-    // Fixed variables and the warm start's bounds enter with the factorisation itself.
+    // Fixed variables and the warm start's bounds enter with the factorisation itself (or with
+    // the one prefactorise() made of the same H and bounds).
     const int bounds = initial_bounds(warm_start);
-    if (!factor_.factorise(data.H, n_, active_, bound_sign_, bounds)) {
+    const bool reuse = prefactorised_ && matches_prefactorised(data, bounds);
+    prefactorised_ = false;  // this solve's adds and drops change the factorisation
+    if (!reuse && !factor_.factorise(data.H, n_, active_, bound_sign_, bounds)) {
       solution_.x.head(n_).setZero();
       solution_.y_bounds.head(n_).setZero();
       if (m_ > 0) solution_.y_rows.head(m_).setZero();
@@ -79,6 +82,35 @@ class QpSolver {
     if (status == QpStatus::Solved) refine();
     finish(status);
     return status;
+  }
+
+  // Optional, ahead of solve() (an MPC's preparation phase, before g, l, u and the rows of C are
+  // final): the Cholesky factorisation of H with the initial bounds that data's lb, ub and
+  // warm_start give, kept for the next solve(). That solve reuses it when H and those bounds are
+  // bitwise the same (checked), else it factorises again: the result is identical either way.
+  // False (nothing kept) when H or the sizes are invalid or H is not positive definite.
+  bool prefactorise(const Data& data, const ActiveSet* warm_start = nullptr) {
+    prefactorised_ = false;
+    if (!valid_qp_data_except_c(data) ||
+        (warm_start && !valid_active_set(*warm_start, data.n, data.m)))
+      return false;
+    data_ = &data;
+    n_ = data.n;
+    m_ = data.m;
+    for (int k = 0; k < n_ + m_; ++k) position_[k] = -1;
+    const QpInfo info = info_;  // initial_bounds() counts into info_: info() stays the last solve's
+    const int bounds = initial_bounds(warm_start);
+    info_ = info;
+    if (!factor_.factorise(data.H, n_, active_, bound_sign_, bounds)) return false;
+    prefactorised_h_.topLeftCorner(n_, n_) = data.H.topLeftCorner(n_, n_);
+    prefactorised_n_ = n_;
+    prefactorised_bounds_ = bounds;
+    for (int i = 0; i < bounds; ++i) {
+      prefactorised_var_[i] = active_[i];
+      prefactorised_sign_[i] = bound_sign_[i];
+    }
+    prefactorised_ = true;
+    return true;
   }
 
   const Solution& solution() const { return solution_; }
@@ -137,6 +169,17 @@ class QpSolver {
   }
   bool independent(const VecN& d) const {
     return factor_.tail_norm(d) > settings_.dependence_tolerance * d.head(n_).norm();
+  }
+
+  bool matches_prefactorised(const Data& data, int bounds) const {
+    if (prefactorised_n_ != n_ || prefactorised_bounds_ != bounds) return false;
+    for (int i = 0; i < bounds; ++i)
+      if (prefactorised_var_[i] != active_[i] || prefactorised_sign_[i] != bound_sign_[i])
+        return false;
+    for (int j = 0; j < n_; ++j)
+      for (int i = 0; i < n_; ++i)
+        if (!(prefactorised_h_(i, j) == data.H(i, j))) return false;
+    return true;
   }
 
   // --- initial working set: fixed variables and the warm start's bounds (inside the
@@ -481,6 +524,12 @@ class QpSolver {
   signed char side_[NMax] = {};
   bool equality_[NMax] = {};
   double bound_sign_[NMax] = {};  // side_ of the initial bounds, for the factorisation
+  // What prefactorise() factorised: H and the initial bounds.
+  bool prefactorised_ = false;
+  int prefactorised_n_ = 0, prefactorised_bounds_ = 0;
+  InlineMatrix<NMax, NMax> prefactorised_h_;
+  int prefactorised_var_[NMax] = {};
+  double prefactorised_sign_[NMax] = {};
   VecN u_ = VecN::Zero();
   int position_[kConstraints] = {};  // position in the active list, -1 when inactive
   int pending_ = -1, pending_side_ = 1;

@@ -14,33 +14,11 @@ namespace {
 constexpr int kN = 112;
 constexpr int kM = 480;  // the MPC's instance
 using Solver = dodge::qp::QpSolver<kN, kM>;
-using Data = dodge::qp::QpData<kN, kM>;
-using ActiveSet = dodge::qp::QpActiveSet<kN, kM>;
 
-struct Sequence {
-  std::vector<std::unique_ptr<Data>> qps;
-  std::vector<ActiveSet> warm;  // shifted active set of the previous step
-};
+using Sequence = dodge::qp::bench::MpcLikeSequence<kN, kM>;
 
 const Sequence& sequence() {
-  static const Sequence s = [] {
-    Sequence seq;
-    dodge::qp::bench::MpcLikeScenario scenario(1);
-    auto solver = std::make_unique<Solver>();
-    ActiveSet previous;
-    for (int step = 0; step < 31; ++step) {
-      auto d = std::make_unique<Data>();
-      scenario.build(*d);
-      solver->solve(*d);
-      if (step > 0) {
-        seq.warm.push_back(dodge::qp::bench::shift_mpc_active_set(previous));
-        seq.qps.push_back(std::move(d));
-      }
-      previous = solver->solution().active;
-      scenario.advance(solver->solution().x.head<4>());
-    }
-    return seq;
-  }();
+  static const Sequence s = dodge::qp::bench::make_mpc_like_sequence<kN, kM>(1, 30);
   return s;
 }
 

@@ -8,10 +8,13 @@
 // MpcLikeScenario::advance() moves the state by the plan's first input and the obstacles by
 // their velocities, so consecutive QPs change slowly, as in a real-time-iteration MPC.
 #include <cmath>
+#include <memory>
 #include <random>
+#include <vector>
 
 #include <Eigen/Dense>
 
+#include "dodge/qp/qp_solver.hpp"
 #include "dodge/qp/qp_types.hpp"
 
 namespace dodge::qp::bench {
@@ -185,6 +188,34 @@ QpActiveSet<NMax, MMax> shift_mpc_active_set(const QpActiveSet<NMax, MMax>& a) {
   for (int r = 0; r < kMpcM; ++r)
     s.rows[r] = a.rows[r + kMpcRowsPerStage < kMpcM ? r + kMpcRowsPerStage : r];
   return s;
+}
+
+// A closed-loop sequence of MPC-like QPs (BM_QpSolve's): `steps` QPs of scenario `seed`, each
+// with the shifted active set of the previous step's (cold) solution as its warm start.
+template <int NMax, int MMax>
+struct MpcLikeSequence {
+  std::vector<std::unique_ptr<QpData<NMax, MMax>>> qps;
+  std::vector<QpActiveSet<NMax, MMax>> warm;
+};
+
+template <int NMax, int MMax>
+MpcLikeSequence<NMax, MMax> make_mpc_like_sequence(unsigned seed, int steps) {
+  MpcLikeSequence<NMax, MMax> seq;
+  MpcLikeScenario scenario(seed);
+  auto solver = std::make_unique<QpSolver<NMax, MMax>>();
+  QpActiveSet<NMax, MMax> previous;
+  for (int step = 0; step <= steps; ++step) {
+    auto d = std::make_unique<QpData<NMax, MMax>>();
+    scenario.build(*d);
+    solver->solve(*d);
+    if (step > 0) {  // the first step has nothing to warm-start from
+      seq.warm.push_back(shift_mpc_active_set(previous));
+      seq.qps.push_back(std::move(d));
+    }
+    previous = solver->solution().active;
+    scenario.advance(solver->solution().x.template head<4>());
+  }
+  return seq;
 }
 
 }  // namespace dodge::qp::bench

@@ -29,24 +29,9 @@ __attribute__((noinline)) dodge::qp::QpStatus solve_one(Solver& solver, const Da
 int main(int argc, char** argv) {
   const bool warm = argc > 1 && std::strcmp(argv[1], "warm") == 0;
   const int repeats = argc > 2 ? std::atoi(argv[2]) : 1;
-  std::vector<std::unique_ptr<Data>> qps;
-  std::vector<ActiveSet> starts;
-  {
-    dodge::qp::bench::MpcLikeScenario scenario(1);
-    auto solver = std::make_unique<Solver>();
-    ActiveSet previous;
-    for (int step = 0; step < 31; ++step) {
-      auto d = std::make_unique<Data>();
-      scenario.build(*d);
-      solver->solve(*d);
-      if (step > 0) {
-        starts.push_back(dodge::qp::bench::shift_mpc_active_set(previous));
-        qps.push_back(std::move(d));
-      }
-      previous = solver->solution().active;
-      scenario.advance(solver->solution().x.head<4>());
-    }
-  }
+  const auto seq = dodge::qp::bench::make_mpc_like_sequence<kN, kM>(1, 30);
+  const auto& qps = seq.qps;
+  const auto& starts = seq.warm;
   auto solver = std::make_unique<Solver>();
   long iterations = 0;
   double objective_sum = 0.0;

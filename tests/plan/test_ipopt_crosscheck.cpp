@@ -419,9 +419,10 @@ TEST_CASE("SQP iterated to convergence matches Ipopt on random scenarios (reduce
   cross_check(3, 7);
 }
 
-// Hidden ([.]): on this seed 18 of 20 objectives agree within 1e-4 (4 of those with an Ipopt
-// status other than success); in 2 the SQP stops in a worse local minimum (395.8 vs 316.x,
-// 149.6 vs 142.x). Run with test_plan_ipopt "[ipopt20]".
+// Hidden ([.]): on this seed, with the speed polygon, 16 of 20 objectives agree within 1e-4; in 4
+// the SQP stops in a worse local minimum (395.8 vs 321.5, 176.1 vs 166.1, 149.7 vs 142.7,
+// 219.7 vs 203.4) that is a KKT point of the same NLP: Ipopt started there stays there. No
+// globalisation yet (issue 6). Run with test_plan_ipopt "[ipopt20]" (4 min on this machine).
 TEST_CASE("SQP iterated to convergence matches Ipopt on 20 random scenarios", "[.][ipopt20]") {
   cross_check(20, 8);
 }

@@ -213,6 +213,9 @@ Status CcMpc::prepare(const MavState& latest, const Goal& goal,
   setup_problem(latest, goal, obstacles);
   condense(problem_, params_, lin_, &cqp_);
   shift_warm_start();
+  // H and the bounds are final here (feedback changes g, l, u and the FOV rows only): the QP's
+  // factorisation moves from the feedback phase to the preparation.
+  solver_.prefactorise(cqp_.qp, &warm_);
   prepared_ = true;
   return prepare_status_ = Status::Ok;
 }
@@ -322,7 +325,7 @@ void CcMpc::finish_success(const MavState& state) {
     if (problem_.fov_enabled) fov = std::fmin(fov, fov_margin(problem_.fov, p));
     for (int s = 0; s < layout.state_rows_per_stage; ++s) {
       // Against the true limits, not the relaxed ones: a relaxation shows here.
-      const double v = plan_.x[k][layout.state_index[s]];
+      const double v = state_row_value(layout, s, plan_.x[k]);
       state_violation = std::fmax(state_violation, std::fmax(layout.state_min[s] - v,
                                                              v - layout.state_max[s]));
     }

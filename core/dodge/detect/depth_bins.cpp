@@ -47,6 +47,7 @@ Status DepthBins::configure(const DetectorParams& params) {
     }
     while (bin + 1 < n && d >= edges_m_[bin + 1]) ++bin;
     lut_[mm] = static_cast<std::uint8_t>(bin);
+    last_mm_ = mm;
   }
   return Status::Ok;
 }

@@ -26,9 +26,12 @@ class DepthBins {
   double center_m(int bin) const { return 0.5 * (edges_m_[bin] + edges_m_[bin + 1]); }
   std::uint8_t bin_of_mm(std::uint16_t depth_mm) const { return lut_[depth_mm]; }
   const std::uint8_t* table() const { return lut_; }
+  // The deepest depth in a bin, in millimetres (every in-range uint16 depth is <= it).
+  int last_mm() const { return last_mm_; }
 
  private:
   int count_ = 0;
+  int last_mm_ = 0;
   double edges_m_[kMaxDepthBins + 1]{};
   std::uint8_t lut_[65536]{};
 };

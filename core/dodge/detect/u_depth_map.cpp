@@ -24,48 +24,60 @@ void UDepthMap::build(const DepthImageView& image, const DepthBins& bins,
   image_width_ = image.width;
   columns_ = (image.width + group_ - 1) / group_;
   bins_ = bins.count();
-  std::fill(counts_, counts_ + columns_ * bins_, std::uint16_t{0});
+  // Each U-map column has a spare last cell (stride bins_ + 1) that counts the pixels of no bin,
+  // so the pixel loops store and increment without a branch on kOutside.
+  stride_ = bins_ + 1;
+  std::fill(counts_, counts_ + columns_ * stride_, std::uint16_t{0});
 
-  // Histogram: one table load and one increment per pixel.
+  // Histogram: one table load, one store and one increment per pixel.
   const std::uint8_t* lut = bins.table();
-  int in_range = 0;
-  // The ground test only matters below the horizon: rows looking up or level have none.
   // Locals throughout: the uint8 stores may alias anything, members would be reloaded.
-  const int width = image.width, height = image.height, nbins = bins_;
+  const int width = image.width, height = image.height;
+  const unsigned spare = static_cast<unsigned>(bins_);  // kOutside (0xFF) > bins_: min() -> spare
   const long stride = image.stride;
   const std::uint16_t* data = image.data;
   std::uint16_t* counts = counts_;
   std::uint8_t* pixel_bin = pixel_bin_;
+  int* cell = column_cell_;
+  for (int u = 0; u < width; ++u) cell[u] = (u >> shift) * stride_;
+  // The ground test only matters below the horizon: rows looking up or level have none.
   const bool ground_on = ground.enabled();
   const double* column_term = ground.column_terms();
   const double ground_mm = ground.threshold_mm();
-  double max_column_term = 0.0;
-  for (int u = 0; u < width; ++u) max_column_term = std::max(max_column_term, column_term[u]);
+  double max_column_term = 0.0, min_column_term = 0.0;
+  for (int u = 0; u < width; ++u) {
+    max_column_term = std::max(max_column_term, column_term[u]);
+    min_column_term = std::min(min_column_term, column_term[u]);
+  }
+  // The deepest in-range depth: in a row where every (row_term + column_term) t < 0, d t falls
+  // with d and with t (rounding keeps that order), so when far_mm * t_min does not pass the
+  // ground test, no pixel of the row does and the row skips it (rows down to the floor at far_m).
+  const double far_mm = bins.last_mm();
   for (int v = 0; v < height; ++v) {
     const std::uint16_t* row = data + v * stride;
     std::uint8_t* bin_row = pixel_bin + v * width;
     const double row_term = ground_on ? ground.row_term(v) : 0.0;
-    if (ground_on && row_term + max_column_term < 0.0) {
+    if (ground_on && row_term + max_column_term < 0.0 &&
+        far_mm * (row_term + min_column_term) < ground_mm) {
       for (int u = 0; u < width; ++u) {
         const std::uint16_t mm = row[u];
-        std::uint8_t b = lut[mm];
-        if (b != DepthBins::kOutside && mm * (row_term + column_term[u]) < ground_mm)
-          b = DepthBins::kOutside;
+        const bool is_ground = mm * (row_term + column_term[u]) < ground_mm;
+        const std::uint8_t b = is_ground ? DepthBins::kOutside : lut[mm];
         bin_row[u] = b;
-        if (b == DepthBins::kOutside) continue;
-        ++counts[(u >> shift) * nbins + b];
+        ++counts[cell[u] + std::min<unsigned>(b, spare)];
       }
       continue;
     }
     for (int u = 0; u < width; ++u) {
       const std::uint8_t b = lut[row[u]];
       bin_row[u] = b;
-      if (b == DepthBins::kOutside) continue;
-      ++counts[(u >> shift) * nbins + b];
+      ++counts[cell[u] + std::min<unsigned>(b, spare)];
     }
   }
   // Every in-range pixel was counted once (cheaper than a counter in the pixel loops).
-  for (int i = 0; i < columns_ * bins_; ++i) in_range += counts[i];
+  int in_range = 0;
+  for (int c = 0; c < columns_; ++c)
+    for (int b = 0; b < bins_; ++b) in_range += counts[c * stride_ + b];
   pixels_in_range_ = in_range;
 
   // Eq. 1, per column group; capped because no surface can show more rows than the image has.
@@ -78,7 +90,7 @@ void UDepthMap::build(const DepthImageView& image, const DepthBins& bins,
   int poi = 0;
   for (int c = 0; c < columns_; ++c) {
     for (int b = 0; b < bins_; ++b) {
-      const int n = counts_[c * bins_ + b];
+      const int n = counts_[c * stride_ + b];
       const bool is = n > threshold_[b];
       poi_[c * bins_ + b] = is ? kPoi : (n > candidate_threshold_[b] ? kCandidate : kNone);
       poi += is ? 1 : 0;

@@ -26,7 +26,7 @@ class UDepthMap {
   // Image columns [first_u(col), last_u(col)] make U-map column col.
   int first_u(int col) const { return col * group_; }
   int last_u(int col) const;
-  int count(int col, int bin) const { return counts_[col * bins_ + bin]; }
+  int count(int col, int bin) const { return counts_[col * stride_ + bin]; }
   bool is_poi(int col, int bin) const { return poi_[col * bins_ + bin] == kPoi; }
   // A POI or a candidate cell.
   bool is_candidate(int col, int bin) const { return poi_[col * bins_ + bin] != kNone; }
@@ -40,12 +40,15 @@ class UDepthMap {
   static constexpr std::uint8_t kNone = 0, kCandidate = 1, kPoi = 2;
   int columns_ = 0;
   int bins_ = 0;
+  int stride_ = 1;  // of counts_: bins_ + 1, the last cell of a column counting no-bin pixels
   int group_ = 1;
   int image_width_ = 0;
   int poi_cells_ = 0;
   int pixels_in_range_ = 0;
   double threshold_[kMaxDepthBins]{};
-  std::uint16_t counts_[kMaxUMapCells]{};  // at most 480 rows x 8 columns per cell
+  // At most 480 rows x 8 columns per cell.
+  std::uint16_t counts_[kMaxUMapColumns * (kMaxDepthBins + 1)]{};
+  int column_cell_[kMaxImageWidth]{};  // image column u -> its U-map column's first cell
   std::uint8_t poi_[kMaxUMapCells]{};  // kNone, kCandidate or kPoi
   std::uint8_t pixel_bin_[kMaxImagePixels]{};
   double candidate_threshold_[kMaxDepthBins]{};

@@ -61,22 +61,26 @@ HorizontalBox horizontal_box(const RangeExtent& extent, int u_left, int u_right,
 VerticalExtent vertical_extent(const DepthImageView& image, const UDepthMap& map, int u_left,
                                int u_right, double range_lo_m, double range_hi_m,
                                const double* scales, const DetectorParams& params,
-                               int* window_mm, int* row_counts) {
+                               std::uint16_t* window_mm, int* row_counts) {
   // The range window as a depth window per column, so the pixel loop compares integers; lower
-  // and upper bounds in separate arrays, so the loop vectorises.
-  int* lo = window_mm;
-  int* hi = window_mm + image.width;
+  // and upper bounds in separate uint16 arrays, so the loop vectorises 8 pixels a vector. A
+  // lower bound clamped to 65535 still excludes every pixel: 65535 mm is in no bin.
+  std::uint16_t* lo = window_mm;
+  std::uint16_t* hi = window_mm + image.width;
   for (int u = u_left; u <= u_right; ++u) {
-    lo[u] = std::max(1, static_cast<int>(std::ceil(1000.0 * range_lo_m / scales[u])));
-    hi[u] = std::min(65535, static_cast<int>(std::floor(1000.0 * range_hi_m / scales[u])));
+    lo[u] = static_cast<std::uint16_t>(std::min(
+        65535, std::max(1, static_cast<int>(std::ceil(1000.0 * range_lo_m / scales[u])))));
+    hi[u] = static_cast<std::uint16_t>(std::max(
+        0, std::min(65535, static_cast<int>(std::floor(1000.0 * range_hi_m / scales[u])))));
   }
   for (int v = 0; v < image.height; ++v) {
     const std::uint16_t* row = image.data + static_cast<long>(v) * image.stride;
     const std::uint8_t* bins = map.pixel_bins_row(v);
-    int n = 0;
+    std::uint16_t n = 0;  // <= 848
     for (int u = u_left; u <= u_right; ++u) {
-      const int mm = row[u];
-      n += (mm >= lo[u]) & (mm <= hi[u]) & (bins[u] != DepthBins::kOutside);
+      const std::uint16_t mm = row[u];
+      n = static_cast<std::uint16_t>(
+          n + ((mm >= lo[u]) & (mm <= hi[u]) & (bins[u] != DepthBins::kOutside)));
     }
     row_counts[v] = n;
   }

@@ -63,7 +63,7 @@ struct VerticalExtent {
 VerticalExtent vertical_extent(const DepthImageView& image, const UDepthMap& map, int u_left,
                                int u_right, double range_lo_m, double range_hi_m,
                                const double* scales, const DetectorParams& params,
-                               int* window_mm, int* row_counts);
+                               std::uint16_t* window_mm, int* row_counts);
 
 // Eq. 3 with the pixel convention of DESIGN.md (erratum 5): z_B = -(v_c - cy) x / fy for the
 // centre row v_c at the centre's depth x, h_B = (v_b - v_t + 1) d_b / fy at the silhouette's

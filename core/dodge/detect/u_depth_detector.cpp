@@ -15,12 +15,6 @@ static_assert(kMaxRegionCandidates <= 127, "cell_candidate_ holds a candidate in
 
 int to_mm(double m) { return static_cast<int>(std::lround(m * 1000.0)); }
 
-int shift_of(int group) {
-  int s = 0;
-  while ((1 << s) < group) ++s;
-  return s;
-}
-
 }  // namespace
 
 UDepthDetector::UDepthDetector(const DetectorParams& params) : params_(params) {
@@ -99,15 +93,16 @@ void UDepthDetector::select_candidates(double fx) {
 }
 
 void UDepthDetector::label_candidate_cells() {
-  const int bins = map_.bins();
-  std::fill(cell_candidate_, cell_candidate_ + map_.columns() * bins, std::int8_t{-1});
+  // Cells in the U-map's layout (stride bins + 1): the spare cell of no-bin pixels stays -1.
+  const int bins = map_.bins(), stride = bins + 1;
+  std::fill(cell_candidate_, cell_candidate_ + map_.columns() * stride, std::int8_t{-1});
   for (int c = 0; c < candidates_.size(); ++c) {
     const int region = candidates_[c].region;
     for (int i = 0; i < grouping_.run_count(); ++i) {
       if (grouping_.region_of_run(i) != region) continue;
       const PoiRun& run = grouping_.run(i);
       for (int b = run.bin_lo; b <= run.bin_hi; ++b)
-        cell_candidate_[run.col * bins + b] = static_cast<std::int8_t>(c);
+        cell_candidate_[run.col * stride + b] = static_cast<std::int8_t>(c);
     }
   }
   // Each run's cells one bin nearer and farther too, unless another region holds them: the
@@ -119,9 +114,9 @@ void UDepthDetector::label_candidate_cells() {
       if (grouping_.region_of_run(i) != region) continue;
       const PoiRun& run = grouping_.run(i);
       for (int b : {run.bin_lo - 1, run.bin_hi + 1}) {
-        if (b < 0 || b >= bins || cell_candidate_[run.col * bins + b] >= 0) continue;
+        if (b < 0 || b >= bins || cell_candidate_[run.col * stride + b] >= 0) continue;
         if (!map_.is_candidate(run.col, b))
-          cell_candidate_[run.col * bins + b] = static_cast<std::int8_t>(c);
+          cell_candidate_[run.col * stride + b] = static_cast<std::int8_t>(c);
       }
     }
   }
@@ -135,27 +130,32 @@ long UDepthDetector::region_range_histogram(const DepthImageView& image, int can
   std::uint32_t* histogram = fine_histogram_;
   const int fine_bins = fine_bins_;
   std::fill(histogram, histogram + fine_bins, 0u);
-  const int bins = map_.bins(), shift = shift_of(map_.column_group());
+  const unsigned spare = static_cast<unsigned>(map_.bins());  // kOutside (0xFF) -> the spare cell
+  const int* cells = map_.column_cells();
   const std::int8_t* cell_candidate = cell_candidate_;
   const std::uint32_t* scales = column_scales_q14_;
   const auto me = static_cast<std::int8_t>(candidate);
-  // Fixed point: range_mm * 16384 = depth_mm * scale_q14, below 2^32 as scale_q14 <= 65535.
+  // Fixed point: range_mm * 16384 = depth_mm * scale_q14, below 2^32 as scale_q14 <= 65535;
+  // the fine bin floor(floor(q / 16384) / 10) is floor(q / (16384 * 10)).
   const std::uint32_t first_q14 = static_cast<std::uint32_t>(fine_first_mm_) << 14;
+  constexpr std::uint32_t kFineBinQ14 = 16384u * kFineBinMm;
   const std::uint32_t last = static_cast<std::uint32_t>(fine_bins - 1);
   const long stride = image.stride;
   long total = 0;
+  // Branch-free: every pixel adds 1 (its cell is the candidate's) or 0 to its range's bin.
   for (int v = v_top; v <= v_bottom; v += row_step) {
     const std::uint16_t* row = image.data + v * stride;
     const std::uint8_t* pixel_bins = map_.pixel_bins_row(v);
+    int row_total = 0;
     for (int u = u_left; u <= u_right; ++u) {
-      const std::uint8_t b = pixel_bins[u];
-      if (b == DepthBins::kOutside || cell_candidate[(u >> shift) * bins + b] != me) continue;
-      const std::uint32_t range_q14 = row[u] * scales[u];
-      const std::uint32_t i =
-          range_q14 <= first_q14 ? 0u : ((range_q14 - first_q14) >> 14) / kFineBinMm;
-      ++histogram[std::min(i, last)];
-      ++total;
+      const unsigned b = std::min<unsigned>(pixel_bins[u], spare);
+      const int mine = cell_candidate[cells[u] + b] == me;
+      const std::uint32_t range_q14 = std::max(row[u] * scales[u], first_q14);
+      const std::uint32_t i = std::min((range_q14 - first_q14) / kFineBinQ14, last);
+      histogram[i] += static_cast<std::uint32_t>(mine);
+      row_total += mine;
     }
+    total += row_total;
   }
   return total;
 }

@@ -83,12 +83,13 @@ class UDepthDetector {
   UDepthMap map_;
   PoiGrouping grouping_;
   FixedVector<Candidate, kMaxRegionCandidates> candidates_;
-  std::int8_t cell_candidate_[kMaxUMapCells]{};  // candidate index of a POI cell, or -1
+  // Candidate index of a POI cell, or -1; U-map layout (UDepthMap::column_cells()).
+  std::int8_t cell_candidate_[kMaxUMapColumns * (kMaxDepthBins + 1)]{};
   std::uint32_t fine_histogram_[kMaxFineBins]{};
   int fine_bins_ = 0;
   int fine_first_mm_ = 0;
   int row_counts_[kMaxImageHeight]{};
-  int window_mm_[2 * kMaxImageWidth]{};
+  std::uint16_t window_mm_[2 * kMaxImageWidth]{};
   double column_scales_[kMaxImageWidth]{};
   std::uint32_t column_scales_q14_[kMaxImageWidth]{};  // the same in 1/16384
 };

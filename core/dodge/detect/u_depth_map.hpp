@@ -35,6 +35,9 @@ class UDepthMap {
   // The bin each pixel was counted in, DepthBins::kOutside for no data, out of range or ground.
   const std::uint8_t* pixel_bins_row(int v) const { return pixel_bin_ + v * image_width_; }
   int pixels_in_range() const { return pixels_in_range_; }
+  // Image column u -> the first cell of its U-map column in a layout of bins() + 1 cells a
+  // column, the last one for pixels of no bin (index min(bin, bins())).
+  const int* column_cells() const { return column_cell_; }
 
  private:
   static constexpr std::uint8_t kNone = 0, kCandidate = 1, kPoi = 2;

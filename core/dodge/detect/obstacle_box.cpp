@@ -73,6 +73,7 @@ VerticalExtent vertical_extent(const DepthImageView& image, const UDepthMap& map
     hi[u] = static_cast<std::uint16_t>(std::max(
         0, std::min(65535, static_cast<int>(std::floor(1000.0 * range_hi_m / scales[u])))));
   }
+  const auto no_bin = static_cast<std::uint8_t>(map.bins());  // UDepthMap::pixel_bins_row
   for (int v = 0; v < image.height; ++v) {
     const std::uint16_t* row = image.data + static_cast<long>(v) * image.stride;
     const std::uint8_t* bins = map.pixel_bins_row(v);
@@ -80,7 +81,7 @@ VerticalExtent vertical_extent(const DepthImageView& image, const UDepthMap& map
     for (int u = u_left; u <= u_right; ++u) {
       const std::uint16_t mm = row[u];
       n = static_cast<std::uint16_t>(
-          n + ((mm >= lo[u]) & (mm <= hi[u]) & (bins[u] != DepthBins::kOutside)));
+          n + ((mm >= lo[u]) & (mm <= hi[u]) & (bins[u] != no_bin)));
     }
     row_counts[v] = n;
   }

@@ -130,7 +130,6 @@ long UDepthDetector::region_range_histogram(const DepthImageView& image, int can
   std::uint32_t* histogram = fine_histogram_;
   const int fine_bins = fine_bins_;
   std::fill(histogram, histogram + fine_bins, 0u);
-  const unsigned spare = static_cast<unsigned>(map_.bins());  // kOutside (0xFF) -> the spare cell
   const int* cells = map_.column_cells();
   const std::int8_t* cell_candidate = cell_candidate_;
   const std::uint32_t* scales = column_scales_q14_;
@@ -148,10 +147,10 @@ long UDepthDetector::region_range_histogram(const DepthImageView& image, int can
     const std::uint8_t* pixel_bins = map_.pixel_bins_row(v);
     int row_total = 0;
     for (int u = u_left; u <= u_right; ++u) {
-      const unsigned b = std::min<unsigned>(pixel_bins[u], spare);
-      const int mine = cell_candidate[cells[u] + b] == me;
-      const std::uint32_t range_q14 = std::max(row[u] * scales[u], first_q14);
-      const std::uint32_t i = std::min((range_q14 - first_q14) / kFineBinQ14, last);
+      const int mine = cell_candidate[cells[u] + pixel_bins[u]] == me;  // spare cell: -1
+      // A pixel in a bin has depth >= near and scale >= 1, so range_q14 >= first_q14; for the
+      // others (which add 0) the difference may wrap, and min() keeps the index in range.
+      const std::uint32_t i = std::min((row[u] * scales[u] - first_q14) / kFineBinQ14, last);
       histogram[i] += static_cast<std::uint32_t>(mine);
       row_total += mine;
     }

@@ -33,7 +33,12 @@ void UDepthMap::build(const DepthImageView& image, const DepthBins& bins,
   const std::uint8_t* lut = bins.table();
   // Locals throughout: the uint8 stores may alias anything, members would be reloaded.
   const int width = image.width, height = image.height;
-  const unsigned spare = static_cast<unsigned>(bins_);  // kOutside (0xFF) > bins_: min() -> spare
+  // kOutside (0xFF) > bins_: min() gives the spare cell, which pixel_bin_ holds for no bin. By
+  // value: a reference to a local could alias the uint8 stores and be reloaded per pixel.
+  const unsigned spare = static_cast<unsigned>(bins_);
+  auto cell_of = [spare](std::uint8_t b) {
+    return static_cast<std::uint8_t>(std::min<unsigned>(b, spare));
+  };
   const long stride = image.stride;
   const std::uint16_t* data = image.data;
   std::uint16_t* counts = counts_;
@@ -62,16 +67,25 @@ void UDepthMap::build(const DepthImageView& image, const DepthBins& bins,
       for (int u = 0; u < width; ++u) {
         const std::uint16_t mm = row[u];
         const bool is_ground = mm * (row_term + column_term[u]) < ground_mm;
-        const std::uint8_t b = is_ground ? DepthBins::kOutside : lut[mm];
+        const std::uint8_t b = cell_of(is_ground ? DepthBins::kOutside : lut[mm]);
         bin_row[u] = b;
-        ++counts[cell[u] + std::min<unsigned>(b, spare)];
+        ++counts[cell[u] + b];
       }
       continue;
     }
-    for (int u = 0; u < width; ++u) {
-      const std::uint8_t b = lut[row[u]];
+    // Two pixels an iteration: the loop's own instructions are a third of a pixel's.
+    int u = 0;
+    for (; u + 1 < width; u += 2) {
+      const std::uint8_t b0 = cell_of(lut[row[u]]), b1 = cell_of(lut[row[u + 1]]);
+      bin_row[u] = b0;
+      bin_row[u + 1] = b1;
+      ++counts[cell[u] + b0];
+      ++counts[cell[u + 1] + b1];
+    }
+    for (; u < width; ++u) {
+      const std::uint8_t b = cell_of(lut[row[u]]);
       bin_row[u] = b;
-      ++counts[cell[u] + std::min<unsigned>(b, spare)];
+      ++counts[cell[u] + b];
     }
   }
   // Every in-range pixel was counted once (cheaper than a counter in the pixel loops).

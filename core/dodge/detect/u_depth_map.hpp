@@ -32,7 +32,8 @@ class UDepthMap {
   bool is_candidate(int col, int bin) const { return poi_[col * bins_ + bin] != kNone; }
   double poi_threshold(int bin) const { return threshold_[bin]; }
   int poi_cells() const { return poi_cells_; }
-  // The bin each pixel was counted in, DepthBins::kOutside for no data, out of range or ground.
+  // The bin each pixel was counted in, bins() (the spare cell, see column_cells()) for no data,
+  // out of range or ground.
   const std::uint8_t* pixel_bins_row(int v) const { return pixel_bin_ + v * image_width_; }
   int pixels_in_range() const { return pixels_in_range_; }
   // Image column u -> the first cell of its U-map column in a layout of bins() + 1 cells a

@@ -26,26 +26,33 @@ class UDepthMap {
   // Image columns [first_u(col), last_u(col)] make U-map column col.
   int first_u(int col) const { return col * group_; }
   int last_u(int col) const;
-  int count(int col, int bin) const { return counts_[col * bins_ + bin]; }
+  int count(int col, int bin) const { return counts_[col * stride_ + bin]; }
   bool is_poi(int col, int bin) const { return poi_[col * bins_ + bin] == kPoi; }
   // A POI or a candidate cell.
   bool is_candidate(int col, int bin) const { return poi_[col * bins_ + bin] != kNone; }
   double poi_threshold(int bin) const { return threshold_[bin]; }
   int poi_cells() const { return poi_cells_; }
-  // The bin each pixel was counted in, DepthBins::kOutside for no data, out of range or ground.
+  // The bin each pixel was counted in, bins() (the spare cell, see column_cells()) for no data,
+  // out of range or ground.
   const std::uint8_t* pixel_bins_row(int v) const { return pixel_bin_ + v * image_width_; }
   int pixels_in_range() const { return pixels_in_range_; }
+  // Image column u -> the first cell of its U-map column in a layout of bins() + 1 cells a
+  // column, the last one for pixels of no bin (index min(bin, bins())).
+  const int* column_cells() const { return column_cell_; }
 
  private:
   static constexpr std::uint8_t kNone = 0, kCandidate = 1, kPoi = 2;
   int columns_ = 0;
   int bins_ = 0;
+  int stride_ = 1;  // of counts_: bins_ + 1, the last cell of a column counting no-bin pixels
   int group_ = 1;
   int image_width_ = 0;
   int poi_cells_ = 0;
   int pixels_in_range_ = 0;
   double threshold_[kMaxDepthBins]{};
-  std::uint16_t counts_[kMaxUMapCells]{};  // at most 480 rows x 8 columns per cell
+  // At most 480 rows x 8 columns per cell.
+  std::uint16_t counts_[kMaxUMapColumns * (kMaxDepthBins + 1)]{};
+  int column_cell_[kMaxImageWidth]{};  // image column u -> its U-map column's first cell
   std::uint8_t poi_[kMaxUMapCells]{};  // kNone, kCandidate or kPoi
   std::uint8_t pixel_bin_[kMaxImagePixels]{};
   double candidate_threshold_[kMaxDepthBins]{};

@@ -123,7 +123,8 @@ int main(int argc, char** argv) {
       if (with_truth && truth.at(f.t_s, obstacles)) {
         samples.clear();
         for (const Track& tr : pipeline->tracks())
-          samples.push_back(harness::TrackSample{tr.id, tr.confirmed(), tr.p_w(), tr.v_w()});
+          samples.push_back(harness::TrackSample{tr.id, tr.confirmed(), tr.p_w(), tr.v_w(),
+                                                 tr.last_matched_t_s == tr.t_s});
         harness::score_tracks(obstacles, samples, 0.5, nullptr, scores, &frame_errors);
         for (const harness::TrackError& e : frame_errors)
           errors->row({f.t_s, static_cast<double>(f.index), static_cast<double>(e.track_id),

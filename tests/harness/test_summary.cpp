@@ -96,6 +96,8 @@ TEST_CASE("summary aggregates collisions, goals, separation and tracking error",
                     TrackSample{3, true, Vec3(8, -2, 1), Vec3::Zero()},    // nothing there: false
                     TrackSample{4, true, Vec3(5, 2.9, 1.5), Vec3::Zero()}, // the pillar: true, no error
                     TrackSample{5, true, Vec3(10.8, 0, 1), Vec3::Zero()}}); // at the wall: not false
+  // A track coasting on prediction (not updated in its frame): scored apart, 0.2 m / 0.6 m/s.
+  m.on_tracks(3.0, {TrackSample{6, true, Vec3(5, -0.2, 0.9), Vec3(0.6, 0, 0), false}});
   runs[0].detect_us = {1000, 2000, 3000, 4000, 5000};
   runs[0].mpc_us = {10000, 20000};
   runs[0].mpc_status = {{"ok", 2}};
@@ -111,6 +113,10 @@ TEST_CASE("summary aggregates collisions, goals, separation and tracking error",
   CHECK(s.max_speed_mps == Approx(1.0));
   CHECK(s.track_pos_rmse_m == Approx(std::sqrt((0.09 + 0.16) / 2)));
   CHECK(s.track_vel_rmse_mps == Approx(std::sqrt(0.16 / 2)));
+  CHECK(s.track_samples == 2);
+  CHECK(s.coast_pos_rmse_m == Approx(0.2));
+  CHECK(s.coast_vel_rmse_mps == Approx(0.6));
+  CHECK(s.coast_samples == 1);
   // One false track over the three flights' time.
   CHECK(s.false_tracks_per_min == Approx(1.0 / ((t0 + t1 + 5.0) / 60.0)).epsilon(1e-3));
   CHECK(s.detect_ms.p50 == Approx(3.0));
@@ -136,7 +142,7 @@ TEST_CASE("summary aggregates collisions, goals, separation and tracking error",
     for (const char* key : {"\"scenario\": \"hand_made\"", "\"runs\": 3", "\"collisions\": 1",
                             "\"goal_reached\": 2", "\"min_separation_m\"", "\"separation_p5_m\"",
                             "\"mean_time_to_goal_s\"", "\"max_speed_mps\"", "\"track_pos_rmse_m\"",
-                            "\"track_vel_rmse_mps\"", "\"false_tracks_per_min\"", "\"detect_ms\": {\"p50\": 3,",
+                            "\"track_vel_rmse_mps\"", "\"coast_pos_rmse_m\"", "\"coast_vel_rmse_mps\"", "\"false_tracks_per_min\"", "\"detect_ms\": {\"p50\": 3,",
                             "\"mpc_ms\"", "\"mpc_status\": {", "\"fallback\": 1"})
       CHECK_THAT(text.str(), Catch::Contains(key));
     const Summary empty = summarise("none", {});

@@ -1,9 +1,11 @@
 // One person in view: convergence, accuracy, time handling and input validation.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
 
+#include "dodge/track/kalman.hpp"
 #include "track_sim.hpp"
 
 using namespace dodge;
@@ -260,4 +262,131 @@ TEST_CASE("static/dynamic label follows the speed with hysteresis") {
   REQUIRE(at_end == MotionLabel::Static);
   REQUIRE(std::string(to_string(MotionLabel::Dynamic)) == "dynamic");
   REQUIRE(std::string(to_string(TrackStatus::Coasting)) == "coasting");
+}
+
+namespace {
+
+// A person 0.8 m wide (the paper's humans) 3 m ahead walks into the view from its left edge at
+// 1.2 m/s (−y), camera fixed, noise-free detections of the visible part only: while the box
+// touches the left border its centre and width are those of the visible columns (what eqs. 2-3
+// measure), so the raw centre moves at about half the person's speed. Returns the velocity and
+// position RMSE of the confirmed track over the frames whose box is cut, from 0.15 s after
+// the first detection, and the number of such frames.
+struct CutStats {
+  double velocity_rmse = 0.0;
+  double position_rmse = 0.0;
+  int samples = 0;
+};
+CutStats walk_in_from_left(const TrackerParams& params) {
+  std::mt19937_64 rng(1);
+  Tracker tracker(params);
+  const CameraIntrinsics k = d435_intrinsics();
+  const double x = 3.0, half_w = 0.4;
+  const double border_y = (k.cx + 0.5) * x / k.fx;  // the left image edge (u = −0.5) at depth x
+  const Walker w{Vec3(x, border_y + half_w + 0.05, 0.85), Vec3(0.0, -1.2, 0.0),
+                 Vec3(0.4, 2 * half_w, 1.7)};
+  const auto u_of = [&](double y) { return k.cx - k.fx * y / x; };
+  CutStats s;
+  double sum_v2 = 0.0, sum_p2 = 0.0, first_t = -1.0;
+  for (int f = 0; f <= 90; ++f) {
+    const double t = f * kFrameDt;
+    const PoseEstimate pose = camera_pose(t);
+    const Vec3 c = w.at(t);
+    const double inner = c.y() - half_w;
+    DetectionList dets;
+    bool cut = false;
+    if (inner < border_y - 0.05) {
+      const double outer = std::fmin(c.y() + half_w, border_y);
+      const int u_left = std::max(0, static_cast<int>(std::floor(u_of(outer))));
+      cut = u_left <= 1;
+      Detection d = make_detection(t, Vec3(x, 0.5 * (inner + outer), c.z()),
+                                   Vec3(0.4, outer - inner, 1.7), pose, 0.0, 0.0, rng);
+      d.u_left = u_left;
+      d.u_right = static_cast<int>(std::ceil(u_of(inner)));
+      d.v_top = 10;
+      d.v_bottom = 400;
+      d.touches_image_border = cut;
+      dets.push_back(d);
+      if (first_t < 0.0) first_t = t;
+    }
+    REQUIRE(tracker.update(dets, pose, k, kWidth, kHeight) == Status::Ok);
+    if (!cut || t < first_t + 0.15 - 1e-9) continue;
+    const int i = nearest_confirmed(tracker.tracks(), c, 1.0);
+    REQUIRE(i >= 0);
+    const Track& track = tracker.tracks()[i];
+    sum_v2 += (track.v_w() - w.v).squaredNorm();
+    sum_p2 += (track.p_w() - c).squaredNorm();
+    ++s.samples;
+  }
+  s.velocity_rmse = std::sqrt(sum_v2 / s.samples);
+  s.position_rmse = std::sqrt(sum_p2 / s.samples);
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("a person walking in from the image side: the cut box's centre is moved to its "
+          "inner edge + half a nominal width",
+          "[track]") {
+  TrackerParams params;
+  const CutStats corrected = walk_in_from_left(params);
+  params.cut_box_nominal_width_m = 0.0;  // the raw visible centre
+  const CutStats raw = walk_in_from_left(params);
+  INFO("corrected: v RMSE " << corrected.velocity_rmse << " m/s, p RMSE "
+                            << corrected.position_rmse << " m over " << corrected.samples
+                            << " frames; raw: " << raw.velocity_rmse << " m/s, "
+                            << raw.position_rmse << " m");
+  REQUIRE(corrected.samples >= 20);
+  CHECK(corrected.velocity_rmse < 0.25);
+  CHECK(corrected.position_rmse < 0.1);
+  CHECK(raw.velocity_rmse > 2.0 * corrected.velocity_rmse);  // what the correction is for
+  CHECK(raw.position_rmse > 2.0 * corrected.position_rmse);
+}
+
+TEST_CASE("side cut: which side, the shift along the camera's horizontal y, σ on that axis only",
+          "[track]") {
+  TrackerParams params;
+  Detection d;
+  d.size_w = Vec3(0.4, 0.3, 1.7);
+  d.sigma_p_w = Mat3::Identity() * 0.01;
+  d.sigma_s = Mat3::Identity() * 0.01;
+  d.u_left = 0;
+  d.u_right = 100;
+  d.touches_image_border = false;
+  CHECK(side_cut_of(d, kWidth, params) == 0);  // not flagged by the detector
+  d.touches_image_border = true;
+  CHECK(side_cut_of(d, kWidth, params) == 1);
+  d.u_left = 700;
+  d.u_right = kWidth - 1;
+  CHECK(side_cut_of(d, kWidth, params) == -1);
+  d.u_left = 0;
+  CHECK(side_cut_of(d, kWidth, params) == 0);  // wider than the image: no own edge
+  d.u_left = 300;
+  d.u_right = 400;
+  CHECK(side_cut_of(d, kWidth, params) == 0);  // cut at the top or bottom only
+
+  // Camera yawed 90°: its +y is W's −x. Left cut → shift of ½(0.8 − 0.3) = 0.25 m along −x.
+  const Eigen::Quaterniond q = quaternion_from_euler(EulerZyx{0.0, 0.0, deg_to_rad(90.0)});
+  MeasurementVector z = measurement_of(d);
+  MeasurementCovariance r = measurement_covariance_of(d, params);
+  const MeasurementVector z0 = z;
+  const MeasurementCovariance r0 = r;
+  correct_side_cut(d, 1, q, params, z, r);
+  CHECK(z(0) == Approx(z0(0) - 0.25));
+  CHECK(z(1) == Approx(z0(1)).margin(1e-12));
+  CHECK(z(2) == z0(2));
+  CHECK(r(0, 0) == Approx(r0(0, 0) + 0.125 * 0.125));
+  CHECK(r(1, 1) == Approx(r0(1, 1)).margin(1e-12));
+  CHECK(r(2, 2) == r0(2, 2));
+  CHECK(r.block<3, 3>(3, 3) == r0.block<3, 3>(3, 3));
+  z = z0;
+  correct_side_cut(d, -1, q, params, z, r);
+  CHECK(z(0) == Approx(z0(0) + 0.25));
+  // Visible part already as wide as the nominal width: nothing to move.
+  d.size_w(1) = 0.9;
+  z = z0;
+  r = r0;
+  correct_side_cut(d, 1, q, params, z, r);
+  CHECK(z == z0);
+  CHECK(r == r0);
 }

@@ -21,6 +21,29 @@ MeasurementCovariance measurement_covariance_of(const Detection& d, const Tracke
   return r;
 }
 
+int side_cut_of(const Detection& d, int image_width, const TrackerParams& params) {
+  if (!d.touches_image_border) return 0;
+  const bool left = d.u_left <= params.side_cut_margin_px;
+  const bool right = d.u_right >= image_width - 1 - params.side_cut_margin_px;
+  return left == right ? 0 : (left ? 1 : -1);
+}
+
+void correct_side_cut(const Detection& d, int side, const Eigen::Quaterniond& q_wb,
+                      const TrackerParams& params, MeasurementVector& z, MeasurementCovariance& r) {
+  if (side == 0) return;
+  const double delta = 0.5 * std::fmax(0.0, params.cut_box_nominal_width_m - d.size_w(1));
+  if (!(delta > 0.0)) return;
+  // The camera's +y (image left, eq. 2's lateral axis) in W by eq. 4's R_WB, made horizontal.
+  Vec3 n = q_wb * Vec3::UnitY();
+  n.z() = 0.0;
+  const double norm = n.norm();
+  if (!(norm > 0.1)) return;  // camera rolled near 90°: no horizontal cut axis
+  n *= static_cast<double>(side) / norm;
+  z.head<3>() += delta * n;
+  const double sigma = 0.5 * delta;
+  r.block<3, 3>(0, 0) += (sigma * sigma) * (n * n.transpose());
+}
+
 TrackCovariance process_noise(double dt, const TrackerParams& params) {
   TrackCovariance q = TrackCovariance::Zero();
   const double dt2 = dt * dt;

@@ -17,6 +17,17 @@ MeasurementVector measurement_of(const Detection& detection);
 MeasurementCovariance measurement_covariance_of(const Detection& detection,
                                                 const TrackerParams& params);
 
+// Which image side cuts the box: +1 its left (u_left within side_cut_margin_px of column 0;
+// the hidden part lies towards the camera's +y), −1 its right, 0 neither or both (then no
+// side is the obstacle's own edge).
+int side_cut_of(const Detection& detection, int image_width, const TrackerParams& params);
+// The side-cut correction of tracker_params.hpp (cut_box_nominal_width_m) applied to z and R:
+// with δ = ½ max(0, w_nominal − w_visible) and n = side · (the camera's +y axis in W, made
+// horizontal: the axis along which eqs. 2-3 measure the box's width and lateral position),
+// p ← p + δ n and Σp ← Σp + (δ/2)² n nᵀ. Nothing changes for side = 0 or a vertical +y axis.
+void correct_side_cut(const Detection& detection, int side, const Eigen::Quaterniond& q_wb,
+                      const TrackerParams& params, MeasurementVector& z, MeasurementCovariance& r);
+
 // Q(Δt): per axis the continuous white-acceleration block σ_a² [Δt³/3 Δt²/2; Δt²/2 Δt] for
 // (p, v), and σ_s² Δt for the size.
 TrackCovariance process_noise(double dt_s, const TrackerParams& params);

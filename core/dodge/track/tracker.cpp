@@ -103,7 +103,7 @@ Status Tracker::update(const DetectionList& detections, const PoseEstimate& pose
   if (validate_frame(detections, pose, intrinsics, width, height) != Status::Ok)
     return Status::InvalidInput;
   MeasurementSet measurements;
-  if (!make_measurements(detections, params_, measurements)) return Status::InvalidInput;
+  if (!make_measurements(detections, params_, pose.q_wb, width, measurements)) return Status::InvalidInput;
 
   const double t = pose.t_s;
   if (has_time_ && t == last_t_s_) {  // a duplicate frame: its detections are already fused

@@ -16,13 +16,15 @@ Status validate(const TrackerParams& p) {
       positive(p.sigma_accel_xy_mps2) && positive(p.sigma_accel_z_mps2) &&
       non_negative(p.sigma_size_rate_mps) && positive(p.initial_sigma_v_xy_mps) &&
       positive(p.initial_sigma_v_z_mps) && positive(p.gate_chi2) &&
-      non_negative(p.cut_box_size_sigma_m) && positive(p.max_coast_s) &&
+      non_negative(p.cut_box_size_sigma_m) &&
+      non_negative(p.cut_box_nominal_width_m) && positive(p.max_coast_s) &&
       positive(p.max_coast_in_fov_s) && positive(p.fov_max_range_m) &&
       non_negative(p.fov_min_range_m) && p.fov_min_range_m < p.fov_max_range_m &&
       non_negative(p.fov_margin_px) && non_negative(p.dynamic_speed_off_mps) &&
       positive(p.dynamic_speed_on_mps) && p.dynamic_speed_off_mps < p.dynamic_speed_on_mps &&
       positive(p.max_sigma_v_mps) && positive(p.min_size_m);
   if (!ok_values) return Status::InvalidInput;
+  if (p.side_cut_margin_px < 0) return Status::InvalidInput;
   if (p.confirm_window < 1 || p.confirm_window > 32) return Status::InvalidInput;
   if (p.confirm_hits < 1 || p.confirm_hits > p.confirm_window) return Status::InvalidInput;
   if (p.reacquire_hits < 1 || p.reacquire_hits > 32) return Status::InvalidInput;

@@ -31,6 +31,17 @@ struct TrackerParams {
   // Size σ added to detections whose box touches the image border or the depth-range limit:
   // their size is cut, so it must not pull the estimate or break the gate.
   double cut_box_size_sigma_m = 0.5;
+  // A box cut by the left or right image border (and only there: a box reaching both sides is
+  // left alone) is centred on its visible columns, which move into the view with the border,
+  // not with the obstacle: a person walking in at 1.2 m/s shows a centre moving at ~0.6 m/s
+  // until fully in view, and the camera's yaw drags it too. Its inner edge — the side away
+  // from the border — is the obstacle's own, so the measured centre is moved half of
+  // (cut_box_nominal_width_m − visible width) towards the hidden part, along the camera's
+  // horizontal y axis (eq. 2's lateral axis), and gets half that shift as its σ along the same
+  // axis only (a narrower obstacle is then over-corrected by at most 2 σ). 0.8 m is the
+  // width of the paper's humans (semi-axes 0.4, 0.4, 0.9). 0 disables the correction.
+  double cut_box_nominal_width_m = 0.8;
+  int side_cut_margin_px = 1;  // a box within this of the left/right edge is cut (detector: 1)
 
   // --- Life cycle ---------------------------------------------------------------------------
   // Tentative -> confirmed after M matched frames of the last N. 8 of 10 at 60 Hz confirms a

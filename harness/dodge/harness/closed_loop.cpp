@@ -128,7 +128,8 @@ RunResult run_closed_loop(const world::Scenario& scenario, const PipelineParams&
       logs.tracks(t, frame_count, pipeline->tracks());
       track_samples.clear();
       for (const Track& tr : pipeline->tracks())
-        track_samples.push_back(TrackSample{tr.id, tr.confirmed(), tr.p_w(), tr.v_w()});
+        track_samples.push_back(TrackSample{tr.id, tr.confirmed(), tr.p_w(), tr.v_w(),
+                                            tr.last_matched_t_s == tr.t_s});
       monitor.on_tracks(t, track_samples);
       world.obstacles_at(t, obstacles);
       logs.obstacles(t, obstacles, x.segment<3>(kPx));

@@ -48,9 +48,9 @@ void score_tracks(const std::vector<world::ObstacleState>& obstacles,
       result.true_track_ids.insert(tr.id);
       if (walker != nullptr && world::World::separation(*walker, tr.p_w) <= match_gate_m) {
         const TrackError e{tr.id, walker->id, (tr.p_w - walker->center).norm(),
-                           (tr.v_w - walker->velocity).norm()};
-        result.track_pos_err_m.push_back(e.pos_err_m);
-        result.track_vel_err_mps.push_back(e.vel_err_mps);
+                           (tr.v_w - walker->velocity).norm(), tr.updated};
+        (tr.updated ? result.track_pos_err_m : result.coast_pos_err_m).push_back(e.pos_err_m);
+        (tr.updated ? result.track_vel_err_mps : result.coast_vel_err_mps).push_back(e.vel_err_mps);
         if (frame_errors) frame_errors->push_back(e);
       }
       continue;

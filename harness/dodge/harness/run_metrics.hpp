@@ -19,6 +19,9 @@ struct TrackSample {
   bool confirmed = false;
   Vec3 p_w = Vec3::Zero();
   Vec3 v_w = Vec3::Zero();
+  // Updated by a detection in this frame (Track::last_matched_t_s is the frame time); false
+  // for a track coasting on its prediction (out of view, occluded, missed).
+  bool updated = true;
 };
 
 struct RunResult {
@@ -36,9 +39,12 @@ struct RunResult {
   double min_wall_clearance_m = 1e9;
   double max_speed_mps = 0.0;
 
-  // Tracking, against the truth at each frame.
+  // Tracking, against the truth at each frame: confirmed tracks updated by a detection in that
+  // frame (the estimator's error), and separately those coasting on prediction.
   std::vector<double> track_pos_err_m;
   std::vector<double> track_vel_err_mps;
+  std::vector<double> coast_pos_err_m;
+  std::vector<double> coast_vel_err_mps;
   std::set<int> false_track_ids;
   std::set<int> true_track_ids;
 
@@ -59,6 +65,7 @@ struct TrackError {
   int obstacle_id = 0;
   double pos_err_m = 0.0;
   double vel_err_mps = 0.0;
+  bool updated = true;  // the track's TrackSample::updated
 };
 void score_tracks(const std::vector<world::ObstacleState>& obstacles,
                   const std::vector<TrackSample>& tracks, double match_gate_m,
@@ -75,8 +82,9 @@ class RunMonitor {
   double on_plant_step(double t_s, const Vec3& p_w, const Vec3& v_w);
   // Tracks after the frame at t_s. A confirmed track is true when its centre is within
   // match_gate_m of an obstacle's surface (or inside it); its error is measured against the
-  // nearest walker's centre and velocity (the paper's Table I: moving people); a confirmed
-  // track near no obstacle and no wall of the workspace is false.
+  // nearest walker's centre and velocity (the paper's Table I: moving people), into
+  // track_*_err when the track was updated in this frame, coast_*_err when it coasts; a
+  // confirmed track near no obstacle and no wall of the workspace is false.
   void on_tracks(double t_s, const std::vector<TrackSample>& tracks);
   // Marks the goal reached at t_s if p_w is within the scenario's tolerance; true if reached.
   bool check_goal(double t_s, const Vec3& p_w);

@@ -79,7 +79,7 @@ Summary summarise(const std::string& scenario, const std::vector<RunResult>& run
   s.min_separation_m = runs.empty() ? kNaN : 1e9;
   s.min_wall_clearance_m = runs.empty() ? kNaN : 1e9;
   std::vector<double> separations, detect, mpc;
-  std::vector<const std::vector<double>*> pos_err, vel_err;
+  std::vector<const std::vector<double>*> pos_err, vel_err, coast_pos, coast_vel;
   double time_sum = 0.0, flight_s = 0.0;
   int false_tracks = 0;
   for (const RunResult& r : runs) {
@@ -98,6 +98,10 @@ Summary summarise(const std::string& scenario, const std::vector<RunResult>& run
     separations.insert(separations.end(), r.separation_samples_m.begin(), r.separation_samples_m.end());
     pos_err.push_back(&r.track_pos_err_m);
     vel_err.push_back(&r.track_vel_err_mps);
+    coast_pos.push_back(&r.coast_pos_err_m);
+    coast_vel.push_back(&r.coast_vel_err_mps);
+    s.track_samples += r.track_pos_err_m.size();
+    s.coast_samples += r.coast_pos_err_m.size();
     for (int id : r.false_track_ids)
       if (!r.true_track_ids.count(id)) ++false_tracks;
     flight_s += r.end_time_s;
@@ -111,6 +115,8 @@ Summary summarise(const std::string& scenario, const std::vector<RunResult>& run
   s.mean_time_to_goal_s = s.goal_reached ? time_sum / s.goal_reached : kNaN;
   s.track_pos_rmse_m = rmse(pos_err);
   s.track_vel_rmse_mps = rmse(vel_err);
+  s.coast_pos_rmse_m = rmse(coast_pos);
+  s.coast_vel_rmse_mps = rmse(coast_vel);
   s.false_tracks_per_min = flight_s > 0.0 ? false_tracks / (flight_s / 60.0) : 0.0;
   s.detect_ms = percentiles(detect);
   s.mpc_ms = percentiles(mpc);
@@ -128,6 +134,10 @@ void write_summary_json(const std::string& path, const Summary& s) {
     << ",\n  \"max_speed_mps\": " << json_number(s.max_speed_mps)
     << ",\n  \"track_pos_rmse_m\": " << json_number(s.track_pos_rmse_m)
     << ",\n  \"track_vel_rmse_mps\": " << json_number(s.track_vel_rmse_mps)
+    << ",\n  \"track_samples\": " << s.track_samples
+    << ",\n  \"coast_pos_rmse_m\": " << json_number(s.coast_pos_rmse_m)
+    << ",\n  \"coast_vel_rmse_mps\": " << json_number(s.coast_vel_rmse_mps)
+    << ",\n  \"coast_samples\": " << s.coast_samples
     << ",\n  \"false_tracks_per_min\": " << json_number(s.false_tracks_per_min)
     << ",\n  \"detect_ms\": " << json_percentiles(s.detect_ms)
     << ",\n  \"mpc_ms\": " << json_percentiles(s.mpc_ms) << ",\n  \"mpc_status\": {";
@@ -167,8 +177,12 @@ std::string format_summary_table(const Summary& s) {
   row("separation p5", num(s.separation_p5_m, 3) + " m");
   row("mean time to goal", num(s.mean_time_to_goal_s, 2) + " s");
   row("max speed", num(s.max_speed_mps, 2) + " m/s");
-  row("track position RMSE", num(s.track_pos_rmse_m, 3) + " m");
+  row("track position RMSE", num(s.track_pos_rmse_m, 3) + " m (updated tracks, " +
+                                 std::to_string(s.track_samples) + " samples)");
   row("track velocity RMSE", num(s.track_vel_rmse_mps, 3) + " m/s");
+  row("coasting track position RMSE", num(s.coast_pos_rmse_m, 3) + " m (" +
+                                          std::to_string(s.coast_samples) + " samples)");
+  row("coasting track velocity RMSE", num(s.coast_vel_rmse_mps, 3) + " m/s");
   row("false tracks", num(s.false_tracks_per_min, 2) + " per min");
   row("detect+track ms p50/75/99/max", pct(s.detect_ms));
   row("mpc ms p50/75/99/max", pct(s.mpc_ms));

@@ -27,8 +27,14 @@ struct Summary {
   double separation_p5_m = 0.0;   // of the nearest-obstacle separation samples of all runs
   double mean_time_to_goal_s = 0.0;  // over runs that reached the goal (NaN if none did)
   double max_speed_mps = 0.0;
-  double track_pos_rmse_m = 0.0;     // NaN without matched samples
+  // Confirmed tracks near a walker and updated by a detection in that frame (NaN without any).
+  double track_pos_rmse_m = 0.0;
   double track_vel_rmse_mps = 0.0;
+  std::size_t track_samples = 0;
+  // The same for confirmed tracks coasting on prediction in that frame (not updated).
+  double coast_pos_rmse_m = 0.0;
+  double coast_vel_rmse_mps = 0.0;
+  std::size_t coast_samples = 0;
   double false_tracks_per_min = 0.0;
   Percentiles detect_ms, mpc_ms;  // detect_ms: on_depth, detection and tracking together
   std::map<std::string, int> mpc_status;

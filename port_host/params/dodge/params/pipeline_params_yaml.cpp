@@ -58,6 +58,8 @@ template <class V> void visit(V& v, TrackerParams& p) {
   v("initial_sigma_v_z_mps", p.initial_sigma_v_z_mps);
   v("gate_chi2", p.gate_chi2);
   v("cut_box_size_sigma_m", p.cut_box_size_sigma_m);
+  v("cut_box_nominal_width_m", p.cut_box_nominal_width_m);
+  v("side_cut_margin_px", p.side_cut_margin_px);
   v("confirm_hits", p.confirm_hits);
   v("confirm_window", p.confirm_window);
   v("max_coast_s", p.max_coast_s);

@@ -390,3 +390,66 @@ TEST_CASE("side cut: which side, the shift along the camera's horizontal y, σ o
   CHECK(z == z0);
   CHECK(r == r0);
 }
+
+TEST_CASE("a person whose feet drop out of the image keeps its height and centre (cut extents "
+          "are lower bounds; the top edge is the person's)",
+          "[track]") {
+  std::mt19937_64 rng(3);
+  Tracker tracker;
+  const Vec3 p(2.0, 0.0, 0.85), size(0.4, 0.8, 1.7);
+  const double floor_visible_z = 0.7;  // rows below this are out of the image
+  for (int f = 0; f <= 150; ++f) {
+    const double t = f * kFrameDt;
+    const PoseEstimate pose = camera_pose(t);
+    DetectionList dets;
+    const bool cut = f > 30;
+    const double top = p.z() + 0.5 * size.z();
+    const double h = cut ? top - floor_visible_z : size.z();
+    Detection d = make_detection(t, Vec3(p.x(), p.y(), top - 0.5 * h), Vec3(size.x(), size.y(), h),
+                                 pose, 0.0, 0.0, rng);
+    d.u_left = 300;
+    d.u_right = 500;
+    d.v_top = 20;
+    d.v_bottom = cut ? kHeight - 1 : 400;
+    d.touches_image_border = cut;
+    if (cut) d.sigma_p_w(2, 2) += 0.5 * 0.5;  // the detector's cut_position_sigma_m
+    dets.push_back(d);
+    REQUIRE(tracker.update(dets, pose, d435_intrinsics(), kWidth, kHeight) == Status::Ok);
+  }
+  const int i = nearest_confirmed(tracker.tracks(), p, 1.0);
+  REQUIRE(i >= 0);
+  const Track& track = tracker.tracks()[i];
+  INFO("z " << track.p_w().z() << ", h " << track.size().z());
+  CHECK(track.size().z() > 1.6);
+  CHECK(std::fabs(track.p_w().z() - p.z()) < 0.05);
+  CHECK(track.size().y() == Approx(size.y()).margin(0.05));
+
+  SECTION("bound_cut_sizes on its own") {
+    TrackerParams params;
+    TrackVector x = TrackVector::Zero();
+    x.segment<3>(kTrackS) = size;
+    Detection c;
+    c.size_w = Vec3(0.4, 0.3, 1.0);
+    c.p_w = Vec3(2.0, 0.0, 1.2);
+    c.touches_image_border = true;
+    c.u_left = 0;
+    c.u_right = 100;
+    c.v_top = 30;
+    c.v_bottom = kHeight - 1;
+    MeasurementVector z = measurement_of(c);
+    bound_cut_sizes(c, side_cut_of(c, kWidth, params), kHeight, params, x, z);
+    CHECK(z(4) == Approx(0.8));        // width: the track's
+    CHECK(z(5) == Approx(1.7));        // height: the track's
+    CHECK(z(2) == Approx(1.2 - 0.35)); // centre: top edge 1.7 − 1.7/2
+    c.v_top = 0;                       // cut at the top instead
+    c.v_bottom = 200;
+    z = measurement_of(c);
+    bound_cut_sizes(c, 0, kHeight, params, x, z);
+    CHECK(z(4) == Approx(0.3));  // side 0: the width is measured
+    CHECK(z(2) == Approx(1.2 + 0.35));
+    c.touches_image_border = false;
+    z = measurement_of(c);
+    bound_cut_sizes(c, 1, kHeight, params, x, z);
+    CHECK(z == measurement_of(c));
+  }
+}

@@ -44,6 +44,20 @@ void correct_side_cut(const Detection& d, int side, const Eigen::Quaterniond& q_
   r.block<3, 3>(0, 0) += (sigma * sigma) * (n * n.transpose());
 }
 
+void bound_cut_sizes(const Detection& d, int side, int image_height, const TrackerParams& params,
+                     const TrackVector& x, MeasurementVector& z) {
+  if (!d.touches_image_border) return;
+  if (side != 0) z(4) = std::fmax(z(4), x(kTrackS + 1));
+  const int m = params.side_cut_margin_px;
+  const bool top = d.v_top <= m, bottom = d.v_bottom >= image_height - 1 - m;
+  if (top == bottom) return;  // neither, or taller than the image: no own edge
+  const double visible_h = z(5);
+  const double h = std::fmax(visible_h, x(kTrackS + 2));
+  z(5) = h;
+  // Bottom cut: the top edge z + h_visible/2 is the obstacle's; top cut: the bottom edge.
+  z(2) += (bottom ? -0.5 : 0.5) * (h - visible_h);
+}
+
 TrackCovariance process_noise(double dt, const TrackerParams& params) {
   TrackCovariance q = TrackCovariance::Zero();
   const double dt2 = dt * dt;

@@ -28,6 +28,17 @@ int side_cut_of(const Detection& detection, int image_width, const TrackerParams
 void correct_side_cut(const Detection& detection, int side, const Eigen::Quaterniond& q_wb,
                       const TrackerParams& params, MeasurementVector& z, MeasurementCovariance& r);
 
+// A cut box's extent along its cut axis is a lower bound, not a measurement: a person half in
+// view is not half as wide. Repeated at 60 Hz, even with cut_box_size_sigma_m the cut sizes
+// shrink the track's size (and its eq. 9 ellipsoid) within a few tenths of a second. So for the
+// track it is matched to, a box cut at the left/right border measures its width as
+// max(visible, track's width), one cut at the top/bottom its height as max(visible, track's
+// height), and the latter's vertical centre is moved to the uncut edge ∓ half that height (the
+// top edge of a person whose feet are below the image is the person's own). `height` is the
+// image height; side_cut_of gives the side.
+void bound_cut_sizes(const Detection& detection, int side, int image_height,
+                     const TrackerParams& params, const TrackVector& x, MeasurementVector& z);
+
 // Q(Δt): per axis the continuous white-acceleration block σ_a² [Δt³/3 Δt²/2; Δt²/2 Δt] for
 // (p, v), and σ_s² Δt for the size.
 TrackCovariance process_noise(double dt_s, const TrackerParams& params);

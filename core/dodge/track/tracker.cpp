@@ -103,7 +103,8 @@ Status Tracker::update(const DetectionList& detections, const PoseEstimate& pose
   if (validate_frame(detections, pose, intrinsics, width, height) != Status::Ok)
     return Status::InvalidInput;
   MeasurementSet measurements;
-  if (!make_measurements(detections, params_, pose.q_wb, width, measurements)) return Status::InvalidInput;
+  if (!make_measurements(detections, params_, pose.q_wb, width, measurements))
+    return Status::InvalidInput;
 
   const double t = pose.t_s;
   if (has_time_ && t == last_t_s_) {  // a duplicate frame: its detections are already fused
@@ -150,8 +151,10 @@ Status Tracker::update(const DetectionList& detections, const PoseEstimate& pose
     const bool trial = track.status == TrackStatus::Coasting && track.consecutive_hits > 0;
     if (j >= 0) {
       Innovation innovation;
-      if (compute_innovation(track.x, track.P, measurements.z[j], measurements.r[j],
-                             innovation)) {
+      MeasurementVector z = measurements.z[j];
+      bound_cut_sizes(detections[j], side_cut_of(detections[j], width, params_), height, params_,
+                      track.x, z);
+      if (compute_innovation(track.x, track.P, z, measurements.r[j], innovation)) {
         if (track.status == TrackStatus::Coasting && !trial) {  // a re-acquisition attempt
           track.trial_x = track.x;
           track.trial_P = track.P;

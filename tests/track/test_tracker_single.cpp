@@ -329,6 +329,7 @@ TEST_CASE("a person walking in from the image side: the cut box's centre is move
           "inner edge + half a nominal width",
           "[track]") {
   TrackerParams params;
+  params.cut_box_nominal_width_m = 0.8;  // off by default (tracker_params.hpp)
   const CutStats corrected = walk_in_from_left(params);
   params.cut_box_nominal_width_m = 0.0;  // the raw visible centre
   const CutStats raw = walk_in_from_left(params);
@@ -346,6 +347,7 @@ TEST_CASE("a person walking in from the image side: the cut box's centre is move
 TEST_CASE("side cut: which side, the shift along the camera's horizontal y, σ on that axis only",
           "[track]") {
   TrackerParams params;
+  params.cut_box_nominal_width_m = 0.8;
   Detection d;
   d.size_w = Vec3(0.4, 0.3, 1.7);
   d.sigma_p_w = Mat3::Identity() * 0.01;

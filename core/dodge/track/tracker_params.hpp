@@ -40,7 +40,12 @@ struct TrackerParams {
   // horizontal y axis (eq. 2's lateral axis), and gets half that shift as its σ along the same
   // axis only (a narrower obstacle is then over-corrected by at most 2 σ). 0.8 m is the
   // width of the paper's humans (semi-axes 0.4, 0.4, 0.9). 0 disables the correction.
-  double cut_box_nominal_width_m = 0.8;
+  // Off by default: in closed loop (lab_two_walkers, seeds 1-10) it lowered the updated tracks'
+  // velocity RMSE (0.743 -> 0.622 m/s) but gave 2 collisions instead of 0 — a person within
+  // ~1 m at the image's side is over-corrected (the visible part is its near surface, not a
+  // slice of nominal width at the box's depth), and the shift moved the obstacle away from the
+  // MAV's path. Use 0.8 where obstacles stay beyond ~2 m, or make the shift range-aware.
+  double cut_box_nominal_width_m = 0.0;
   int side_cut_margin_px = 1;  // a box within this of the left/right edge is cut (detector: 1)
 
   // --- Life cycle ---------------------------------------------------------------------------

@@ -14,10 +14,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <memory>
 #include <mutex>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -106,6 +109,11 @@ int main(int argc, char** argv) {
   std::unique_ptr<dodge::Pipeline> pipeline;
   try {
     if (!opt.budgets_path.empty()) budgets = dodge::bench::read_budgets(opt.budgets_path);
+    // The output directory first: a run must not end in "cannot create file".
+    std::error_code ec;
+    std::filesystem::create_directories(opt.out_dir, ec);
+    if (ec || !std::filesystem::is_directory(opt.out_dir))
+      throw std::runtime_error(opt.out_dir + ": cannot create the output directory");
     sequence = dodge::port::DepthSequence::open(opt.input);
     dodge::PipelineParams params;
     if (!opt.params_path.empty()) params = dodge::params::read_pipeline_params(opt.params_path);

@@ -6,13 +6,13 @@
 
 #include <benchmark/benchmark.h>
 
-#include "dodge/qp/qp_solver.hpp"
+#include "dodge/plan/mpc_qp_solver.hpp"
 #include "qp_bench/mpc_like_qp.hpp"
 
 namespace {
 
-constexpr int kN = 112;
-constexpr int kM = 480;  // the MPC's instance
+constexpr int kN = dodge::plan::kMaxQpVars;  // the MPC's instance (compiled once in core)
+constexpr int kM = dodge::plan::kMaxQpRows;
 using Solver = dodge::qp::QpSolver<kN, kM>;
 
 using Sequence = dodge::qp::bench::MpcLikeSequence<kN, kM>;

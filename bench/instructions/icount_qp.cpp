@@ -9,8 +9,7 @@
 
 #include <valgrind/callgrind.h>
 
-#include "dodge/plan/mpc_params.hpp"
-#include "dodge/qp/qp_solver.hpp"
+#include "dodge/plan/mpc_qp_solver.hpp"
 #include "qp_bench/mpc_like_qp.hpp"
 
 namespace {

@@ -9,12 +9,12 @@
 #include <memory>
 #include <vector>
 
-#include "dodge/qp/qp_solver.hpp"
+#include "dodge/plan/mpc_qp_solver.hpp"
 #include "mpc_like_qp.hpp"
 
 namespace {
-constexpr int kN = 112;
-constexpr int kM = 480;  // as BM_QpSolve
+constexpr int kN = dodge::plan::kMaxQpVars;  // the MPC's instance (compiled once in core)
+constexpr int kM = dodge::plan::kMaxQpRows;  // as BM_QpSolve
 using Solver = dodge::qp::QpSolver<kN, kM>;
 using Data = dodge::qp::QpData<kN, kM>;
 using ActiveSet = dodge::qp::QpActiveSet<kN, kM>;

@@ -7,7 +7,9 @@
 #include <random>
 
 #include "dodge/qp/gi_factor.hpp"
+#include "dodge/plan/mpc_qp_solver.hpp"
 #include "mpc_like_qp.hpp"
+#include "qp_test_instance.hpp"
 #include "qp_test_support.hpp"
 
 using namespace dodge::qp;
@@ -116,7 +118,7 @@ TEST_CASE("GI factorisation: bounds entering with the Cholesky factorisation", "
 
 TEST_CASE("a warm start with bounds, fixed variables and rows gives the cold start's optimum",
           "[qp]") {
-  constexpr int kQN = 60, kQM = 90;
+  constexpr int kQN = dodge::qp::test::kTestQpVars, kQM = dodge::qp::test::kTestQpRows;
   auto data = std::make_unique<QpData<kQN, kQM>>();
   dodge::qp::test::RandomQpShape shape;
   shape.n = 50;
@@ -144,7 +146,9 @@ TEST_CASE("a warm start with bounds, fixed variables and rows gives the cold sta
 }
 
 TEST_CASE("huge finite entries of C are valid input; an infinite one is not", "[qp]") {
-  auto data = std::make_unique<QpData<8, 4>>();
+  using dodge::qp::test::kTestQpRows;
+  using dodge::qp::test::kTestQpVars;
+  auto data = std::make_unique<QpData<kTestQpVars, kTestQpRows>>();
   data->n = 2;
   data->m = 1;
   data->H.setZero();
@@ -155,7 +159,7 @@ TEST_CASE("huge finite entries of C are valid input; an infinite one is not", "[
   data->C(0, 0) = 1e200;  // its square overflows the row norm
   data->l(0) = -INFINITY;
   data->u(0) = 0.0;
-  auto solver = std::make_unique<QpSolver<8, 4>>();
+  auto solver = std::make_unique<QpSolver<kTestQpVars, kTestQpRows>>();
   CHECK(solver->solve(*data) == QpStatus::Solved);
   data->C(0, 1) = INFINITY;
   CHECK(solver->solve(*data) == QpStatus::InvalidInput);
@@ -163,7 +167,7 @@ TEST_CASE("huge finite entries of C are valid input; an infinite one is not", "[
 
 TEST_CASE("prefactorise: the next solve reuses it bit-identically, and notices a changed H",
           "[qp]") {
-  constexpr int kQN = 112, kQM = 480;
+  constexpr int kQN = dodge::plan::kMaxQpVars, kQM = dodge::plan::kMaxQpRows;  // the MPC's
   using S = QpSolver<kQN, kQM>;
   auto data = std::make_unique<QpData<kQN, kQM>>();
   dodge::qp::bench::MpcLikeScenario scenario(2);

@@ -5,14 +5,15 @@
 #include <IpTNLP.hpp>
 #include <catch2/catch.hpp>
 
+#include "qp_test_instance.hpp"
 #include "qp_test_support.hpp"
 
 using namespace dodge::qp;
 
 namespace {
 
-constexpr int kN = 120;
-constexpr int kM = 400;
+constexpr int kN = dodge::qp::test::kTestQpVars;
+constexpr int kM = dodge::qp::test::kTestQpRows;
 using Data = QpData<kN, kM>;
 
 // min ½xᵀHx + gᵀx s.t. lb ≤ x ≤ ub, l ≤ Cx ≤ u, as an Ipopt NLP (dense Jacobian and Hessian).

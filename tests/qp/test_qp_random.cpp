@@ -2,6 +2,7 @@
 // (scaled), with bounds, equalities and many constraints active at the optimum.
 #include <catch2/catch.hpp>
 
+#include "qp_test_instance.hpp"
 #include "qp_test_support.hpp"
 
 using namespace dodge::qp;
@@ -11,8 +12,8 @@ using dodge::qp::test::RandomQpShape;
 
 namespace {
 
-constexpr int kN = 120;
-constexpr int kM = 400;
+constexpr int kN = dodge::qp::test::kTestQpVars;
+constexpr int kM = dodge::qp::test::kTestQpRows;
 using Solver = QpSolver<kN, kM>;
 using Data = QpData<kN, kM>;
 

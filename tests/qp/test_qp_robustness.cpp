@@ -2,6 +2,7 @@
 // repeats.
 #include <catch2/catch.hpp>
 
+#include "dodge/plan/mpc_qp_solver.hpp"
 #include "mpc_like_qp.hpp"
 #include "qp_test_support.hpp"
 #include "support/allocation_counter.hpp"
@@ -12,8 +13,8 @@ using dodge::qp::test::check_kkt;
 
 namespace {
 
-constexpr int kN = 112;
-constexpr int kM = 480;
+constexpr int kN = dodge::plan::kMaxQpVars;  // the MPC's instance (compiled once in core)
+constexpr int kM = dodge::plan::kMaxQpRows;
 using Solver = QpSolver<kN, kM>;
 using Data = QpData<kN, kM>;
 

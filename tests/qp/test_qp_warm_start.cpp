@@ -3,6 +3,7 @@
 // optimum.
 #include <catch2/catch.hpp>
 
+#include "dodge/plan/mpc_qp_solver.hpp"
 #include "mpc_like_qp.hpp"
 #include "qp_test_support.hpp"
 
@@ -11,8 +12,8 @@ using dodge::qp::bench::MpcLikeScenario;
 
 namespace {
 
-constexpr int kN = 112;
-constexpr int kM = 480;  // the MPC's instance
+constexpr int kN = dodge::plan::kMaxQpVars;  // the MPC's instance (compiled once in core)
+constexpr int kM = dodge::plan::kMaxQpRows;
 using Solver = QpSolver<kN, kM>;
 using Data = QpData<kN, kM>;
 

@@ -19,8 +19,8 @@
 #include "dodge/plan/linearization.hpp"
 #include "dodge/plan/mpc_params.hpp"
 #include "dodge/plan/mpc_problem.hpp"
+#include "dodge/plan/mpc_qp_solver.hpp"
 #include "dodge/prediction.hpp"
-#include "dodge/qp/qp_solver.hpp"
 #include "dodge/status.hpp"
 #include "dodge/types.hpp"
 
@@ -70,7 +70,7 @@ Status validate_obstacles(const PredictedObstacleList& obstacles, const MpcParam
 
 class CcMpc {
  public:
-  using QpSolverType = qp::QpSolver<kMaxQpVars, kMaxQpRows>;
+  using QpSolverType = MpcQpSolver;
 
   explicit CcMpc(const MpcParams& params = MpcParams{});
   CcMpc(const CcMpc&) = delete;

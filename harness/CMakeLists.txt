@@ -1,7 +1,7 @@
 # The laptop's programs: dodge-sim (closed loop) and dodge-replay (open loop from PNG
 # sequences), on dodge_harness (run metrics, summaries, scene, logs, the closed-loop runner).
 find_package(Threads REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/opencv_modules.cmake)
 add_library(dodge_harness STATIC
   dodge/harness/run_metrics.cpp
   dodge/harness/summary.cpp
@@ -10,7 +10,7 @@ add_library(dodge_harness STATIC
 )
 target_include_directories(dodge_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dodge_harness PUBLIC dodge::core dodge_world dodge_port_host dodge_sim
-  Threads::Threads ${OpenCV_LIBS})
+  Threads::Threads dodge::opencv)
 target_compile_options(dodge_harness PRIVATE -Wall -Wextra -Wpedantic -Werror)
 
 # The closed loop, the replay and their programs drive dodge::Pipeline (core/dodge/pipeline).

@@ -15,7 +15,7 @@ if(TARGET dodge_port_host AND DODGE_BUILD_HOST_TOOLS)
   find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
   dodge_add_catch_test(NAME test_port_host
     SOURCES test_depth_sequence.cpp test_state_from_poses.cpp
-    LIBS dodge_port_host ${OpenCV_LIBS}
+    LIBS dodge_port_host dodge::opencv
     LABELS unit)
 endif()
 if(TARGET dodge_harness)

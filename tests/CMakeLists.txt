@@ -17,13 +17,14 @@ target_link_options(dodge_test_support INTERFACE
   -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc -Wl,--wrap=free
   -Wl,--wrap=aligned_alloc -Wl,--wrap=posix_memalign)
 
-# dodge_add_catch_test(NAME <exe> SOURCES <files...> [LIBS <targets...>]
+# dodge_add_catch_test(NAME <exe> SOURCES <files...> [LIBS <targets...>] [NO_UNITY]
 #                      [LABELS <unit|property|golden|slow ...>] [TIMEOUT <s>])
 # Builds one test executable and registers one ctest entry per label: each entry runs the test
 # cases carrying that Catch2 tag ([unit] is every visible case without [property], [golden] or [slow]),
 # so every case runs exactly once and `ctest -L property` selects what it says.
+set(DODGE_TEST_UNITY_BATCH 4 CACHE STRING "Test files per unity-build batch (0: all of an executable's files in one)")
 function(dodge_add_catch_test)
-  cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "NO_UNITY" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT T_LABELS)
     set(T_LABELS unit)
   endif()
@@ -31,6 +32,12 @@ function(dodge_add_catch_test)
     set(T_TIMEOUT 900)
   endif()
   add_executable(${T_NAME} ${T_SOURCES})
+  # Unity build: a test executable's files compiled together, a few at a time, so that Catch2's
+  # and Eigen's headers are parsed once per batch instead of once per file (~2.8 s of CPU each).
+  # NO_UNITY: files that define the same names at file scope (each QP test file its own kN, kM).
+  if(NOT T_NO_UNITY)
+    set_target_properties(${T_NAME} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${DODGE_TEST_UNITY_BATCH})
+  endif()
   target_link_libraries(${T_NAME} PRIVATE dodge_test_support dodge_catch_main dodge::core ${T_LIBS})
   target_compile_options(${T_NAME} PRIVATE -Wall -Wextra -Werror)
   dodge_static_link(${T_NAME})

@@ -13,7 +13,8 @@ dodge_add_catch_test(NAME test_qp
     test_qp_factor.cpp
     ${QP_BENCH_DIR}/qp_file.cpp
   LIBS dodge_qp_test_instance
-  LABELS unit property slow)
+  LABELS unit property slow
+  NO_UNITY)
 target_include_directories(test_qp PRIVATE ${QP_BENCH_DIR})
 target_compile_definitions(test_qp PRIVATE DODGE_QP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

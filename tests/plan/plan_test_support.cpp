@@ -38,4 +38,24 @@ double distance_to_ellipsoid_surface(const Vec3& p, const Vec3& centre, const Ve
   return (y - x).norm();
 }
 
+AvoidanceScenario random_avoidance_scenario(std::mt19937_64& rng, const plan::MpcParams& params) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  AvoidanceScenario s;
+  s.state = hover_state(Vec3(0.0, 0.0, 1.5), 0.3 * (u(rng) - 0.5));
+  s.state.x[kVx] = 0.3 + 1.2 * u(rng);
+  s.state.x[kVy] = 0.6 * (u(rng) - 0.5);
+  s.state.x[kTheta] = 0.1 * u(rng);
+  s.goal.p_w = Vec3(5.0 + 3.0 * u(rng), 3.0 * (u(rng) - 0.5), 1.2 + 0.6 * u(rng));
+  const int k = 1 + static_cast<int>(2.0 * u(rng));
+  for (int o = 0; o < k; ++o) {
+    const Vec3 p(2.0 + 2.5 * u(rng), 1.6 * (u(rng) - 0.5), o == 0 ? 0.85 : 1.5);
+    const Vec3 v(1.0 * (u(rng) - 0.5), 1.6 * (u(rng) - 0.5), 0.0);
+    const Vec3 axes(0.2 + 0.3 * u(rng), 0.2 + 0.3 * u(rng), o == 0 ? 1.47 : 0.4);
+    s.obstacles.push_back(constant_velocity_obstacle(o, p, v, axes, 3.0 * u(rng),
+                                                     params.num_stages, params.dt_s,
+                                                     0.05 + 0.1 * u(rng), 0.004));
+  }
+  return s;
+}
+
 }  // namespace dodge::test

@@ -71,4 +71,14 @@ inline Mat3 random_covariance(std::mt19937_64& rng, double lo, double hi) {
 double distance_to_ellipsoid_surface(const Vec3& p, const Vec3& centre, const Vec3& semi_axes,
                                      double yaw);
 
+// A MAV flying forward at 1.5 m, a goal 5-8 m ahead and one or two walkers (a person-sized
+// ellipsoid at z 0.85 and a smaller one at 1.5 m) moving across its path: the random scenarios
+// of the Ipopt cross-check and the line-search tests.
+struct AvoidanceScenario {
+  MavState state;
+  Goal goal;
+  PredictedObstacleList obstacles;
+};
+AvoidanceScenario random_avoidance_scenario(std::mt19937_64& rng, const plan::MpcParams& params);
+
 }  // namespace dodge::test

@@ -3,10 +3,16 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <random>
+#include <vector>
 
 #include "dodge/plan/cc_mpc.hpp"
 #include "dodge/plan/discretization.hpp"
+#include "dodge/plan/chance_constraint.hpp"
 #include "dodge/plan/fallback.hpp"
+#include "dodge/plan/fov.hpp"
+#include "dodge/plan/merit.hpp"
+#include "dodge/plan/stage_cost.hpp"
 #include "dodge/plan/speed_polygon.hpp"
 #include "plan_test_support.hpp"
 #include "support/allocation_counter.hpp"
@@ -186,12 +192,18 @@ TEST_CASE("a failing QP: the shifted plan while it lasts, then braking to hover"
 }
 
 TEST_CASE("the MPC allocates nothing while it runs", "[plan]") {
-  auto mpc = std::make_unique<CcMpc>();
+  MpcParams params;
+  int steps = 300;
+  SECTION("RTI: one QP per step") {}
+  SECTION("iterated SQP with its line search") {
+    params.max_sqp_iterations = 20;
+    steps = 60;
+  }
+  auto mpc = std::make_unique<CcMpc>(params);
   const MpcParams& p = mpc->params();
   MavState s = test::hover_state(Vec3(0.0, 0.0, 1.5));
   // Obstacle lists are built before the counted block.
   std::vector<PredictedObstacleList> obstacles;
-  const int steps = 300;
   for (int i = 0; i < steps; ++i) obstacles.push_back(crossing_walker(p, i * p.dt_s));
   const Goal g = goal_ahead();
   int failures = 0;
@@ -260,4 +272,113 @@ TEST_CASE("the horizontal speed limit is a norm: a diagonal dash stays within ma
     s.t_s += p.dt_s;
   }
   CHECK(fastest >= speed_polygon_bound(p.limits.max_vxy_mps) - 1e-3);
+}
+
+namespace {
+// The SQP's k-th iterate on a scenario: the plan of a fresh MPC allowed k iterations (the SQP
+// is deterministic); iterate 0 is the hover guess.
+struct Iterate {
+  double objective = 0.0, state_violation = 0.0, merit_penalty = 0.0;
+};
+std::vector<Iterate> iterates(const test::AvoidanceScenario& sc, MpcParams p, int last) {
+  std::vector<Iterate> out;
+  for (int k = 0; k <= last; ++k) {
+    // Converge mode (more than one iteration allowed) with exactly max(k, 1) iterations.
+    p.max_sqp_iterations = k < 2 ? 2 : k;
+    p.sqp_step_tolerance = k < 2 ? 1e9 : 0.0;
+    auto mpc = std::make_unique<CcMpc>(p);
+    InputVector u;
+    REQUIRE(mpc->step(sc.state, sc.goal, sc.obstacles, &u) == Status::Ok);
+    StateVector x[kMaxHorizon + 1];
+    InputVector us[kMaxHorizon];
+    for (int j = 0; j < p.num_stages; ++j) us[j] = k == 0 ? InputVector::Zero() : mpc->plan().u[j];
+    x[0] = sc.state.x;
+    roll_out(p, p.num_stages, us, x);
+    const MeritValue m = evaluate_merit(mpc->problem(), p, mpc->condensed_qp().layout, x, us, 0.0);
+    out.push_back({m.objective, m.state_violation, mpc->info().merit_penalty});
+  }
+  return out;
+}
+// M of iterate `at` with the penalty iterate k's line search used.
+double merit(const std::vector<Iterate>& it, int at, int k) {
+  return it[at].objective + it[k].merit_penalty * it[at].state_violation;
+}
+}  // namespace
+
+TEST_CASE("iterated SQP: every iterate lowers the exact-penalty merit (line search)", "[plan]") {
+  // Scenario 14 of the Ipopt cross-check's seed: a walker crossing ahead, where full SQP steps
+  // overshoot (the merit rises between iterates) before the SQP settles.
+  MpcParams p;
+  std::mt19937_64 rng(8);
+  test::AvoidanceScenario sc;
+  for (int i = 0; i <= 14; ++i) sc = test::random_avoidance_scenario(rng, p);
+  const int last = 30;
+  const std::vector<Iterate> searched = iterates(sc, p, last);
+  for (int k = 1; k <= last; ++k) {
+    INFO("iterate " << k << ": merit " << merit(searched, k, k) << " after "
+                    << merit(searched, k - 1, k) << ", nu " << searched[k].merit_penalty);
+    REQUIRE(searched[k].merit_penalty >= p.weights.slack_l1);
+    REQUIRE(merit(searched, k, k) <= merit(searched, k - 1, k) + 1e-9 * merit(searched, k - 1, k));
+  }
+  REQUIRE(searched[last].objective < searched[0].objective);
+  // The same with full steps rises somewhere: this scenario does exercise the line search.
+  p.sqp_line_search = false;
+  const std::vector<Iterate> full = iterates(sc, p, last);
+  bool rose = false;
+  for (int k = 1; k <= last; ++k) {
+    const double nu = p.weights.slack_l1;
+    const double now = full[k].objective + nu * full[k].state_violation;
+    const double before = full[k - 1].objective + nu * full[k - 1].state_violation;
+    rose = rose || now > before + 1e-9 * before;
+  }
+  CHECK(rose);
+}
+
+TEST_CASE("the merit is the objective at the smallest feasible slacks plus nu times V", "[plan]") {
+  MpcParams p;
+  auto mpc = std::make_unique<CcMpc>(p);
+  MavState s = test::hover_state(Vec3(0.0, 0.0, 1.5));
+  s.x[kVx] = -1.0;  // backing away: out of the camera's view
+  InputVector u;
+  PredictedObstacleList ahead;  // standing behind
+  ahead.push_back(test::constant_velocity_obstacle(3, Vec3(-1.2, 0.0, 1.5), Vec3::Zero(),
+                                                   Vec3(0.3, 0.3, 0.8), 0.0, p.num_stages, p.dt_s));
+  REQUIRE(mpc->step(s, goal_ahead(), ahead, &u) == Status::Ok);
+  const MpcProblem& pb = mpc->problem();
+  const QpLayout& layout = mpc->condensed_qp().layout;
+  StateVector x[kMaxHorizon + 1];
+  InputVector us[kMaxHorizon];
+  // Through the obstacle, then hard to the side and up: chance, FOV and state rows are violated.
+  for (int k = 0; k < p.num_stages; ++k)
+    us[k] = k < 12 ? InputVector(0.0, 0.0, 0.0, 0.0) : InputVector(0.5, 0.0, 1.0, 0.0);
+  x[0] = s.x;
+  roll_out(p, p.num_stages, us, x);
+  const double nu = 100.0;
+  const MeritValue m = evaluate_merit(pb, p, layout, x, us, nu);
+  double worst_chance = 0.0, worst_fov = 0.0, violation = 0.0;
+  const double vb = speed_polygon_bound(p.limits.max_vxy_mps);
+  for (int k = 1; k <= p.num_stages; ++k) {
+    const Vec3 pk = x[k].segment<3>(kPx);
+    const MpcObstacleStages& ob = pb.obstacles[0];
+    worst_chance = std::fmax(worst_chance,
+                             -evaluate_chance_constraint(pk, ob.p_w[k], ob.sqrt_shape[k],
+                                                         pb.sigma_mav[k] + ob.sigma_p_w[k],
+                                                         pb.chance_c).g);
+    worst_fov = std::fmax(worst_fov, -fov_margin(pb.fov, pk));
+    for (int j = 0; j < kSpeedPolygonRows; ++j) {
+      const SpeedPolygonRow r = speed_polygon_row(j);
+      violation += std::fmax(0.0, std::fabs(r.cos_theta * x[k][kVx] + r.sin_theta * x[k][kVy]) - vb);
+    }
+    violation += std::fmax(0.0, std::fabs(x[k][kVz]) - p.limits.max_vz_mps);
+    violation += std::fmax(0.0, x[k][kPz] - p.workspace.max_w.z()) +
+                 std::fmax(0.0, p.workspace.min_w.z() - x[k][kPz]);
+  }
+  REQUIRE(worst_chance > 0.0);
+  REQUIRE(worst_fov > 0.0);
+  REQUIRE(violation > 0.0);
+  CHECK(m.slacks[0] == Approx(worst_chance).epsilon(1e-12));
+  CHECK(m.slacks[1] == Approx(worst_fov).epsilon(1e-12));
+  CHECK(m.state_violation == Approx(violation).epsilon(1e-9));
+  CHECK(m.objective == Approx(mpc_objective(pb, p, x, us, m.slacks, 2)).epsilon(1e-14));
+  CHECK(m.merit == Approx(m.objective + nu * violation).epsilon(1e-14));
 }

@@ -7,6 +7,7 @@ target_sources(dodge_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/stage_cost.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/linearization.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/condensing.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/merit.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/fallback.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/mpc_qp_solver.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/cc_mpc.cpp

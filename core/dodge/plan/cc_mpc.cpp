@@ -9,6 +9,7 @@
 #include "dodge/plan/chance_constraint.hpp"
 #include "dodge/plan/fallback.hpp"
 #include "dodge/plan/fov.hpp"
+#include "dodge/plan/merit.hpp"
 #include "dodge/plan/stage_cost.hpp"
 #include "dodge/plan/uncertainty.hpp"
 #include "dodge/validate.hpp"
@@ -254,7 +255,7 @@ void CcMpc::shift_warm_start() {
             last_active_.rows[old.fov_row + from_stage(k) * kNumFovPlanes + j];
 }
 
-bool CcMpc::solve_iteration(const MavState& state, bool first) {
+bool CcMpc::solve_iteration(const MavState& state, bool first, bool globalise) {
   StateVector dx0 = state.x - lin_.x[0];
   dx0[kPsi] = angle_difference(state.x[kPsi], lin_.x[0][kPsi]);
   embed_initial_state(&problem_, lin_, dx0, first, &cqp_);
@@ -269,12 +270,17 @@ bool CcMpc::solve_iteration(const MavState& state, bool first) {
     if (!std::isfinite(z(i))) return false;
   const int n = layout.num_stages;
   double step = 0.0;
+  for (int k = 0; k < n; ++k)
+    step = std::fmax(step, z.segment<kInputDim>(kInputDim * k).cwiseAbs().maxCoeff());
+  info_.step_inf_norm = step;
+  last_active_ = solver_.solution().active;
+  warm_ = last_active_;  // an extra SQP iteration starts from this active set
+  if (globalise) return line_search(state, first);
   candidate_.num_stages = n;
   candidate_.dt_s = params_.dt_s;
   candidate_.t0_s = state.t_s;
   for (int k = 0; k < n; ++k) {
     const InputVector du = z.segment<kInputDim>(kInputDim * k);
-    step = std::fmax(step, du.cwiseAbs().maxCoeff());
     // The QP keeps u within bounds up to its tolerance; the clamp makes it exact.
     candidate_.u[k] = clamp_command(lin_.u[k] + du, params_.limits);
   }
@@ -282,9 +288,70 @@ bool CcMpc::solve_iteration(const MavState& state, bool first) {
     candidate_slack_[s] = std::fmax(0.0, z(layout.slack_obstacle + s));
   candidate_.x[0] = state.x;
   roll_out(params_, n, candidate_.u, candidate_.x);
-  info_.step_inf_norm = step;
-  last_active_ = solver_.solution().active;
-  warm_ = last_active_;  // an extra SQP iteration starts from this active set
+  return true;
+}
+
+// Armijo backtracking on M of merit.hpp along the QP step (dU, s_qp - s*). Returns false when
+// no trial decreases M enough: the iterate stays (a later iteration) or the full step is taken
+// (the first, whose QP is linearised about the shifted plan rather than the current iterate).
+bool CcMpc::line_search(const MavState& state, bool first) {
+  constexpr int kMaxBacktracks = 30;
+  constexpr double kArmijo = 1e-4;
+  constexpr double kRoundOff = 1e-13;  // merit changes below this (relative) are noise
+  const QpLayout& layout = cqp_.layout;
+  const int n = layout.num_stages;
+  const qp::QpSolution<kMaxQpVars, kMaxQpRows>& sol = solver_.solution();
+  const auto& z = sol.x;
+  if (first) {  // the current iterate: the linearisation's inputs flown from the state
+    candidate_.num_stages = n;
+    candidate_.dt_s = params_.dt_s;
+    candidate_.t0_s = state.t_s;
+    for (int k = 0; k < n; ++k) candidate_.u[k] = lin_.u[k];
+    candidate_.x[0] = state.x;
+    roll_out(params_, n, candidate_.u, candidate_.x);
+  }
+  // nu above the state rows' multipliers makes the QP step a descent direction of M.
+  for (int r = layout.state_row; r < layout.fov_row; ++r)
+    merit_penalty_ = std::fmax(merit_penalty_, 2.0 * std::fabs(sol.y_rows(r)));
+  info_.merit_penalty = merit_penalty_;
+  const MeritValue now =
+      evaluate_merit(problem_, params_, layout, candidate_.x, candidate_.u, merit_penalty_);
+  // Directional derivative of M: the QP's gradient along dU, the slack cost's along s_qp - s*,
+  // and -nu V (the linearised state rows hold after the step).
+  double slope = -merit_penalty_ * now.state_violation;
+  for (int i = 0; i < layout.num_inputs; ++i) slope += cqp_.qp.g(i) * z(i);
+  const MpcWeights& w = params_.weights;
+  for (int s = 0; s <= layout.num_obstacles; ++s)
+    slope += (w.slack_l1 + 2.0 * w.slack_quadratic * now.slacks[s]) *
+             (std::fmax(0.0, z(layout.slack_obstacle + s)) - now.slacks[s]);
+  trial_.num_stages = n;
+  trial_.dt_s = params_.dt_s;
+  trial_.t0_s = state.t_s;
+  trial_.x[0] = state.x;
+  double alpha = 1.0;
+  for (int t = 0; t < kMaxBacktracks; ++t, alpha *= 0.5) {
+    for (int k = 0; k < n; ++k)
+      trial_.u[k] = clamp_command(lin_.u[k] + alpha * z.segment<kInputDim>(kInputDim * k),
+                                  params_.limits);
+    roll_out(params_, n, trial_.u, trial_.x);
+    const MeritValue m =
+        evaluate_merit(problem_, params_, layout, trial_.x, trial_.u, merit_penalty_);
+    if (m.merit <= now.merit + kArmijo * alpha * slope + kRoundOff * (1.0 + std::fabs(now.merit))) {
+      candidate_ = trial_;
+      for (int s = 0; s <= layout.num_obstacles; ++s) candidate_slack_[s] = m.slacks[s];
+      info_.step_length = alpha;
+      return true;
+    }
+  }
+  if (!first) return false;
+  for (int k = 0; k < n; ++k)
+    candidate_.u[k] = clamp_command(lin_.u[k] + z.segment<kInputDim>(kInputDim * k),
+                                    params_.limits);
+  roll_out(params_, n, candidate_.u, candidate_.x);
+  const MeritValue full =
+      evaluate_merit(problem_, params_, layout, candidate_.x, candidate_.u, merit_penalty_);
+  for (int s = 0; s <= layout.num_obstacles; ++s) candidate_slack_[s] = full.slacks[s];
+  info_.step_length = 1.0;
   return true;
 }
 
@@ -359,7 +426,9 @@ Status CcMpc::feedback(const MavState& state, InputVector* command) {
     const Mat3 r_wb = rotation_from_euler(EulerZyx{state.x[kPhi], state.x[kTheta], state.x[kPsi]});
     problem_.fov = fov_half_spaces(state.x.segment<3>(kPx), r_wb, params_.fov);
   }
-  if (!solve_iteration(state, true)) {
+  const bool globalise = params_.max_sqp_iterations > 1 && params_.sqp_line_search;
+  merit_penalty_ = params_.weights.slack_l1;
+  if (!solve_iteration(state, true, globalise)) {
     apply_fallback(&state, status_from_qp(info_.qp_status), command);
     return info_.status;
   }
@@ -370,7 +439,7 @@ Status CcMpc::feedback(const MavState& state, InputVector* command) {
     for (int k = 0; k < lin_.num_stages; ++k) lin_.u[k] = candidate_.u[k];
     linearize(params_, &lin_);
     condense(problem_, params_, lin_, &cqp_);
-    if (!solve_iteration(state, false)) break;  // keep the last good iterate
+    if (!solve_iteration(state, false, globalise)) break;  // keep the last good iterate
   }
   finish_success(state);
   *command = plan_.u[0];

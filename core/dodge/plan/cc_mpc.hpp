@@ -53,6 +53,8 @@ struct MpcInfo {
   int qp_variables = 0, qp_rows = 0;
   double objective = 0.0;      // the NLP objective along the new plan
   double step_inf_norm = 0.0;  // |dU|_inf of the last SQP iteration
+  double step_length = 1.0;    // line-search alpha of the last SQP iteration (1: full step)
+  double merit_penalty = 0.0;  // nu of merit.hpp in the last line search (0: none ran)
   double max_obstacle_slack = 0.0;  // slack used by the chance rows (q-space units)
   double fov_slack = 0.0;           // slack used by the FOV rows, metres
   double min_chance_margin = 0.0;   // min over obstacles and stages of g (erratum 3) on the plan
@@ -100,7 +102,8 @@ class CcMpc {
   void setup_problem(const MavState& latest, const Goal& goal,
                      const PredictedObstacleList& obstacles);
   void shift_warm_start();
-  bool solve_iteration(const MavState& state, bool first);
+  bool solve_iteration(const MavState& state, bool first, bool globalise);
+  bool line_search(const MavState& state, bool first);
   void finish_success(const MavState& state);
   void apply_fallback(const MavState* state, Status status, InputVector* command);
 
@@ -122,6 +125,8 @@ class CcMpc {
 
   MpcPlan plan_;
   MpcPlan candidate_;          // the SQP's iterate
+  MpcPlan trial_;              // the line search's trial point
+  double merit_penalty_ = 0.0; // nu of merit.hpp, non-decreasing within a step
   double candidate_slack_[kMaxMpcObstacles + 1] = {};
   bool plan_valid_ = false;
   int plan_age_ = 0;

@@ -79,6 +79,10 @@ struct MpcParams {
   // SQP: iterations per step (1 = RTI). Stops earlier when the step is below the tolerance.
   int max_sqp_iterations = 1;
   double sqp_step_tolerance = 1e-8;  // inf-norm of the input correction
+  // Iterated SQP (max_sqp_iterations > 1) only: backtracking along each QP step on the
+  // exact-penalty merit (merit.hpp), so that it descends from its guess rather than jumping to
+  // wherever the full step lands. RTI (one iteration) always takes the full step.
+  bool sqp_line_search = true;
   // QP solver iterations per solve.
   int qp_max_iterations = 400;
 };

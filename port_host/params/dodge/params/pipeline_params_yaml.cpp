@@ -142,6 +142,7 @@ template <class V> void visit(V& v, plan::MpcParams& p) {
   v("yaw_reference_min_goal_distance_m", p.yaw_reference_min_goal_distance_m);
   v("max_sqp_iterations", p.max_sqp_iterations);
   v("sqp_step_tolerance", p.sqp_step_tolerance);
+  v("sqp_line_search", p.sqp_line_search);
   v("qp_max_iterations", p.qp_max_iterations);
   v.section("weights", p.weights);
   v.section("fov", p.fov);

@@ -1,0 +1,43 @@
+#include "dodge/plan/merit.hpp"
+
+#include <cmath>
+
+#include "dodge/plan/chance_constraint.hpp"
+#include "dodge/plan/fov.hpp"
+#include "dodge/plan/stage_cost.hpp"
+
+namespace dodge::plan {
+
+MeritValue evaluate_merit(const MpcProblem& problem, const MpcParams& params,
+                          const QpLayout& layout, const StateVector* x, const InputVector* u,
+                          double state_penalty) {
+  MeritValue out;
+  const int n = layout.num_stages;
+  const int num_slacks = layout.num_obstacles + 1;
+  for (int s = 0; s < num_slacks; ++s) out.slacks[s] = 0.0;
+  for (int k = 1; k <= n; ++k) {
+    const Vec3 p = x[k].segment<3>(kPx);
+    // Shared slacks (erratum 7): each must cover its rows' worst stage.
+    for (int o = 0; o < layout.num_obstacles; ++o) {
+      const MpcObstacleStages& ob = problem.obstacles[o];
+      const double g = evaluate_chance_constraint(p, ob.p_w[k], ob.sqrt_shape[k],
+                                                  problem.sigma_mav[k] + ob.sigma_p_w[k],
+                                                  problem.chance_c)
+                           .g;
+      out.slacks[o] = std::fmax(out.slacks[o], -g);
+    }
+    if (problem.fov_enabled)
+      out.slacks[layout.num_obstacles] =
+          std::fmax(out.slacks[layout.num_obstacles], -fov_margin(problem.fov, p));
+    for (int s = 0; s < layout.state_rows_per_stage; ++s) {
+      const double v = state_row_value(layout, s, x[k]);
+      out.state_violation += std::fmax(0.0, problem.state_min[k][s] - v) +
+                             std::fmax(0.0, v - problem.state_max[k][s]);
+    }
+  }
+  out.objective = mpc_objective(problem, params, x, u, out.slacks, num_slacks);
+  out.merit = out.objective + state_penalty * out.state_violation;
+  return out;
+}
+
+}  // namespace dodge::plan

@@ -2,8 +2,9 @@
 // dynamics, chance, FOV, state and input constraints, with the step's fixed data (Sigma^k,
 // psi_bar^k, FOV planes, u_prev) — written again here in multiple-shooting form with forward-mode
 // AD (Eigen's AutoDiffScalar through bebop_dynamics and an RK4 of this file) and solved by Ipopt
-// from the same initial guess. The SQP iterated to convergence must reach the same objective
-// within 1e-4 relative.
+// from the same initial guess. The SQP iterated to convergence (with its line search) must reach
+// the same objective within 1e-4 relative; where it does not, Ipopt started at the SQP's solution
+// tells another local minimum of the same NLP from a wrong or unconverged SQP.
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>
 #include <catch2/catch.hpp>
@@ -16,6 +17,7 @@
 
 #include "dodge/plan/bebop_model.hpp"
 #include "dodge/plan/cc_mpc.hpp"
+#include "dodge/plan/discretization.hpp"
 #include "dodge/plan/speed_polygon.hpp"
 #include "plan_test_support.hpp"
 
@@ -84,14 +86,16 @@ class MpcNlp : public Ipopt::TNLP {
         xl[ui(k, i)] = -umax[i];
         xu[ui(k, i)] = umax[i];
       }
-    for (int k = 1; k <= n_; ++k) {
-      xl[xi(k, kVz)] = -p_.limits.max_vz_mps;
-      xu[xi(k, kVz)] = p_.limits.max_vz_mps;
-      for (int a = 0; a < 3; ++a) {
-        if (std::fabs(p_.workspace.min_w[a]) < 1e8) xl[xi(k, kPx + a)] = p_.workspace.min_w[a];
-        if (std::fabs(p_.workspace.max_w[a]) < 1e8) xu[xi(k, kPx + a)] = p_.workspace.max_w[a];
+    // State limits (vertical speed, workspace box, speed polygon) as the step holds them: the
+    // limits, or wider where the free response at the measured state already broke them.
+    const QpLayout layout = make_layout(p_, n_, k_);
+    auto finite = [inf](double v) { return std::isfinite(v) ? v : (v > 0 ? inf : -inf); };
+    for (int k = 1; k <= n_; ++k)
+      for (int s = kSpeedPolygonRows; s < layout.state_rows_per_stage; ++s) {  // after the polygon
+        REQUIRE(layout.state_weight_b[s] == 0.0);
+        xl[xi(k, layout.state_index[s])] = finite(pb_.state_min[k][s]);
+        xu[xi(k, layout.state_index[s])] = finite(pb_.state_max[k][s]);
       }
-    }
     for (int s = 0; s <= k_; ++s) xl[si(s)] = 0.0;
     for (int i = 0; i < m; ++i) {
       gl[i] = 0.0;
@@ -104,11 +108,12 @@ class MpcNlp : public Ipopt::TNLP {
         gl[r] = -inf;
         gu[r] = pb_.fov.offset[j];
       }
-    const double vb = speed_polygon_bound(p_.limits.max_vxy_mps);
     for (int k = 1; k <= n_; ++k)
       for (int j = 0; j < kSpeedPolygonRows; ++j) {
-        gl[speed_row(k, j)] = -vb;
-        gu[speed_row(k, j)] = vb;
+        // The polygon's rows lead the state rows (condensing.cpp).
+        REQUIRE(layout.state_index_b[j] == kVy);
+        gl[speed_row(k, j)] = pb_.state_min[k][j];
+        gu[speed_row(k, j)] = pb_.state_max[k][j];
       }
     return true;
   }
@@ -332,97 +337,179 @@ class MpcNlp : public Ipopt::TNLP {
   int n_, k_;
 };
 
-struct Scenario {
-  MavState state;
-  Goal goal;
-  PredictedObstacleList obstacles;
+// One scenario's outcome: the SQP's objective agrees with Ipopt's (both from hover inputs), or
+// they differ and the SQP's point is still a KKT point of this NLP (Ipopt started there stays
+// within 1e-6) on a path distinct from Ipopt's (another local minimum, not another NLP).
+struct Comparison {
+  double sqp = 0.0, ipopt = 0.0, relative = 0.0, ipopt_from_sqp = 0.0, path_distance_m = 0.0;
+  bool agreed = false, sqp_is_kkt = false;
 };
 
-Scenario random_scenario(std::mt19937_64& rng, const MpcParams& params) {
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  Scenario s;
-  s.state = test::hover_state(Vec3(0.0, 0.0, 1.5), 0.3 * (u(rng) - 0.5));
-  s.state.x[kVx] = 0.3 + 1.2 * u(rng);
-  s.state.x[kVy] = 0.6 * (u(rng) - 0.5);
-  s.state.x[kTheta] = 0.1 * u(rng);
-  s.goal.p_w = Vec3(5.0 + 3.0 * u(rng), 3.0 * (u(rng) - 0.5), 1.2 + 0.6 * u(rng));
-  const int k = 1 + static_cast<int>(2.0 * u(rng));
-  for (int o = 0; o < k; ++o) {
-    const Vec3 p(2.0 + 2.5 * u(rng), 1.6 * (u(rng) - 0.5), o == 0 ? 0.85 : 1.5);
-    const Vec3 v(1.0 * (u(rng) - 0.5), 1.6 * (u(rng) - 0.5), 0.0);
-    const Vec3 axes(0.2 + 0.3 * u(rng), 0.2 + 0.3 * u(rng), o == 0 ? 1.47 : 0.4);
-    s.obstacles.push_back(test::constant_velocity_obstacle(o, p, v, axes, 3.0 * u(rng),
-                                                           params.num_stages, params.dt_s,
-                                                           0.05 + 0.1 * u(rng), 0.004));
+// Ipopt on the NLP of `mpc`'s last step from the inputs `guess`, with one restart from its own
+// final inputs: its restoration phase sometimes gives up near a solution.
+Ipopt::SmartPtr<MpcNlp> solve_with_ipopt(const CcMpc& mpc, const MpcParams& params,
+                                         const StateVector& x0,
+                                         const std::vector<InputVector>& guess,
+                                         Ipopt::ApplicationReturnStatus* status) {
+  Ipopt::SmartPtr<MpcNlp> nlp = new MpcNlp(mpc.problem(), params, x0, guess);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetIntegerValue("print_level", 0);
+  app->Options()->SetStringValue("sb", "yes");
+  app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+  app->Options()->SetNumericValue("tol", 1e-10);
+  app->Options()->SetNumericValue("acceptable_tol", 1e-8);
+  app->Options()->SetIntegerValue("max_iter", 5000);
+  REQUIRE(app->Initialize() == Ipopt::Solve_Succeeded);
+  Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(nlp);
+  if (st != Ipopt::Solve_Succeeded && st != Ipopt::Solved_To_Acceptable_Level &&
+      !nlp->u_opt.empty()) {
+    Ipopt::SmartPtr<MpcNlp> restart = new MpcNlp(mpc.problem(), params, x0, nlp->u_opt);
+    st = app->OptimizeTNLP(restart);
+    nlp = restart;
   }
-  return s;
+  *status = st;
+  return nlp;
 }
 
-void cross_check(int scenarios, std::uint64_t seed) {
+bool succeeded(Ipopt::ApplicationReturnStatus st) {
+  return st == Ipopt::Solve_Succeeded || st == Ipopt::Solved_To_Acceptable_Level;
+}
+
+// The largest distance between the positions two input sequences fly to from x0.
+double path_distance(const MpcParams& params, const StateVector& x0, const InputVector* a,
+                     const std::vector<InputVector>& b) {
+  StateVector xa = x0, xb = x0;
+  double d = 0.0;
+  for (int k = 0; k < params.num_stages; ++k) {
+    xa = rk4<double>(xa, a[k], params);
+    xb = rk4<double>(xb, b[k], params);
+    d = std::fmax(d, (xa.head<3>() - xb.head<3>()).norm());
+  }
+  return d;
+}
+
+// Scenarios of `seed`; require_agreement: every objective within 1e-4 (the issue's criterion),
+// else agreement or a verified other local minimum. Returns how many agreed.
+int cross_check(int scenarios, std::uint64_t seed, bool require_agreement) {
   MpcParams params;
   params.max_sqp_iterations = 300;
   params.sqp_step_tolerance = 1e-10;
   std::mt19937_64 rng(seed);
   int agreed = 0;
   for (int i = 0; i < scenarios; ++i) {
-    const Scenario sc = random_scenario(rng, params);
+    const test::AvoidanceScenario sc = test::random_avoidance_scenario(rng, params);
     auto mpc = std::make_unique<CcMpc>(params);
     InputVector u0;
     REQUIRE(mpc->step(sc.state, sc.goal, sc.obstacles, &u0) == Status::Ok);
     const MpcInfo info = mpc->info();
-    // The SQP started, like Ipopt below, from hover inputs (a reset MPC has no plan).
-    const std::vector<InputVector> guess(params.num_stages, InputVector::Zero());
-    Ipopt::SmartPtr<MpcNlp> nlp = new MpcNlp(mpc->problem(), params, sc.state.x, guess);
-    Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-    app->Options()->SetIntegerValue("print_level", 0);
-    app->Options()->SetStringValue("sb", "yes");
-    app->Options()->SetStringValue("hessian_approximation", "limited-memory");
-    app->Options()->SetNumericValue("tol", 1e-10);
-    app->Options()->SetNumericValue("acceptable_tol", 1e-8);
-    app->Options()->SetIntegerValue("max_iter", 5000);
-    REQUIRE(app->Initialize() == Ipopt::Solve_Succeeded);
-    Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(nlp);
-    // Ipopt's restoration phase sometimes gives up near a solution: one restart from its own
-    // final inputs (the states re-simulated from them), as a user of Ipopt would do.
-    if (st != Ipopt::Solve_Succeeded && st != Ipopt::Solved_To_Acceptable_Level && !nlp->u_opt.empty()) {
-      Ipopt::SmartPtr<MpcNlp> restart = new MpcNlp(mpc->problem(), params, sc.state.x, nlp->u_opt);
-      st = app->OptimizeTNLP(restart);
-      nlp = restart;
-    }
-    const double rel = std::fabs(info.objective - nlp->objective) / std::fabs(nlp->objective);
-    // On a disagreement, tell a different local minimum from a different NLP: Ipopt started at
-    // the SQP's solution must stay there if the SQP's point is a KKT point of this NLP.
-    double from_sqp = 0.0;
-    if (rel > 1e-4) {
+    // The SQP started, like Ipopt here, from hover inputs (a reset MPC has no plan).
+    const std::vector<InputVector> hover(params.num_stages, InputVector::Zero());
+    Ipopt::ApplicationReturnStatus st;
+    const Ipopt::SmartPtr<MpcNlp> nlp = solve_with_ipopt(*mpc, params, sc.state.x, hover, &st);
+    Comparison c;
+    c.sqp = info.objective;
+    c.ipopt = nlp->objective;
+    c.relative = std::fabs(c.sqp - c.ipopt) / std::fabs(c.ipopt);
+    c.agreed = c.relative <= 1e-4;
+    if (!c.agreed) {
       const std::vector<InputVector> sqp_u(mpc->plan().u, mpc->plan().u + params.num_stages);
-      Ipopt::SmartPtr<MpcNlp> again = new MpcNlp(mpc->problem(), params, sc.state.x, sqp_u);
-      app->OptimizeTNLP(again);
-      from_sqp = again->objective;
+      Ipopt::ApplicationReturnStatus st_again;
+      const Ipopt::SmartPtr<MpcNlp> again =
+          solve_with_ipopt(*mpc, params, sc.state.x, sqp_u, &st_again);
+      c.ipopt_from_sqp = again->objective;
+      c.sqp_is_kkt = succeeded(st_again) && std::fabs(c.ipopt_from_sqp - c.sqp) <= 1e-6 * c.sqp;
+      c.path_distance_m = path_distance(params, sc.state.x, mpc->plan().u, nlp->u_opt);
     }
-    INFO("scenario " << i << ": SQP " << info.objective << " in " << info.sqp_iterations
-                     << " iterations (last step " << info.step_inf_norm << "), Ipopt "
-                     << nlp->objective << " status " << st << ", relative difference " << rel
-                     << ", obstacles " << sc.obstacles.size() << ", slack " << info.max_obstacle_slack
+    INFO("scenario " << i << ": SQP " << c.sqp << " in " << info.sqp_iterations
+                     << " iterations (last step " << info.step_inf_norm << ", alpha "
+                     << info.step_length << "), Ipopt " << c.ipopt << " status " << st
+                     << ", relative difference " << c.relative << ", obstacles "
+                     << sc.obstacles.size() << ", slack " << info.max_obstacle_slack
                      << " fov slack " << info.fov_slack << "; Ipopt from the SQP's solution "
-                     << from_sqp);
-    CHECK((st == Ipopt::Solve_Succeeded || st == Ipopt::Solved_To_Acceptable_Level));
+                     << c.ipopt_from_sqp << ", paths up to " << c.path_distance_m << " m apart");
+    CHECK(succeeded(st));
     CHECK(info.max_state_violation <= 1e-6);
+    if (require_agreement)
+      CHECK(c.agreed);
+    else
+      CHECK((c.agreed || (c.sqp_is_kkt && c.path_distance_m > 0.5)));
+    if (c.agreed) ++agreed;
+  }
+  return agreed;
+}
+
+// As the MPC runs onboard: each scenario flown for `steps` converged MPC steps (the model as the
+// plant), then the next step's NLP solved by both from the guess the MPC itself starts from, the
+// last plan shifted by one stage (its last input repeated). Returns how many agreed within 1e-4.
+int warm_started_cross_check(int scenarios, std::uint64_t seed, int steps) {
+  MpcParams params;
+  params.max_sqp_iterations = 300;
+  params.sqp_step_tolerance = 1e-10;
+  std::mt19937_64 rng(seed);
+  int agreed = 0;
+  for (int i = 0; i < scenarios; ++i) {
+    test::AvoidanceScenario sc = test::random_avoidance_scenario(rng, params);
+    auto mpc = std::make_unique<CcMpc>(params);
+    InputVector u0;
+    PredictedObstacleList obstacles = sc.obstacles;
+    for (int step = 0;; ++step) {
+      // The walkers' predictions start where they are now.
+      for (int o = 0; o < obstacles.size(); ++o) {
+        const PredictedObstacle& o0 = sc.obstacles[o];
+        obstacles[o] = test::constant_velocity_obstacle(
+            o0.id, o0.p_w[0] + o0.v_w * (step * params.dt_s), o0.v_w, o0.semi_axes, o0.yaw_w,
+            params.num_stages, params.dt_s, std::sqrt(o0.sigma_p_w[0](0, 0)), 0.004);
+      }
+      if (step == steps) break;
+      REQUIRE(mpc->step(sc.state, sc.goal, obstacles, &u0) == Status::Ok);
+      sc.state.x = rk4_step(sc.state.x, u0, params.dt_s, 6, params.model);
+      sc.state.t_s += params.dt_s;
+    }
+    std::vector<InputVector> guess;
+    for (int k = 0; k < params.num_stages; ++k)
+      guess.push_back(mpc->plan().u[k + 1 < params.num_stages ? k + 1 : params.num_stages - 1]);
+    REQUIRE(mpc->step(sc.state, sc.goal, obstacles, &u0) == Status::Ok);
+    const MpcInfo info = mpc->info();
+    Ipopt::ApplicationReturnStatus st;
+    const Ipopt::SmartPtr<MpcNlp> nlp = solve_with_ipopt(*mpc, params, sc.state.x, guess, &st);
+    const double rel = std::fabs(info.objective - nlp->objective) / std::fabs(nlp->objective);
+    INFO("scenario " << i << " after " << steps << " steps: SQP " << info.objective << " in "
+                     << info.sqp_iterations << " iterations, Ipopt " << nlp->objective
+                     << " status " << st << ", relative difference " << rel << ", slack "
+                     << info.max_obstacle_slack << " fov slack " << info.fov_slack);
+    CHECK(succeeded(st));
+    if (info.relaxed_state_rows == 0) CHECK(info.max_state_violation <= 1e-6);
     CHECK(rel <= 1e-4);
     if (rel <= 1e-4) ++agreed;
   }
-  REQUIRE(agreed == scenarios);
+  return agreed;
 }
 
 }  // namespace
 
 TEST_CASE("SQP iterated to convergence matches Ipopt on random scenarios (reduced)", "[plan]") {
-  cross_check(3, 7);
+  REQUIRE(cross_check(3, 7, true) == 3);
 }
 
-// Hidden ([.]): on this seed, with the speed polygon, 16 of 20 objectives agree within 1e-4; in 4
-// the SQP stops in a worse local minimum (395.8 vs 321.5, 176.1 vs 166.1, 149.7 vs 142.7,
-// 219.7 vs 203.4) that is a KKT point of the same NLP: Ipopt started there stays there. No
-// globalisation yet (issue 6). Run with test_plan_ipopt "[ipopt20]" (4 min on this machine).
+// The issue's criterion, hidden ([.]) because it is not met: on this seed 16 of 20 objectives
+// agree within 1e-4. In the other 4 the SQP (line search or not) converges to a KKT point of the
+// same NLP on the other side of a walker from Ipopt's, with a higher objective (395.8 vs 321.5,
+// 176.1 vs 166.1, 149.7 vs 142.7, 219.7 vs 203.4): from hover inputs through the walkers the two
+// solvers' paths fall into different basins. Run with test_plan_ipopt "[ipopt20]".
 TEST_CASE("SQP iterated to convergence matches Ipopt on 20 random scenarios", "[.][ipopt20]") {
-  cross_check(20, 8);
+  REQUIRE(cross_check(20, 8, true) == 20);
+}
+
+// What does hold on those 20: every SQP solution is Ipopt's or a KKT point of the independent
+// NLP (another local minimum, its path > 0.5 m from Ipopt's), and at least the 16 agree.
+TEST_CASE("on 20 random scenarios the SQP stops only at KKT points of the independent NLP",
+          "[plan][slow]") {
+  CHECK(cross_check(20, 8, false) >= 16);
+}
+
+// Like with like as the MPC runs: from the shifted last plan (after 8 converged steps, 0.48 s
+// into the avoidance) both solvers start in the basin of the MPC's previous solution.
+TEST_CASE("from the MPC's own warm start the SQP matches Ipopt on 20 random scenarios",
+          "[plan][slow]") {
+  REQUIRE(warm_started_cross_check(20, 8, 8) == 20);
 }

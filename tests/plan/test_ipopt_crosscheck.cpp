@@ -149,23 +149,42 @@ class MpcNlp : public Ipopt::TNLP {
     return qn - S(1.0) - S(pb_.chance_c) * sqrt(S(2.0) * nn.dot(sigma_q.cast<S>() * nn));
   }
 
+  // The state cost of stage k (stage_cost.hpp), one function per term: a new term of the
+  // MPC's cost is one more function here and one more line in stage_cost().
   template <typename S>
-  S stage_cost(const Eigen::Matrix<S, 9, 1>& x, int k) const {
+  using Vec9 = Eigen::Matrix<S, 9, 1>;
+  template <typename S>
+  S goal_cost(const Vec9<S>& x, int k) const {  // eq. 13, and the small pull on every stage
     const MpcWeights& w = p_.weights;
-    const Eigen::Matrix<S, 3, 1> p = x.template head<3>();
-    const Eigen::Matrix<S, 3, 1> dp = p - pb_.goal_w.cast<S>();
-    S c = S(w.goal_stage / n_ + (k == n_ ? w.goal_terminal : 0.0)) * dp.squaredNorm();
-    if (k == n_) c += S(w.velocity_terminal) * x.template segment<3>(3).squaredNorm();
+    const Eigen::Matrix<S, 3, 1> dp = x.template head<3>() - pb_.goal_w.cast<S>();
+    return S(w.goal_stage / n_ + (k == n_ ? w.goal_terminal : 0.0)) * dp.squaredNorm();
+  }
+  template <typename S>
+  S terminal_velocity_cost(const Vec9<S>& x, int k) const {
+    if (k != n_) return S(0.0);
+    return S(p_.weights.velocity_terminal) * x.template segment<3>(3).squaredNorm();
+  }
+  template <typename S>
+  S yaw_cost(const Vec9<S>& x, int k) const {  // eq. 17, wrapped (erratum 4)
     const double wraps = std::round((get_value(x[8]) - pb_.psi_bar[k]) / (2.0 * kPi));
     const S dpsi = x[8] - S(pb_.psi_bar[k] + 2.0 * kPi * wraps);
-    c += S(w.yaw) * dpsi * dpsi;
-    for (int o = 0; o < k_; ++o) {
-      using std::exp;
-      using std::sqrt;
-      const S d = sqrt((p - pb_.obstacles[o].p_w[k].cast<S>()).squaredNorm());
-      c += S(w.collision) /
+    return S(p_.weights.yaw) * dpsi * dpsi;
+  }
+  template <typename S>
+  S collision_cost(const Vec9<S>& x, int k, int o) const {  // eq. 15
+    using std::exp;
+    using std::sqrt;
+    const MpcWeights& w = p_.weights;
+    const S d = sqrt((x.template head<3>() - pb_.obstacles[o].p_w[k].cast<S>()).squaredNorm());
+    return S(w.collision) /
            (S(1.0) + exp(S(w.collision_lambda) * (d - S(pb_.obstacles[o].logistic_radius_m))));
-    }
+  }
+  template <typename S>
+  S stage_cost(const Vec9<S>& x, int k) const {
+    S c = goal_cost(x, k);
+    c += terminal_velocity_cost(x, k);
+    c += yaw_cost(x, k);
+    for (int o = 0; o < k_; ++o) c += collision_cost(x, k, o);
     return c;
   }
   static double get_value(double v) { return v; }
@@ -345,8 +364,12 @@ struct Comparison {
   bool agreed = false, sqp_is_kkt = false;
 };
 
-// Ipopt on the NLP of `mpc`'s last step from the inputs `guess`, with one restart from its own
-// final inputs: its restoration phase sometimes gives up near a solution.
+bool succeeded(Ipopt::ApplicationReturnStatus st) {
+  return st == Ipopt::Solve_Succeeded || st == Ipopt::Solved_To_Acceptable_Level;
+}
+
+// Ipopt on the NLP of `mpc`'s last step from the inputs `guess`, restarted from its own final
+// inputs (up to 3 times) when its restoration phase gives up, as it sometimes does near a solution.
 Ipopt::SmartPtr<MpcNlp> solve_with_ipopt(const CcMpc& mpc, const MpcParams& params,
                                          const StateVector& x0,
                                          const std::vector<InputVector>& guess,
@@ -361,18 +384,13 @@ Ipopt::SmartPtr<MpcNlp> solve_with_ipopt(const CcMpc& mpc, const MpcParams& para
   app->Options()->SetIntegerValue("max_iter", 5000);
   REQUIRE(app->Initialize() == Ipopt::Solve_Succeeded);
   Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(nlp);
-  if (st != Ipopt::Solve_Succeeded && st != Ipopt::Solved_To_Acceptable_Level &&
-      !nlp->u_opt.empty()) {
+  for (int restarts = 0; restarts < 3 && !succeeded(st) && !nlp->u_opt.empty(); ++restarts) {
     Ipopt::SmartPtr<MpcNlp> restart = new MpcNlp(mpc.problem(), params, x0, nlp->u_opt);
     st = app->OptimizeTNLP(restart);
     nlp = restart;
   }
   *status = st;
   return nlp;
-}
-
-bool succeeded(Ipopt::ApplicationReturnStatus st) {
-  return st == Ipopt::Solve_Succeeded || st == Ipopt::Solved_To_Acceptable_Level;
 }
 
 // The largest distance between the positions two input sequences fly to from x0.

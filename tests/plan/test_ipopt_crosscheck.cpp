@@ -520,8 +520,9 @@ TEST_CASE("SQP iterated to convergence matches Ipopt on 20 random scenarios", "[
 
 // What does hold on those 20: every SQP solution is Ipopt's or a KKT point of the independent
 // NLP (another local minimum, its path > 0.5 m from Ipopt's), and at least the 16 agree.
+// Hidden with the case above (~1 min of Ipopt): the test suite's time budget; run with "[ipopt20]".
 TEST_CASE("on 20 random scenarios the SQP stops only at KKT points of the independent NLP",
-          "[plan][slow]") {
+          "[.][ipopt20]") {
   CHECK(cross_check(20, 8, false) >= 16);
 }
 

@@ -38,19 +38,26 @@ class NormalTable {
  public:
   static const NormalTable& instance();  // built on first use, no heap
 
+  // The chords, for vectorised lookups (depth_noise_rows.inc): for bits24 whose cell
+  // (bits24 >> kFractionBits) is not in the kExactCells at either end,
+  // normal(bits24) = bases()[cell] + steps()[cell] * (bits24 & kFractionMask).
+  static constexpr int kFractionBits = 12;
+  static constexpr std::uint32_t kFractionMask = (1u << kFractionBits) - 1u;
+  static constexpr std::uint32_t kExactCells = 8;
+  const double* bases() const { return base_; }
+  const double* steps() const { return step_; }
+
   double normal(std::uint32_t bits24) const {
     const std::uint32_t cell = bits24 >> kFractionBits;
     // Unsigned wrap: cells below kExactCells fail the test as well as those above.
     if (cell - kExactCells >= kCells - 2u * kExactCells) return tail(bits24);
-    const auto frac = static_cast<double>(bits24 & ((1u << kFractionBits) - 1u));
+    const auto frac = static_cast<double>(bits24 & kFractionMask);
     return base_[cell] + step_[cell] * frac;
   }
 
  private:
-  static constexpr int kCellBits = 12;
+  static constexpr int kCellBits = 24 - kFractionBits;
   static constexpr std::uint32_t kCells = 1u << kCellBits;
-  static constexpr int kFractionBits = 24 - kCellBits;
-  static constexpr std::uint32_t kExactCells = 8;
   NormalTable();
   double tail(std::uint32_t bits24) const;
   // Within cell j: x = base_[j] + step_[j] * frac, frac the low bits (the cell's midpoints).

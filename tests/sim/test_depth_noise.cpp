@@ -197,3 +197,70 @@ TEST_CASE("noise: noise too large for the mm range reads 0 where negative, not a
   CHECK(info.pixels_hit == 848 * 480);
   CHECK(sum > 0.0);
 }
+
+TEST_CASE("noise: every kernel measures the same image, bit for bit, as render() does") {
+  // Odd width and height: rows start at odd pixel indices too (the Gaussians come in pairs).
+  auto size = GENERATE(std::make_pair(848, 480), std::make_pair(847, 481), std::make_pair(37, 5));
+  auto config = GENERATE(0, 1, 2, 3);
+  const int w = size.first, h = size.second;
+  Scene scene;
+  scene.add_room(-1, 8, -4, 4, 3);
+  scene.add_person(3.0, 0.5);
+  scene.add_person(1.2, -0.2);
+  scene.add_box(Vec3(4.0, -1.5, 0.5), Vec3(0.6, 0.8, 1.0), 0.4);
+  const CameraIntrinsics k{430.0, 430.0, 0.5 * (w - 1), 0.5 * (h - 1)};
+  DepthNoise noise;
+  noise.enabled = true;
+  if (config == 1) noise.edge_band_px = 0;
+  if (config == 2) noise.edge_band_px = 3, noise.dropout_prob = 0.2;
+  if (config == 3) noise.subpixel = 8.0;  // noise beyond the mm range: the checked path
+  DepthImage image(w, h);
+  std::mt19937_64 rng(77);
+  RenderInfo info;
+  REQUIRE(render(scene, k, level_camera(), noise, rng, image, info) == Status::Ok);
+  const std::uint64_t key = std::mt19937_64(77)();  // render()'s one draw
+
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  std::vector<double> exact(n);
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) exact[static_cast<std::size_t>(v) * w + u] = image.exact_depth_m(u, v);
+  auto measure = [&](NoiseKernel kernel, const DepthNoise& nz, int& dropped, int& hits) {
+    std::vector<std::uint8_t> band(n);
+    std::vector<double> rows(2 * static_cast<std::size_t>(w));
+    std::vector<std::int32_t> ints(3 * static_cast<std::size_t>(w) + 2);
+    std::vector<std::uint16_t> mm(n);
+    dropped = measure_depth(exact.data(), w, h, nz, k.fx, key, band.data(), rows.data(),
+                            ints.data(), mm.data(), hits, kernel);
+    return mm;
+  };
+  int dropped_p = 0, hits_p = 0;
+  const auto portable = measure(NoiseKernel::Portable, noise, dropped_p, hits_p);
+  int same = 0;
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) same += portable[static_cast<std::size_t>(v) * w + u] == image.depth_mm(u, v);
+  CHECK(same == w * h);
+  CHECK(dropped_p == info.pixels_dropped);
+  CHECK(hits_p == info.pixels_hit);
+  DepthNoise exact_noise = noise;
+  exact_noise.enabled = false;
+  // Counted, not compared as vectors: Catch would print 400 000 values on a failure.
+  auto differing = [](const std::vector<std::uint16_t>& a, const std::vector<std::uint16_t>& b) {
+    long d = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) d += a[i] != b[i];
+    return d;
+  };
+  for (NoiseKernel kernel : {NoiseKernel::Avx2, NoiseKernel::Auto}) {
+    if (!noise_kernel_available(kernel)) {
+      WARN("noise kernel " << static_cast<int>(kernel) << " not available on this CPU: not compared");
+      continue;
+    }
+    int dropped = 0, hits = 0;
+    CHECK(differing(measure(kernel, noise, dropped, hits), portable) == 0);
+    CHECK(dropped == dropped_p);
+    CHECK(hits == hits_p);
+    int d0 = 0, h0 = 0, d1 = 0, h1 = 0;
+    CHECK(differing(measure(kernel, exact_noise, d0, h0),
+                    measure(NoiseKernel::Portable, exact_noise, d1, h1)) == 0);
+    CHECK(h0 == h1);
+  }
+}

@@ -28,6 +28,17 @@ DODGE_NOISE_TARGET void mark_row_edges(const double* depth, int w, int h, int v,
     flags[w - 1] = 0.0;
   }
   for (int u = 0; u < w; ++u) {
+#if DODGE_NOISE_AVX2
+    // Eight flags at a time: +0.0 is all zero bits.
+    if ((u & 7) == 0 && u + 8 <= w) {
+      const __m256i any = _mm256_or_si256(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(flags + u)),
+                                          _mm256_loadu_si256(reinterpret_cast<const __m256i*>(flags + u + 4)));
+      if (_mm256_testz_si256(any, any)) {
+        u += 7;
+        continue;
+      }
+    }
+#endif
     // Four flags at a time: +0.0 is all zero bits.
     if ((u & 3) == 0 && u + 4 <= w) {
       std::uint64_t bits[4];

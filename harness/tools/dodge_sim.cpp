@@ -78,6 +78,9 @@ int main(int argc, char** argv) {
     std::cout << harness::format_summary_table(summary);
     std::printf("  %-32s%.2fx (%.1f s simulated in %.1f s of one core per run)\n", "real-time factor", rtf,
                 result.sim_s, result.run_wall_s);
+    // On a shared machine the wall figure counts the other processes' time too; CPU time not.
+    std::printf("  %-32s%.2fx (%.1f s simulated in %.1f s of CPU time)\n", "real-time factor, CPU",
+                result.sim_s / std::max(result.run_cpu_s, 1e-9), result.sim_s, result.run_cpu_s);
     std::printf("  %-32s%s\n", "summary", (fs::path(batch.out_dir) / "summary.json").c_str());
 
     if (!args.has("--no-report")) {

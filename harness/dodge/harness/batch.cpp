@@ -51,6 +51,7 @@ BatchResult run_batch(const world::Scenario& scenario, const PipelineParams& par
         batch.runs[static_cast<std::size_t>(i)] = std::move(r);
         batch.sim_s += timing.sim_s;
         batch.run_wall_s += timing.wall_s;
+        batch.run_cpu_s += timing.cpu_s;
         ++done;
         const double elapsed =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

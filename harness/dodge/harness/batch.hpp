@@ -22,6 +22,7 @@ struct BatchResult {
   std::vector<RunResult> runs;  // in seed order
   double sim_s = 0.0;           // simulated seconds, summed over runs
   double run_wall_s = 0.0;      // wall seconds the runs took, summed (one core each)
+  double run_cpu_s = 0.0;       // CPU seconds of the runs' threads, summed
 };
 
 // Throws the first run's exception (an I/O failure) after the other workers have stopped.

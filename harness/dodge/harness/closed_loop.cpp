@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
@@ -23,6 +24,13 @@ namespace {
 
 // Independent random streams of one run.
 enum Stream : std::uint64_t { kGustStream = 0, kEstimatorStream = 1, kRenderStream = 2 };
+
+// CPU seconds the calling thread has run (what a run costs, whatever else shares the core).
+double thread_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 double micros_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
@@ -67,6 +75,7 @@ PipelineParams pipeline_params_for(const world::Scenario& s, const PipelineParam
 RunResult run_closed_loop(const world::Scenario& scenario, const PipelineParams& params,
                           std::uint64_t seed, const RunOptions& options, RunTiming* timing) {
   const auto wall_start = std::chrono::steady_clock::now();
+  const double cpu_start = thread_cpu_s();
   const world::World world(scenario);
   SimScene scene(world);
   world::PlantParams plant_params;
@@ -177,6 +186,7 @@ RunResult run_closed_loop(const world::Scenario& scenario, const PipelineParams&
   if (timing) {
     timing->sim_s = result.end_time_s;
     timing->wall_s = micros_since(wall_start) * 1e-6;
+    timing->cpu_s = thread_cpu_s() - cpu_start;
   }
   return result;
 }

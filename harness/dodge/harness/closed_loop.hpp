@@ -21,6 +21,7 @@ struct RunOptions {
 struct RunTiming {
   double sim_s = 0.0;   // simulated time
   double wall_s = 0.0;  // CPU wall time the run took
+  double cpu_s = 0.0;   // CPU time of the run's thread: its cost, also on a loaded machine
 };
 
 // The pipeline parameters for a scenario: its camera, its speed limit and workspace.

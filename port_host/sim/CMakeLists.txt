@@ -7,6 +7,7 @@ add_library(dodge_sim STATIC
   plane_raster.cpp
   object_raster.cpp
   pixel_random.cpp
+  simd_kernel.cpp
   depth_noise.cpp
   depth_renderer.cpp
 )

@@ -128,36 +128,15 @@ namespace {
 
 }  // namespace
 
-bool noise_kernel_available(NoiseKernel kernel) {
-  switch (kernel) {
-    case NoiseKernel::Auto:
-    case NoiseKernel::Portable:
-      return true;
-    case NoiseKernel::Avx2:
-#if DODGE_SIM_HAVE_AVX2
-      return __builtin_cpu_supports("avx2");
-#else
-      return false;
-#endif
-  }
-  return false;
-}
-
 int measure_depth(const double* exact_m, int w, int h, const DepthNoise& noise, double f_px,
                   std::uint64_t key, std::uint8_t* band, double* row_scratch,
                   std::int32_t* int_scratch, std::uint16_t* depth_mm, int& hits,
-                  NoiseKernel kernel) {
-  // Auto: the CPU's best, looked up once.
-  static const bool have_avx2 = noise_kernel_available(NoiseKernel::Avx2);
-  const bool use_avx2 =
-      kernel == NoiseKernel::Avx2 ? noise_kernel_available(kernel) : kernel == NoiseKernel::Auto && have_avx2;
-#if !DODGE_SIM_HAVE_AVX2
-  (void)use_avx2;
-#endif
+                  SimdKernel kernel) {
+  [[maybe_unused]] const bool avx2_code = use_avx2(kernel);
   hits = 0;
   if (!noise.enabled) {
 #if DODGE_SIM_HAVE_AVX2
-    if (use_avx2) {
+    if (avx2_code) {
       hits = avx2::exact_frame(exact_m, w * h, depth_mm);
       return 0;
     }
@@ -182,7 +161,7 @@ int measure_depth(const double* exact_m, int w, int h, const DepthNoise& noise, 
                           rn.z_max + rn.sigma_per_z2 * rn.z_max * rn.z_max * kMaxNormal < 65.535;
   DropoutGaps gaps(noise.dropout_prob, key, static_cast<std::int64_t>(w) * h);
 #if DODGE_SIM_HAVE_AVX2
-  if (use_avx2)
+  if (avx2_code)
     return avx2::noisy_frame(exact_m, w, h, noise, rn, gaps, band, edge_flags, scratch, depth_mm, hits);
 #endif
   return portable::noisy_frame(exact_m, w, h, noise, rn, gaps, band, edge_flags, scratch, depth_mm, hits);

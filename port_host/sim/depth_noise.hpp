@@ -14,6 +14,8 @@
 // 848 x 480 per simulated second).
 #include <cstdint>
 
+#include "sim/simd_kernel.hpp"
+
 namespace dodge::sim {
 
 struct DepthNoise {
@@ -40,17 +42,11 @@ bool valid(const DepthNoise& noise);
 // edge_dropout_prob), or at random (dropout_prob); otherwise z + sigma_z * N(0, 1).
 // Scratch: band w x h bytes, row_scratch 2 w doubles, int_scratch 3 w + 2 ints. Returns the
 // number of valid hits the noise set to 0, and the number of hits in `hits`.
-//
-// The code that runs: Portable C++ (SSE2 on x86-64, NEON on aarch64), or on an x86-64 CPU with
-// AVX2 the same source built for AVX2, hashing four random values a vector. Every kernel gives
-// the same image, bit for bit (tests/sim); Auto takes AVX2 where the CPU has it, and a kernel
-// the CPU lacks runs as Portable.
-enum class NoiseKernel { Auto, Portable, Avx2 };
-bool noise_kernel_available(NoiseKernel kernel);
+// `kernel`: simd_kernel.hpp (the AVX2 code hashes four random values a vector).
 int measure_depth(const double* exact_m, int w, int h, const DepthNoise& noise, double f_px,
                   std::uint64_t key, std::uint8_t* band, double* row_scratch,
                   std::int32_t* int_scratch, std::uint16_t* depth_mm, int& hits,
-                  NoiseKernel kernel = NoiseKernel::Auto);
+                  SimdKernel kernel = SimdKernel::Auto);
 
 // Metres to millimetres, rounded half away from zero; 0 for no data (non-positive, NaN, or
 // beyond 65.535 m), at least 1 for a valid depth. x + 0.5 truncated equals std::lround(x)

@@ -41,7 +41,8 @@ Status render(const Scene& scene, const CameraIntrinsics& intrinsics, const Pose
 }
 
 Status render(const Scene& scene, const CameraIntrinsics& k, const PoseEstimate& pose,
-              const DepthNoise& noise, std::mt19937_64& rng, DepthImage& out, RenderInfo& info) {
+              const DepthNoise& noise, std::mt19937_64& rng, DepthImage& out, RenderInfo& info,
+              SimdKernel kernel) {
   const int w = out.width_, h = out.height_;
   if (w <= 0 || h <= 0 || !ok(validate(k)) || !ok(validate(pose)) || !valid(noise))
     return Status::InvalidInput;
@@ -61,14 +62,15 @@ Status render(const Scene& scene, const CameraIntrinsics& k, const PoseEstimate&
   target.p_w = pose.p_w;
   target.k = k;
 
-  raster_planes(scene, target);
+  raster_planes(scene, target, kernel);
   for (int id = 0; id < scene.size(); ++id) raster_object(scene, id, target);
 
   // One draw per frame (noise on): the frame's key for the per-pixel generator.
   const std::uint64_t key = noise.enabled ? rng() : 0;
   info.pixels_dropped =
       measure_depth(out.exact_m_.data(), w, h, noise, k.fx, key, out.edge_band_.data(),
-                    out.noise_rows_.data(), out.noise_ints_.data(), out.depth_mm_.data(), info.pixels_hit);
+                    out.noise_rows_.data(), out.noise_ints_.data(), out.depth_mm_.data(), info.pixels_hit,
+                    kernel);
   return Status::Ok;
 }
 

@@ -37,7 +37,8 @@ struct RenderInfo {
 
 class DepthImage;
 Status render(const Scene& scene, const CameraIntrinsics& intrinsics, const PoseEstimate& pose,
-              const DepthNoise& noise, std::mt19937_64& rng, DepthImage& out, RenderInfo& info);
+              const DepthNoise& noise, std::mt19937_64& rng, DepthImage& out, RenderInfo& info,
+              SimdKernel kernel = SimdKernel::Auto);
 
 // An owned depth image with its ground truth: the exact depth (metres, +inf where nothing was
 // hit) and the id of the primitive each pixel shows (-1: none).
@@ -60,7 +61,7 @@ class DepthImage {
 
  private:
   friend Status render(const Scene&, const CameraIntrinsics&, const PoseEstimate&,
-                       const DepthNoise&, std::mt19937_64&, DepthImage&, RenderInfo&);
+                       const DepthNoise&, std::mt19937_64&, DepthImage&, RenderInfo&, SimdKernel);
   std::size_t index(int u, int v) const {
     return static_cast<std::size_t>(v) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(u);
   }
@@ -78,7 +79,7 @@ class DepthImage {
 // Renders `scene` into `out` (whose size must be set). InvalidInput, `out` unchanged, when the
 // image is empty, the intrinsics or pose are invalid or the noise parameters are nonsense.
 // `rng` is only drawn from when noise.enabled. The overload with RenderInfo (declared above)
-// also reports counts.
+// also reports counts, and takes the kernel (simd_kernel.hpp: the same image from each).
 Status render(const Scene& scene, const CameraIntrinsics& intrinsics, const PoseEstimate& pose,
               const DepthNoise& noise, std::mt19937_64& rng, DepthImage& out);
 

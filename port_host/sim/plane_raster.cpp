@@ -4,6 +4,13 @@
 #include <cmath>
 #include <limits>
 
+// An AVX2 copy of the row code, chosen at run time, on x86-64 with GCC.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define DODGE_SIM_PLANES_AVX2 1
+#else
+#define DODGE_SIM_PLANES_AVX2 0
+#endif
+
 namespace dodge::sim {
 namespace {
 
@@ -22,112 +29,41 @@ struct RowPlane {
   int id = 0;
 };
 
-inline double reciprocal_depth(const RowPlane& p, double a) { return (p.g0 + p.n1 * a) * p.inv_o; }
-inline bool valid(const RowPlane& p, double w) { return w >= p.w_min && w < kMaxW; }
-
-// The nearest valid plane at column direction a (largest w, the lowest id on ties), or -1.
-int nearest(const RowPlane* planes, int n, double a) {
-  int best = -1;
-  double best_w = 0.0;
-  for (int k = 0; k < n; ++k) {
-    const double w = reciprocal_depth(planes[k], a);
-    if (valid(planes[k], w) && (best < 0 || w > best_w)) {
-      best = k;
-      best_w = w;
-    }
-  }
-  return best;
-}
-
-// True when plane c (none: c < 0), nearest at both a0 and a1, is nearest at every column
-// between: every other plane is below it at both ends, or invalid at both ends on the same side.
-bool nearest_throughout(const RowPlane* planes, int n, int c, double a0, double a1) {
-  const double wc0 = c >= 0 ? reciprocal_depth(planes[c], a0) : 0.0;
-  const double wc1 = c >= 0 ? reciprocal_depth(planes[c], a1) : 0.0;
-  for (int j = 0; j < n; ++j) {
-    if (j == c) continue;
-    const RowPlane& p = planes[j];
-    const double w0 = reciprocal_depth(p, a0), w1 = reciprocal_depth(p, a1);
-    if ((w0 < p.w_min && w1 < p.w_min) || (w0 >= kMaxW && w1 >= kMaxW)) continue;
-    if (c >= 0 && w0 < wc0 && w1 < wc1) continue;
-    return false;
-  }
-  return true;
-}
-
-// The first pass over a row (first = true) writes every pixel, later passes merge.
-template <bool first>
-inline void write(const RowPlane& p, double a, int u, double* depth, std::int16_t* label) {
-  const double t = p.o / (p.g0 + p.n1 * a);
-  if (first || t < depth[u]) {
-    depth[u] = t;
-    label[u] = static_cast<std::int16_t>(p.id);
-  }
-}
-
-template <bool first>
-inline void write_none(int u0, int u1, double* depth, std::int16_t* label) {
-  if (!first) return;
-  std::fill(depth + u0, depth + u1 + 1, std::numeric_limits<double>::infinity());
-  std::fill(label + u0, label + u1 + 1, std::int16_t{-1});
-}
-
-// Columns [u0, u1] of one row: filled from one plane when it is nearest throughout, else split
-// in halves (the nearest plane changes at a few columns of a row), pixel by pixel when small.
-template <bool first>
-void raster_span(const RowPlane* planes, int n, int u0, int u1, const double* ray_a,
-                 double* depth, std::int16_t* label) {
-  if (u1 - u0 >= kMinSpan) {
-    const double a0 = ray_a[u0], a1 = ray_a[u1];
-    const int c = nearest(planes, n, a0);
-    if (c == nearest(planes, n, a1) && nearest_throughout(planes, n, c, a0, a1)) {
-      if (c < 0) {
-        write_none<first>(u0, u1, depth, label);
-        return;
-      }
-      for (int u = u0; u <= u1; ++u) write<first>(planes[c], ray_a[u], u, depth, label);
-      return;
-    }
-    const int mid = u0 + (u1 - u0) / 2;
-    raster_span<first>(planes, n, u0, mid, ray_a, depth, label);
-    raster_span<first>(planes, n, mid + 1, u1, ray_a, depth, label);
-    return;
-  }
-  for (int u = u0; u <= u1; ++u) {
-    const int c = nearest(planes, n, ray_a[u]);
-    if (c >= 0)
-      write<first>(planes[c], ray_a[u], u, depth, label);
-    else
-      write_none<first>(u, u, depth, label);
-  }
-}
-
-template <bool first>
-void raster_chunk(const RowPlane* chunk, int n, const RasterTarget& target) {
-  RowPlane planes[kChunk];
-  std::copy(chunk, chunk + n, planes);
-  const int w = target.width;
-  for (int v = 0; v < target.height; ++v) {
-    const double b = target.ray_b[v];
-    for (int k = 0; k < n; ++k) planes[k].g0 = planes[k].n0 + planes[k].n2 * b;
-    double* depth = target.depth_m + static_cast<std::size_t>(v) * w;
-    std::int16_t* label = target.label + static_cast<std::size_t>(v) * w;
-    for (int u0 = 0; u0 < w; u0 += kBlock)
-      raster_span<first>(planes, n, u0, std::min(u0 + kBlock, w) - 1, target.ray_a, depth, label);
-  }
-}
-
 }  // namespace
 
-void raster_planes(const Scene& scene, const RasterTarget& target) {
+// The row code, once per instruction set (plane_raster_rows.inc).
+namespace portable {
+namespace {
+#include "sim/plane_raster_rows.inc"
+}  // namespace
+}  // namespace portable
+
+#if DODGE_SIM_PLANES_AVX2
+#pragma GCC push_options
+#pragma GCC target("avx2")
+namespace avx2 {
+namespace {
+#include "sim/plane_raster_rows.inc"
+}  // namespace
+}  // namespace avx2
+#pragma GCC pop_options
+#endif
+
+void raster_planes(const Scene& scene, const RasterTarget& target, SimdKernel kernel) {
   RowPlane chunk[kChunk];
   int n = 0;
   bool first = true;  // the first pass writes every pixel (no separate clearing pass)
+  [[maybe_unused]] const bool wide = use_avx2(kernel);  // four divisions a vector
   auto pass = [&] {
-    if (first)
-      raster_chunk<true>(chunk, n, target);
-    else
-      raster_chunk<false>(chunk, n, target);
+#if DODGE_SIM_PLANES_AVX2
+    if (wide) {
+      (first ? avx2::raster_chunk_first : avx2::raster_chunk_merge)(chunk, n, target);
+      first = false;
+      n = 0;
+      return;
+    }
+#endif
+    (first ? portable::raster_chunk_first : portable::raster_chunk_merge)(chunk, n, target);
     first = false;
     n = 0;
   };

@@ -11,9 +11,11 @@
 // changes are resolved pixel by pixel.
 #include "sim/raster_target.hpp"
 #include "sim/scene.hpp"
+#include "sim/simd_kernel.hpp"
 
 namespace dodge::sim {
 
-void raster_planes(const Scene& scene, const RasterTarget& target);
+void raster_planes(const Scene& scene, const RasterTarget& target,
+                   SimdKernel kernel = SimdKernel::Auto);
 
 }  // namespace dodge::sim

@@ -224,7 +224,7 @@ TEST_CASE("noise: every kernel measures the same image, bit for bit, as render()
   std::vector<double> exact(n);
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u) exact[static_cast<std::size_t>(v) * w + u] = image.exact_depth_m(u, v);
-  auto measure = [&](NoiseKernel kernel, const DepthNoise& nz, int& dropped, int& hits) {
+  auto measure = [&](SimdKernel kernel, const DepthNoise& nz, int& dropped, int& hits) {
     std::vector<std::uint8_t> band(n);
     std::vector<double> rows(2 * static_cast<std::size_t>(w));
     std::vector<std::int32_t> ints(3 * static_cast<std::size_t>(w) + 2);
@@ -234,7 +234,7 @@ TEST_CASE("noise: every kernel measures the same image, bit for bit, as render()
     return mm;
   };
   int dropped_p = 0, hits_p = 0;
-  const auto portable = measure(NoiseKernel::Portable, noise, dropped_p, hits_p);
+  const auto portable = measure(SimdKernel::Portable, noise, dropped_p, hits_p);
   int same = 0;
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u) same += portable[static_cast<std::size_t>(v) * w + u] == image.depth_mm(u, v);
@@ -249,8 +249,8 @@ TEST_CASE("noise: every kernel measures the same image, bit for bit, as render()
     for (std::size_t i = 0; i < a.size(); ++i) d += a[i] != b[i];
     return d;
   };
-  for (NoiseKernel kernel : {NoiseKernel::Avx2, NoiseKernel::Auto}) {
-    if (!noise_kernel_available(kernel)) {
+  for (SimdKernel kernel : {SimdKernel::Avx2, SimdKernel::Auto}) {
+    if (!simd_kernel_available(kernel)) {
       WARN("noise kernel " << static_cast<int>(kernel) << " not available on this CPU: not compared");
       continue;
     }
@@ -260,7 +260,7 @@ TEST_CASE("noise: every kernel measures the same image, bit for bit, as render()
     CHECK(hits == hits_p);
     int d0 = 0, h0 = 0, d1 = 0, h1 = 0;
     CHECK(differing(measure(kernel, exact_noise, d0, h0),
-                    measure(NoiseKernel::Portable, exact_noise, d1, h1)) == 0);
+                    measure(SimdKernel::Portable, exact_noise, d1, h1)) == 0);
     CHECK(h0 == h1);
   }
 }

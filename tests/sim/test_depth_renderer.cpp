@@ -172,3 +172,43 @@ TEST_CASE("renderer: no heap allocation once the image is sized") {
   });
   CHECK(status == Status::Ok);
 }
+
+TEST_CASE("renderer: the AVX2 and the portable kernels render the same frame, bit for bit") {
+  if (!simd_kernel_available(SimdKernel::Avx2)) {
+    WARN("no AVX2 on this CPU: only the portable kernel runs here");
+    return;
+  }
+  Scene scene;
+  scene.add_room(-1, 8, -4, 4, 3);
+  scene.add_person(3.0, 0.5);
+  scene.add_person(1.5, -0.6);
+  scene.add_box(Vec3(4.0, -1.5, 0.5), Vec3(0.6, 0.8, 1.0), 0.4);
+  scene.add_cylinder(5.0, 1.5, 0.0, 0.3, 2.0);
+  scene.add_plane(Vec3(6.0, 0.0, 0.0), Vec3(-1.0, 0.3, 0.1).normalized());  // a slanted wall
+  // Tilted and turned: the nearest plane changes along the rows (the span splits).
+  const auto pose = GENERATE(camera_at(Vec3(0, 0, 1.2)), camera_at(Vec3(0.5, 0.3, 1.0), 0.1, 0.15, 0.4),
+                             camera_at(Vec3(1.0, -1.0, 2.0), -0.2, 0.5, -0.7));
+  auto noisy = GENERATE(false, true);
+  DepthNoise noise;
+  noise.enabled = noisy;
+  DepthImage a(848, 480), b(848, 480);
+  std::mt19937_64 ra(5), rb(5);
+  RenderInfo ia, ib;
+  REQUIRE(render(scene, d435_848(), pose, noise, ra, a, ia, SimdKernel::Avx2) == Status::Ok);
+  REQUIRE(render(scene, d435_848(), pose, noise, rb, b, ib, SimdKernel::Portable) == Status::Ok);
+  long differ_mm = 0, differ_exact = 0, differ_label = 0, planes = 0;
+  for (int v = 0; v < 480; ++v)
+    for (int u = 0; u < 848; ++u) {
+      differ_mm += a.depth_mm(u, v) != b.depth_mm(u, v);
+      // Bit for bit: +inf equals +inf, and no NaN is written.
+      differ_exact += a.exact_depth_m(u, v) != b.exact_depth_m(u, v);
+      differ_label += a.label(u, v) != b.label(u, v);
+      planes += a.label(u, v) >= 0 && a.label(u, v) < 6;
+    }
+  CHECK(differ_mm == 0);
+  CHECK(differ_exact == 0);
+  CHECK(differ_label == 0);
+  CHECK(planes > 848 * 480 / 4);
+  CHECK(ia.pixels_hit == ib.pixels_hit);
+  CHECK(ia.pixels_dropped == ib.pixels_dropped);
+}

@@ -15,3 +15,6 @@ add_library(dodge::sim ALIAS dodge_sim)
 target_include_directories(dodge_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(dodge_sim PUBLIC dodge::core Eigen3::Eigen)
 target_compile_options(dodge_sim PRIVATE -Wall -Wextra -Wpedantic -Werror)
+# The ellipsoid rows' sqrt inlines as one instruction only without errno (it never sees a
+# negative argument): then the loop vectorises. Results are unchanged (errno only).
+set_source_files_properties(object_raster.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

@@ -91,6 +91,36 @@ bool ellipsoid_row_span(const Vec3& o, double c, const Vec3& s_row, const Vec3& 
   return true;
 }
 
+// Columns [u_lo, u_hi] of one row of an ellipsoid, branch-free (the loop vectorises): as
+// intersect_ellipsoid, the smaller root above t_min, else the larger one, else no hit (+inf,
+// which no z-test passes: a pixel at +inf is labelled -1). The products and sums in Eigen's
+// order for Vec3 (squaredNorm and dot from the left), so the depths are those of the
+// per-pixel reference, bit for bit.
+void ellipsoid_row(const Vec3& s_row, const Vec3& s1, const Vec3& o, double c, std::int16_t id,
+                   const double* ray_a, int u_lo, int u_hi, double* __restrict depth,
+                   std::int16_t* __restrict label) {
+  const double sx = s_row.x(), sy = s_row.y(), sz = s_row.z();
+  const double ax = s1.x(), ay = s1.y(), az = s1.z();
+  const double ox = o.x(), oy = o.y(), oz = o.z();
+  for (int u = u_lo; u <= u_hi; ++u) {
+    const double a = ray_a[u];
+    const double dx = sx + a * ax, dy = sy + a * ay, dz = sz + a * az;
+    const double qa = dx * dx + dy * dy + dz * dz;
+    const double qb = 2.0 * (ox * dx + oy * dy + oz * dz);
+    const double disc = qb * qb - 4.0 * qa * c;
+    const double sq = std::sqrt(disc >= 0.0 ? disc : 0.0);
+    const double t1 = (-qb - sq) / (2.0 * qa), t2 = (-qb + sq) / (2.0 * qa);
+    const double t2_hit = t2 > kNearestHitM ? t2 : kNoHit;
+    const double t_root = t1 > kNearestHitM ? t1 : t2_hit;
+    const double t = disc < 0.0 ? kNoHit : t_root;
+    const double d = depth[u];
+    const std::int16_t l = label[u];
+    const bool nearer = (t < d) | ((t == d) & (id < l));  // no short circuit: no branch
+    depth[u] = nearer ? t : d;
+    label[u] = nearer ? id : l;
+  }
+}
+
 void raster_ellipsoid(const PreparedPrimitive& p, const Mat3& m, int id, const PixelRect& rect,
                       const RasterTarget& target) {
   // Unit-sphere frame: ds = diag(1 / semi-axes) M (1, a, b), o scaled likewise.
@@ -103,20 +133,8 @@ void raster_ellipsoid(const PreparedPrimitive& p, const Mat3& m, int id, const P
     int u_lo = rect.u0, u_hi = rect.u1;
     if (!ellipsoid_row_span(o, c, s_row, s1, target.k, u_lo, u_hi)) continue;
     const std::size_t row = static_cast<std::size_t>(v) * target.width;
-    for (int u = u_lo; u <= u_hi; ++u) {
-      const Vec3 ds = s_row + target.ray_a[u] * s1;
-      // As intersect_ellipsoid: the smaller root above t_min, else the larger one.
-      const double qa = ds.squaredNorm(), qb = 2.0 * o.dot(ds);
-      const double disc = qb * qb - 4.0 * qa * c;
-      if (disc < 0.0) continue;
-      const double sq = std::sqrt(disc);
-      double t = (-qb - sq) / (2.0 * qa);
-      if (!(t > kNearestHitM)) {
-        t = (-qb + sq) / (2.0 * qa);
-        if (!(t > kNearestHitM)) continue;
-      }
-      z_test(t, id, row + u, target);
-    }
+    ellipsoid_row(s_row, s1, o, c, static_cast<std::int16_t>(id), target.ray_a, u_lo, u_hi,
+                  target.depth_m + row, target.label + row);
   }
 }
 

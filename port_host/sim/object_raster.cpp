@@ -37,11 +37,20 @@ PixelRect screen_bounds(const Primitive& prim, const Mat3& local_to_w, const Ras
   const Vec3 h = half_box(prim);
   const Mat3 r_bw = t.r_wb.transpose();
   double u_lo = 1e300, u_hi = -1e300, v_lo = 1e300, v_hi = -1e300;
+  Vec3 c[8];
+  double max_depth = -1e300;
   for (int i = 0; i < 8; ++i) {
     const Vec3 corner(i & 1 ? h.x() : -h.x(), i & 2 ? h.y() : -h.y(), i & 4 ? h.z() : -h.z());
-    const Vec3 c = r_bw * (prim.center + local_to_w * corner - t.p_w);
-    if (!(c.x() > kMinFrontX)) return whole;
-    const double u = t.k.cx - t.k.fx * c.y() / c.x(), v = t.k.cy - t.k.fy * c.z() / c.x();
+    c[i] = r_bw * (prim.center + local_to_w * corner - t.p_w);
+    max_depth = std::max(max_depth, c[i].x());
+  }
+  // Wholly behind the camera (a walker it has passed): a hit's depth is its t, and no point
+  // of the box is deeper than kNearestHitM, so no pixel can show it. Without this, its rows'
+  // quadrics (the lines behind the camera meet it) cost a whole image of per-pixel roots.
+  if (!(max_depth > kNearestHitM)) return PixelRect{};
+  for (int i = 0; i < 8; ++i) {
+    if (!(c[i].x() > kMinFrontX)) return whole;
+    const double u = t.k.cx - t.k.fx * c[i].y() / c[i].x(), v = t.k.cy - t.k.fy * c[i].z() / c[i].x();
     u_lo = std::min(u_lo, u);
     u_hi = std::max(u_hi, u);
     v_lo = std::min(v_lo, v);

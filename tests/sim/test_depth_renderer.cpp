@@ -212,3 +212,23 @@ TEST_CASE("renderer: the AVX2 and the portable kernels render the same frame, bi
   CHECK(ia.pixels_hit == ib.pixels_hit);
   CHECK(ia.pixels_dropped == ib.pixels_dropped);
 }
+
+TEST_CASE("renderer: objects wholly behind the camera are culled and change no pixel") {
+  Scene room, with_behind;
+  room.add_room(-3, 8, -4, 4, 3);
+  with_behind.add_room(-3, 8, -4, 4, 3);
+  with_behind.add_person(-1.0, 0.3);                                  // passed by
+  with_behind.add_box(Vec3(-0.4, -0.5, 1.2), Vec3(0.2, 0.3, 0.4), 0.7);  // just behind
+  with_behind.add_person(0.2, 0.0);  // straddling the camera plane: still drawn (beside the lens)
+  room.add_person(0.2, 0.0);
+  const PoseEstimate pose = camera_at(Vec3(0, 0, 1.2));
+  const DepthImage a = render_exact(room, pose), b = render_exact(with_behind, pose);
+  long differ = 0, shows_straddler = 0;
+  for (int v = 0; v < 480; ++v)
+    for (int u = 0; u < 848; ++u) {
+      differ += a.depth_mm(u, v) != b.depth_mm(u, v) || a.exact_depth_m(u, v) != b.exact_depth_m(u, v);
+      shows_straddler += b.label(u, v) == 8;
+    }
+  CHECK(differ == 0);
+  CHECK(shows_straddler > 1000);
+}

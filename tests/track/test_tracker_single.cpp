@@ -455,3 +455,42 @@ TEST_CASE("a person whose feet drop out of the image keeps its height and centre
     CHECK(z == measurement_of(c));
   }
 }
+
+TEST_CASE("a track born from a cut box starts from a person's width and height, not the visible "
+          "slice's (lab seed 31)",
+          "[track]") {
+  std::mt19937_64 rng(5);
+  Tracker tracker;
+  const PoseEstimate pose = camera_pose(0.0);
+  // A person at 1 m, cut at the right and bottom edges: visible 0.11 m wide, 0.8 m high (its
+  // top 1.0-1.8 m).
+  Detection d = make_detection(0.0, Vec3(1.0, -0.4, 1.4), Vec3(0.3, 0.11, 0.8), pose, 0.0, 0.0,
+                               rng);
+  d.u_left = 700;
+  d.u_right = kWidth - 1;
+  d.v_top = 40;
+  d.v_bottom = kHeight - 1;
+  d.touches_image_border = true;
+  DetectionList dets;
+  dets.push_back(d);
+  REQUIRE(tracker.update(dets, pose, d435_intrinsics(), kWidth, kHeight) == Status::Ok);
+  REQUIRE(tracker.tracks().size() == 1);
+  const Track& track = tracker.tracks()[0];
+  CHECK(track.size().y() == Approx(0.8));
+  CHECK(track.size().z() == Approx(1.8));
+  CHECK(track.p_w().z() == Approx(1.8 - 0.9));  // the top edge is the person's
+  CHECK(track.size().x() == Approx(0.3));       // depth is not cut by the image border
+
+  SECTION("an uncut box is born with its own size") {
+    Tracker fresh;
+    d.touches_image_border = false;
+    d.u_right = 800;
+    d.v_bottom = 400;
+    dets.clear();
+    dets.push_back(d);
+    REQUIRE(fresh.update(dets, pose, d435_intrinsics(), kWidth, kHeight) == Status::Ok);
+    CHECK(fresh.tracks()[0].size().y() == Approx(0.11));
+    CHECK(fresh.tracks()[0].size().z() == Approx(0.8));
+    CHECK(fresh.tracks()[0].p_w().z() == Approx(1.4));
+  }
+}

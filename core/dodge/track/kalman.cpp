@@ -58,6 +58,14 @@ void bound_cut_sizes(const Detection& d, int side, int image_height, const Track
   z(2) += (bottom ? -0.5 : 0.5) * (h - visible_h);
 }
 
+void bound_cut_birth(const Detection& d, int side, int image_height, const TrackerParams& params,
+                     MeasurementVector& z) {
+  TrackVector prior = TrackVector::Zero();
+  prior(kTrackS + 1) = params.cut_birth_width_m;
+  prior(kTrackS + 2) = params.cut_birth_height_m;
+  bound_cut_sizes(d, side, image_height, params, prior, z);
+}
+
 TrackCovariance process_noise(double dt, const TrackerParams& params) {
   TrackCovariance q = TrackCovariance::Zero();
   const double dt2 = dt * dt;

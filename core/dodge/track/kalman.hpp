@@ -39,6 +39,11 @@ void correct_side_cut(const Detection& detection, int side, const Eigen::Quatern
 void bound_cut_sizes(const Detection& detection, int side, int image_height,
                      const TrackerParams& params, const TrackVector& x, MeasurementVector& z);
 
+// A birth's measurement from a cut box: bound_cut_sizes against a prior track of width
+// cut_birth_width_m and height cut_birth_height_m (tracker_params.hpp).
+void bound_cut_birth(const Detection& detection, int side, int image_height,
+                     const TrackerParams& params, MeasurementVector& z);
+
 // Q(Δt): per axis the continuous white-acceleration block σ_a² [Δt³/3 Δt²/2; Δt²/2 Δt] for
 // (p, v), and σ_s² Δt for the size.
 TrackCovariance process_noise(double dt_s, const TrackerParams& params);

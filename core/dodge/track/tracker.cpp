@@ -211,7 +211,9 @@ Status Tracker::update(const DetectionList& detections, const PoseEstimate& pose
       ++info.num_evicted;
     }
     Track track;
-    kalman_initialise(measurements.z[j], measurements.r[j], params_, track.x, track.P);
+    MeasurementVector z = measurements.z[j];
+    bound_cut_birth(detections[j], side_cut_of(detections[j], width, params_), height, params_, z);
+    kalman_initialise(z, measurements.r[j], params_, track.x, track.P);
     lifecycle_birth(take_next_id(), t, detections[j].yaw_w, track);
     tracks_.push_back(track);
     ++info.num_births;

@@ -17,7 +17,8 @@ Status validate(const TrackerParams& p) {
       non_negative(p.sigma_size_rate_mps) && positive(p.initial_sigma_v_xy_mps) &&
       positive(p.initial_sigma_v_z_mps) && positive(p.gate_chi2) &&
       non_negative(p.cut_box_size_sigma_m) &&
-      non_negative(p.cut_box_nominal_width_m) && positive(p.max_coast_s) &&
+      non_negative(p.cut_box_nominal_width_m) && non_negative(p.cut_birth_width_m) &&
+      non_negative(p.cut_birth_height_m) && positive(p.max_coast_s) &&
       positive(p.max_coast_in_fov_s) && positive(p.fov_max_range_m) &&
       non_negative(p.fov_min_range_m) && p.fov_min_range_m < p.fov_max_range_m &&
       non_negative(p.fov_margin_px) && non_negative(p.dynamic_speed_off_mps) &&

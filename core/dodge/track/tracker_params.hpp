@@ -47,6 +47,14 @@ struct TrackerParams {
   // MAV's path. Use 0.8 where obstacles stay beyond ~2 m, or make the shift range-aware.
   double cut_box_nominal_width_m = 0.0;
   int side_cut_margin_px = 1;  // a box within this of the left/right edge is cut (detector: 1)
+  // A track born from a cut box starts from at least this width (cut at the left or right
+  // border) or height (cut at the top or bottom, its centre moved by bound_cut_sizes as for a
+  // track of that height): the visible slice is not the obstacle (lab seed 31: a person re-born
+  // at 1 m from a box 0.11 m wide and 0.8 m high was planned around as a 0.11 m obstacle). A
+  // person, the paper's semi-axes 0.4, 0.4, 0.9. Uncut boxes later pull the size to the truth.
+  // 0 disables.
+  double cut_birth_width_m = 0.8;
+  double cut_birth_height_m = 1.8;
 
   // --- Life cycle ---------------------------------------------------------------------------
   // Tentative -> confirmed after M matched frames of the last N. 8 of 10 at 60 Hz confirms a

@@ -59,6 +59,8 @@ template <class V> void visit(V& v, TrackerParams& p) {
   v("gate_chi2", p.gate_chi2);
   v("cut_box_size_sigma_m", p.cut_box_size_sigma_m);
   v("cut_box_nominal_width_m", p.cut_box_nominal_width_m);
+  v("cut_birth_width_m", p.cut_birth_width_m);
+  v("cut_birth_height_m", p.cut_birth_height_m);
   v("side_cut_margin_px", p.side_cut_margin_px);
   v("confirm_hits", p.confirm_hits);
   v("confirm_window", p.confirm_window);

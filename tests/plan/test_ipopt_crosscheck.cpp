@@ -150,7 +150,6 @@ class MpcNlp : public Ipopt::TNLP {
     const Eigen::Matrix<S, 3, 1> p = x.template head<3>();
     const Eigen::Matrix<S, 3, 1> dp = p - pb_.goal_w.cast<S>();
     S c = S(w.goal_stage / n_ + (k == n_ ? w.goal_terminal : 0.0)) * dp.squaredNorm();
-    c += S(w.altitude_stage / n_) * dp[2] * dp[2];
     if (k == n_) c += S(w.velocity_terminal) * x.template segment<3>(3).squaredNorm();
     const double wraps = std::round((get_value(x[8]) - pb_.psi_bar[k]) / (2.0 * kPi));
     const S dpsi = x[8] - S(pb_.psi_bar[k] + 2.0 * kPi * wraps);

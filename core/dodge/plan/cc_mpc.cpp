@@ -72,7 +72,7 @@ Status validate(const MpcParams& p) {
   if (!positive_finite(w.input_tilt) || !positive_finite(w.input_vz) ||
       !positive_finite(w.input_yaw_rate) || !positive_finite(w.slack_quadratic))
     return Status::InvalidInput;
-  const double nonneg[] = {w.goal_terminal, w.goal_stage, w.altitude_stage, w.velocity_terminal, w.rate_tilt,
+  const double nonneg[] = {w.goal_terminal, w.goal_stage, w.velocity_terminal, w.rate_tilt,
                            w.rate_vz, w.rate_yaw_rate, w.yaw, w.collision, w.collision_lambda,
                            w.collision_margin_m, w.slack_l1};
   for (double v : nonneg)

@@ -24,10 +24,6 @@ inline constexpr int kMaxQpRows =
 struct MpcWeights {
   double goal_terminal = 8.0;      // Q_g on |p_N - p_g|^2 (eq. 13), 1/m^2
   double goal_stage = 0.2;         // the same on every stage, scaled by 1/N (steadies the hold)
-  // (z_k - z_g)^2 on every stage, scaled by 1/N. Without it, passing over a person (centre
-  // 0.9 m) is cheaper than passing beside, so the MAV climbed to the ceiling, where people
-  // 1 m ahead fall below the vertical FOV (58 deg) and are no longer detected.
-  double altitude_stage = 25.0;
   double velocity_terminal = 1.0;  // |v_N|^2 at the goal horizon end, s^2/m^2
   double input_tilt = 2.0;         // Q_u on phi_c, theta_c (eq. 14), 1/rad^2
   double input_vz = 1.0;           // Q_u on vz_c, s^2/m^2

@@ -37,12 +37,6 @@ double stage_state_cost(const MpcProblem& problem, const MpcParams& params, int 
   cost += w_goal * dp.squaredNorm();
   if (gradient) gradient->segment<3>(kPx) += 2.0 * w_goal * dp;
   if (hessian) hessian->block<3, 3>(kPx, kPx).diagonal().array() += 2.0 * w_goal;
-  // Altitude toward the goal's on every stage (keeps people in the vertical FOV, see the weight).
-  const double w_alt = w.altitude_stage / n;
-  const double dz = p.z() - problem.goal_w.z();
-  cost += w_alt * dz * dz;
-  if (gradient) (*gradient)[kPz] += 2.0 * w_alt * dz;
-  if (hessian) (*hessian)(kPz, kPz) += 2.0 * w_alt;
   if (k == n) {
     const Vec3 v = x.segment<3>(kVx);
     cost += w.velocity_terminal * v.squaredNorm();

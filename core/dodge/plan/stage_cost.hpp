@@ -1,7 +1,7 @@
 #pragma once
 // The cost of eqs. 13-15 and 17 plus input-rate and slack terms, evaluated exactly (objective,
 // gradient) and with its Gauss-Newton Hessian (so the QP stays convex):
-//   J = sum_k [ w_gs/N |p_k - p_g|^2 + w_a/N (z_k - z_g)^2 + w_psi wrap(psi_k - psi_bar_k)^2 + sum_o J_o(p_k) ]
+//   J = sum_k [ w_gs/N |p_k - p_g|^2 + w_psi wrap(psi_k - psi_bar_k)^2 + sum_o J_o(p_k) ]
 //     + w_gt |p_N - p_g|^2 + w_vt |v_N|^2 + sum_k u_k^T Q_u u_k + (u_k - u_{k-1})^T Q_r (...)
 //     + sum_slack (rho_1 s + rho_2 s^2).
 #include "dodge/plan/mpc_problem.hpp"

@@ -83,7 +83,6 @@ template <class V> void visit(V& v, TrackerParams& p) {
 template <class V> void visit(V& v, plan::MpcWeights& w) {
   v("goal_terminal", w.goal_terminal);
   v("goal_stage", w.goal_stage);
-  v("altitude_stage", w.altitude_stage);
   v("velocity_terminal", w.velocity_terminal);
   v("input_tilt", w.input_tilt);
   v("input_vz", w.input_vz);

@@ -494,3 +494,41 @@ TEST_CASE("a track born from a cut box starts from a person's width and height, 
     CHECK(fresh.tracks()[0].p_w().z() == Approx(1.4));
   }
 }
+
+TEST_CASE("a far standing person's noisy box centre does not become a velocity (process noise "
+          "0.3 m/s^2/sqrt(Hz); 0.7 let the wander in)",
+          "[track]") {
+  // A person 6 m ahead, standing, detections with 0.1 m white noise per axis (a depth bin at
+  // that range), 1.5 s at 60 Hz; every confirmed frame from birth on is scored, young tracks
+  // included (the closed loop's largest velocity errors were such tracks).
+  const Walker w{Vec3(6.0, 0.5, 0.9), Vec3::Zero()};
+  const auto velocity_rmse = [&](const TrackerParams& params) {
+    double sum_v2 = 0.0;
+    int n = 0;
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+      std::mt19937_64 rng(seed);
+      Tracker tracker(params);
+      for (int f = 0; f <= 90; ++f) {
+        const double t = f * kFrameDt;
+        const PoseEstimate pose = camera_pose(t);
+        DetectionList dets;
+        dets.push_back(make_detection(t, w.at(t), w.size, pose, 0.1, 0.05, rng));
+        REQUIRE(tracker.update(dets, pose, d435_intrinsics(), kWidth, kHeight) == Status::Ok);
+        const int i = nearest_confirmed(tracker.tracks(), w.at(t), 1.0);
+        if (i < 0) continue;
+        sum_v2 += tracker.tracks()[i].v_w().squaredNorm();
+        ++n;
+      }
+    }
+    REQUIRE(n > 20 * 60);
+    return std::sqrt(sum_v2 / n);
+  };
+  TrackerParams old_noise;
+  old_noise.sigma_accel_xy_mps2 = 0.7;
+  old_noise.sigma_accel_z_mps2 = 0.2;
+  const double v_default = velocity_rmse(TrackerParams{});
+  const double v_old = velocity_rmse(old_noise);
+  WARN("standing person at 6 m, sigma 0.1 m: velocity RMSE " << v_default << " m/s (0.7/0.2: "
+       << v_old << " m/s)");
+  CHECK(v_default < 0.30);
+}

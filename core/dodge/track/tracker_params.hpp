@@ -18,11 +18,11 @@ enum class PredictionCovariance : unsigned char {
 
 struct TrackerParams {
   // --- Motion model: constant velocity, white acceleration; random walk on size -------------
-  // √ of the white-acceleration density, horizontal. 0.3, not 0.7: in closed loop
-  // (lab_two_walkers seeds 1-20) the updated tracks' velocity RMSE fell 0.64 -> 0.56 m/s and
-  // the coasting one 0.71 -> 0.57 m/s; most of the error is young tracks and far (~6 m) people
-  // whose box centres wander by a depth bin, which 0.7 let into the velocity. 0.15 lagged a
-  // walker starting from rest (6 collisions in those 20 runs).
+  // √ of the white-acceleration density, horizontal. 0.3, not 0.7: far (~6 m) people's box
+  // centres wander by a depth bin, which 0.7 let into the velocity (lab_two_walkers 100 runs:
+  // 2 collisions, updated/coasting velocity RMSE 0.64/0.60 m/s). The cost: it lags a person
+  // who turns in view (corridor's crossing walker: 4 collisions in 50 runs; seeds 41-46 give
+  // 1 with 0.7, 2 with 0.5). 0.15 lagged a walker starting from rest. harness/README.md.
   double sigma_accel_xy_mps2 = 0.3;
   double sigma_accel_z_mps2 = 0.05;   // people hardly move vertically (0.2 let box-top jitter in)
   double sigma_size_rate_mps = 0.1;   // size random walk, m/√s (boxes change as people turn)

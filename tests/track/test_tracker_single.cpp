@@ -455,3 +455,80 @@ TEST_CASE("a person whose feet drop out of the image keeps its height and centre
     CHECK(z == measurement_of(c));
   }
 }
+
+TEST_CASE("a track born from a cut box starts from a person's width and height, not the visible "
+          "slice's (lab seed 31)",
+          "[track]") {
+  std::mt19937_64 rng(5);
+  Tracker tracker;
+  const PoseEstimate pose = camera_pose(0.0);
+  // A person at 1 m, cut at the right and bottom edges: visible 0.11 m wide, 0.8 m high (its
+  // top 1.0-1.8 m).
+  Detection d = make_detection(0.0, Vec3(1.0, -0.4, 1.4), Vec3(0.3, 0.11, 0.8), pose, 0.0, 0.0,
+                               rng);
+  d.u_left = 700;
+  d.u_right = kWidth - 1;
+  d.v_top = 40;
+  d.v_bottom = kHeight - 1;
+  d.touches_image_border = true;
+  DetectionList dets;
+  dets.push_back(d);
+  REQUIRE(tracker.update(dets, pose, d435_intrinsics(), kWidth, kHeight) == Status::Ok);
+  REQUIRE(tracker.tracks().size() == 1);
+  const Track& track = tracker.tracks()[0];
+  CHECK(track.size().y() == Approx(0.8));
+  CHECK(track.size().z() == Approx(1.8));
+  CHECK(track.p_w().z() == Approx(1.8 - 0.9));  // the top edge is the person's
+  CHECK(track.size().x() == Approx(0.3));       // depth is not cut by the image border
+
+  SECTION("an uncut box is born with its own size") {
+    Tracker fresh;
+    d.touches_image_border = false;
+    d.u_right = 800;
+    d.v_bottom = 400;
+    dets.clear();
+    dets.push_back(d);
+    REQUIRE(fresh.update(dets, pose, d435_intrinsics(), kWidth, kHeight) == Status::Ok);
+    CHECK(fresh.tracks()[0].size().y() == Approx(0.11));
+    CHECK(fresh.tracks()[0].size().z() == Approx(0.8));
+    CHECK(fresh.tracks()[0].p_w().z() == Approx(1.4));
+  }
+}
+
+TEST_CASE("a far standing person's noisy box centre does not become a velocity (process noise "
+          "0.3 m/s^2/sqrt(Hz); 0.7 let the wander in)",
+          "[track]") {
+  // A person 6 m ahead, standing, detections with 0.1 m white noise per axis (a depth bin at
+  // that range), 1.5 s at 60 Hz; every confirmed frame from birth on is scored, young tracks
+  // included (the closed loop's largest velocity errors were such tracks).
+  const Walker w{Vec3(6.0, 0.5, 0.9), Vec3::Zero()};
+  const auto velocity_rmse = [&](const TrackerParams& params) {
+    double sum_v2 = 0.0;
+    int n = 0;
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+      std::mt19937_64 rng(seed);
+      Tracker tracker(params);
+      for (int f = 0; f <= 90; ++f) {
+        const double t = f * kFrameDt;
+        const PoseEstimate pose = camera_pose(t);
+        DetectionList dets;
+        dets.push_back(make_detection(t, w.at(t), w.size, pose, 0.1, 0.05, rng));
+        REQUIRE(tracker.update(dets, pose, d435_intrinsics(), kWidth, kHeight) == Status::Ok);
+        const int i = nearest_confirmed(tracker.tracks(), w.at(t), 1.0);
+        if (i < 0) continue;
+        sum_v2 += tracker.tracks()[i].v_w().squaredNorm();
+        ++n;
+      }
+    }
+    REQUIRE(n > 20 * 60);
+    return std::sqrt(sum_v2 / n);
+  };
+  TrackerParams old_noise;
+  old_noise.sigma_accel_xy_mps2 = 0.7;
+  old_noise.sigma_accel_z_mps2 = 0.2;
+  const double v_default = velocity_rmse(TrackerParams{});
+  const double v_old = velocity_rmse(old_noise);
+  WARN("standing person at 6 m, sigma 0.1 m: velocity RMSE " << v_default << " m/s (0.7/0.2: "
+       << v_old << " m/s)");
+  CHECK(v_default < 0.30);
+}

@@ -18,8 +18,13 @@ enum class PredictionCovariance : unsigned char {
 
 struct TrackerParams {
   // --- Motion model: constant velocity, white acceleration; random walk on size -------------
-  double sigma_accel_xy_mps2 = 0.7;   // √ of the white-acceleration density, horizontal (people)
-  double sigma_accel_z_mps2 = 0.2;    // people hardly move vertically
+  // √ of the white-acceleration density, horizontal. 0.3, not 0.7: far (~6 m) people's box
+  // centres wander by a depth bin, which 0.7 let into the velocity (lab_two_walkers 100 runs:
+  // 2 collisions, updated/coasting velocity RMSE 0.64/0.60 m/s). The cost: it lags a person
+  // who turns in view (corridor's crossing walker: 4 collisions in 50 runs; seeds 41-46 give
+  // 1 with 0.7, 2 with 0.5). 0.15 lagged a walker starting from rest. harness/README.md.
+  double sigma_accel_xy_mps2 = 0.3;
+  double sigma_accel_z_mps2 = 0.05;   // people hardly move vertically (0.2 let box-top jitter in)
   double sigma_size_rate_mps = 0.1;   // size random walk, m/√s (boxes change as people turn)
   double initial_sigma_v_xy_mps = 1.5;  // new tracks: v = 0 with this σ (people walk ≤ ~2 m/s)
   double initial_sigma_v_z_mps = 0.3;
@@ -47,6 +52,14 @@ struct TrackerParams {
   // MAV's path. Use 0.8 where obstacles stay beyond ~2 m, or make the shift range-aware.
   double cut_box_nominal_width_m = 0.0;
   int side_cut_margin_px = 1;  // a box within this of the left/right edge is cut (detector: 1)
+  // A track born from a cut box starts from at least this width (cut at the left or right
+  // border) or height (cut at the top or bottom, its centre moved by bound_cut_sizes as for a
+  // track of that height): the visible slice is not the obstacle (lab seed 31: a person re-born
+  // at 1 m from a box 0.11 m wide and 0.8 m high was planned around as a 0.11 m obstacle). A
+  // person, the paper's semi-axes 0.4, 0.4, 0.9. Uncut boxes later pull the size to the truth.
+  // 0 disables.
+  double cut_birth_width_m = 0.8;
+  double cut_birth_height_m = 1.8;
 
   // --- Life cycle ---------------------------------------------------------------------------
   // Tentative -> confirmed after M matched frames of the last N. 8 of 10 at 60 Hz confirms a

@@ -7,7 +7,7 @@ file(GLOB DODGE_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/comp
 if(DODGE_BENCH_SOURCES)
   add_executable(dodge-bench ${DODGE_BENCH_SOURCES})
   target_include_directories(dodge-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(dodge-bench PRIVATE dodge::core benchmark::benchmark benchmark::benchmark_main)
+  target_link_libraries(dodge-bench PRIVATE dodge::core dodge_qp_mpc_like benchmark::benchmark benchmark::benchmark_main)
   if(TARGET dodge_sim)
     target_link_libraries(dodge-bench PRIVATE dodge_sim)
   endif()

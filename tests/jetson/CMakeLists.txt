@@ -26,16 +26,18 @@ dodge_add_catch_test(NAME test_executive
   LIBS dodge_onboard dodge_fake_bebop
   TIMEOUT 120)
 
-# libFuzzer runs of the frame decoder and the discovery reply parser (label fuzz), 30 s each,
+# libFuzzer runs of the frame decoder and the discovery reply parser (label fuzz), 15 s each
+# (DODGE_FUZZ_SECONDS; a longer campaign: port_jetson/fuzz/run_fuzzer.sh run DIR NAME 3600),
 # in the host Release build only: they need clang-14 with libFuzzer, and under ASan or qemu they
 # would repeat the same work slower.
 find_program(DODGE_CLANG14 clang++-14)
 if(DODGE_CLANG14 AND NOT CMAKE_CROSSCOMPILING AND NOT DODGE_SANITIZE)
+  set(DODGE_FUZZ_SECONDS 15 CACHE STRING "Seconds each fuzz test runs in ctest")
   set(fuzz_dir ${CMAKE_BINARY_DIR}/port_jetson/fuzz)
   add_test(NAME fuzz_build COMMAND ${PROJECT_SOURCE_DIR}/port_jetson/fuzz/run_fuzzer.sh build ${fuzz_dir})
   set_tests_properties(fuzz_build PROPERTIES LABELS fuzz FIXTURES_SETUP dodge_fuzz TIMEOUT 300)
   foreach(name fuzz_frames fuzz_discovery)
-    add_test(NAME ${name} COMMAND ${PROJECT_SOURCE_DIR}/port_jetson/fuzz/run_fuzzer.sh run ${fuzz_dir} ${name} 30)
+    add_test(NAME ${name} COMMAND ${PROJECT_SOURCE_DIR}/port_jetson/fuzz/run_fuzzer.sh run ${fuzz_dir} ${name} ${DODGE_FUZZ_SECONDS})
     set_tests_properties(${name} PROPERTIES LABELS fuzz FIXTURES_REQUIRED dodge_fuzz TIMEOUT 120)
   endforeach()
 endif()

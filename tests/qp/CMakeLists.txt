@@ -1,6 +1,7 @@
 # The QP solver's tests. The MPC-shaped QP generator and the .qp reader live with the QP benchmark
 # programs (bench/qp_bench) and are compiled in here too.
 set(QP_BENCH_DIR ${PROJECT_SOURCE_DIR}/bench/qp_bench)
+include(${QP_BENCH_DIR}/mpc_like_qp.cmake)
 # The tests' QpSolver size, compiled once for test_qp and test_qp_ipopt (qp_test_instance.hpp).
 add_library(dodge_qp_test_instance STATIC qp_test_instance.cpp)
 target_link_libraries(dodge_qp_test_instance PUBLIC dodge::core)
@@ -12,7 +13,7 @@ dodge_add_catch_test(NAME test_qp
     test_qp_robustness.cpp
     test_qp_factor.cpp
     ${QP_BENCH_DIR}/qp_file.cpp
-  LIBS dodge_qp_test_instance
+  LIBS dodge_qp_test_instance dodge_qp_mpc_like
   LABELS unit property slow
   NO_UNITY)
 target_include_directories(test_qp PRIVATE ${QP_BENCH_DIR})

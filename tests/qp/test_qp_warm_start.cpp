@@ -5,6 +5,7 @@
 
 #include "dodge/plan/mpc_qp_solver.hpp"
 #include "mpc_like_qp.hpp"
+#include "qp_test_instance.hpp"
 #include "qp_test_support.hpp"
 
 using namespace dodge::qp;

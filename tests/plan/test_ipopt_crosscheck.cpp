@@ -406,12 +406,18 @@ double path_distance(const MpcParams& params, const StateVector& x0, const Input
   return d;
 }
 
-// Scenarios of `seed`; require_agreement: every objective within 1e-4 (the criterion),
-// else agreement or a verified other local minimum. Returns how many agreed.
-int cross_check(int scenarios, std::uint64_t seed, bool require_agreement) {
+// The SQP iterated to convergence, as both cross-checks compare it with Ipopt.
+MpcParams converged_sqp_params() {
   MpcParams params;
   params.max_sqp_iterations = 300;
   params.sqp_step_tolerance = 1e-10;
+  return params;
+}
+
+// Scenarios of `seed`; require_agreement: every objective within 1e-4 (the criterion),
+// else agreement or a verified other local minimum. Returns how many agreed.
+int cross_check(int scenarios, std::uint64_t seed, bool require_agreement) {
+  const MpcParams params = converged_sqp_params();
   std::mt19937_64 rng(seed);
   int agreed = 0;
   for (int i = 0; i < scenarios; ++i) {
@@ -460,9 +466,7 @@ int cross_check(int scenarios, std::uint64_t seed, bool require_agreement) {
 // plant), then the next step's NLP solved by both from the guess the MPC itself starts from, the
 // last plan shifted by one stage (its last input repeated). Returns how many agreed within 1e-4.
 int warm_started_cross_check(int scenarios, std::uint64_t seed, int steps) {
-  MpcParams params;
-  params.max_sqp_iterations = 300;
-  params.sqp_step_tolerance = 1e-10;
+  const MpcParams params = converged_sqp_params();
   std::mt19937_64 rng(seed);
   int agreed = 0;
   for (int i = 0; i < scenarios; ++i) {

@@ -27,7 +27,7 @@
 namespace dodge::plan {
 
 enum class FallbackKind : unsigned char {
-  None = 0,     // the command is the new plan's u0
+  None = 0,     // the command is u0 of the plan this step solved
   ShiftedPlan,  // the previous plan's input for this time
   Brake,        // no plan left: braking toward hover
 };
@@ -51,7 +51,7 @@ struct MpcInfo {
   int plan_age = 0;            // steps since the plan in plan() was computed
   int num_obstacles = 0;
   int qp_variables = 0, qp_rows = 0;
-  double objective = 0.0;      // the NLP objective along the new plan
+  double objective = 0.0;      // the NLP objective along the plan this step solved
   double step_inf_norm = 0.0;  // |dU|_inf of the last SQP iteration
   double step_length = 1.0;    // line-search alpha of the last SQP iteration (1: full step)
   double merit_penalty = 0.0;  // nu of merit.hpp in the last line search (0: none ran)

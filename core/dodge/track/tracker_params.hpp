@@ -26,7 +26,7 @@ struct TrackerParams {
   double sigma_accel_xy_mps2 = 0.3;
   double sigma_accel_z_mps2 = 0.05;   // people hardly move vertically (0.2 let box-top jitter in)
   double sigma_size_rate_mps = 0.1;   // size random walk, m/√s (boxes change as people turn)
-  double initial_sigma_v_xy_mps = 1.5;  // new tracks: v = 0 with this σ (people walk ≤ ~2 m/s)
+  double initial_sigma_v_xy_mps = 1.5;  // a track at birth: v = 0 with this σ (people walk ≤ ~2 m/s)
   double initial_sigma_v_z_mps = 0.3;
 
   // --- Association (eq. 5) ------------------------------------------------------------------

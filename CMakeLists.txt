@@ -13,6 +13,7 @@ option(DODGE_BUILD_JETSON_PORT "Build port_jetson (Bebop link, executive)" ON)
 option(DODGE_EIGEN_NO_MALLOC "Define EIGEN_RUNTIME_NO_MALLOC so tests can forbid Eigen heap use" ON)
 option(DODGE_STATIC_EXECUTABLES "Link executables statically (the jetson toolchain turns this on)" OFF)
 option(DODGE_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(DODGE_PRECOMPILED_HEADERS "Precompile Eigen (core) and Catch2 + Eigen (tests): ~1 s less per file" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

@@ -10,9 +10,16 @@ target_compile_options(dodge_catch_main PRIVATE -O0 -g0 $<$<BOOL:${DODGE_SANITIZ
 
 # Allocation counter and determinism helper. An OBJECT library, so the replacement global
 # operator new and the malloc wrappers are always linked, whether or not a test names them.
-add_library(dodge_test_support OBJECT support/allocation_counter.cpp)
+add_library(dodge_test_support OBJECT support/allocation_counter.cpp support/symmetric_eigenvalues.cpp)
 target_include_directories(dodge_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dodge_test_support PUBLIC Catch2::Catch2 Eigen3::Eigen)
+if(DODGE_PRECOMPILED_HEADERS)
+  # Catch2 and Eigen parsed once per build instead of once per test file (~1 s each, ~40 files,
+  # three builds in scripts/test). Built with this target's flags; the test executables reuse it
+  # (their flags are the same but for warnings, which a precompiled header does not depend on).
+  target_precompile_headers(dodge_test_support PRIVATE
+    <catch2/catch.hpp> <Eigen/Dense> <algorithm> <cmath> <cstdint> <random> <string> <vector>)
+endif()
 target_link_options(dodge_test_support INTERFACE
   -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc -Wl,--wrap=free
   -Wl,--wrap=aligned_alloc -Wl,--wrap=posix_memalign)
@@ -39,6 +46,9 @@ function(dodge_add_catch_test)
     set_target_properties(${T_NAME} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${DODGE_TEST_UNITY_BATCH})
   endif()
   target_link_libraries(${T_NAME} PRIVATE dodge_test_support dodge_catch_main dodge::core ${T_LIBS})
+  if(DODGE_PRECOMPILED_HEADERS)
+    target_precompile_headers(${T_NAME} REUSE_FROM dodge_test_support)
+  endif()
   target_compile_options(${T_NAME} PRIVATE -Wall -Wextra -Werror)
   dodge_static_link(${T_NAME})
   foreach(label IN LISTS T_LABELS)

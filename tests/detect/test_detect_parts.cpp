@@ -1,7 +1,6 @@
 // The detector's parts: depth bins, the perspective-corrected eq. 2, eq. 4 with erratum 1,
 // the uncertainty model.
 #include <catch2/catch.hpp>
-#include <Eigen/Eigenvalues>
 #include <cmath>
 
 #include "dodge/detect/depth_bins.hpp"
@@ -9,6 +8,7 @@
 #include "dodge/detect/obstacle_box.hpp"
 #include "dodge/detect/world_transform.hpp"
 #include "scenario.hpp"
+#include "support/symmetric_eigenvalues.hpp"
 
 using namespace dodge;
 using namespace dodge::test;
@@ -99,7 +99,7 @@ TEST_CASE("uncertainty model: grows as d^2 beyond its floor and is symmetric pos
   CHECK(std::sqrt(far(0, 0)) == Approx(std::hypot(0.05, 25 * 0.08 / (430 * 0.05))).epsilon(0.01));
   for (const Mat3& s : {near, far, size_covariance_b(Vec3(4.0, 0, 0), k, p)}) {
     CHECK((s - s.transpose()).norm() == 0.0);
-    CHECK(Eigen::SelfAdjointEigenSolver<Mat3>(s).eigenvalues().minCoeff() > 0.0);
+    CHECK(test::min_symmetric_eigenvalue(s) > 0.0);
   }
   // The depth error moves the point along its line of sight: off axis it couples x and y.
   CHECK(far(0, 1) > 0.0);

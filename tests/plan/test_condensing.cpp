@@ -1,7 +1,6 @@
 // Condensing (issue 6, step 3): the QP's gradient is the NLP objective's gradient (Gauss-Newton
 // keeps it exact), its rows are the constraints' linearisations, H is symmetric positive definite.
 #include <catch2/catch.hpp>
-#include <Eigen/Eigenvalues>
 #include <memory>
 
 #include "dodge/plan/cc_mpc.hpp"
@@ -9,6 +8,7 @@
 #include "dodge/plan/speed_polygon.hpp"
 #include "dodge/plan/stage_cost.hpp"
 #include "plan_test_support.hpp"
+#include "support/symmetric_eigenvalues.hpp"
 
 using namespace dodge;
 using namespace dodge::plan;
@@ -126,6 +126,5 @@ TEST_CASE("condensed Hessian is symmetric positive definite", "[plan]") {
   const int nv = cqp.layout.num_vars;
   Eigen::MatrixXd h = cqp.qp.H.topLeftCorner(nv, nv);
   REQUIRE((h - h.transpose()).cwiseAbs().maxCoeff() == 0.0);
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(h);
-  REQUIRE(es.eigenvalues().minCoeff() > 0.0);
+  REQUIRE(test::min_symmetric_eigenvalue(h) > 0.0);
 }

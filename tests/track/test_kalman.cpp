@@ -1,18 +1,15 @@
 // The track Kalman filter (kalman.hpp): motion model, innovation and update.
 #include <catch2/catch.hpp>
-#include <Eigen/Eigenvalues>
 #include <random>
 
 #include "dodge/track/kalman.hpp"
+#include "support/symmetric_eigenvalues.hpp"
 
 using namespace dodge;
 
 namespace {
 TrackerParams params_default() { return TrackerParams{}; }
 
-double min_eigenvalue(const TrackCovariance& m) {
-  return Eigen::SelfAdjointEigenSolver<TrackCovariance>(m).eigenvalues().minCoeff();
-}
 
 Detection detection_at(const Vec3& p, const Vec3& s, double sigma_p, double sigma_s) {
   Detection d;
@@ -40,7 +37,7 @@ TEST_CASE("process noise is the white-acceleration model per axis plus a size ra
   REQUIRE(q(0, 1) == 0.0);
   REQUIRE(q(0, 6) == 0.0);
   REQUIRE(q == q.transpose());
-  REQUIRE(min_eigenvalue(q) >= 0.0);
+  REQUIRE(test::min_symmetric_eigenvalue(q) >= 0.0);
 }
 
 TEST_CASE("prediction moves the mean at constant velocity and composes over split steps") {
@@ -114,8 +111,8 @@ TEST_CASE("the update equals the textbook gain and keeps the covariance positive
     CHECK((xu - x_ref).norm() < 1e-9 * (1.0 + x_ref.norm()));
     CHECK((Pu - P_ref).norm() < 1e-9 * (1.0 + P_ref.norm()));
     CHECK(Pu == Pu.transpose());
-    CHECK(min_eigenvalue(Pu) > 0.0);
-    CHECK(min_eigenvalue(P - Pu) > -1e-12);  // information never hurts
+    CHECK(test::min_symmetric_eigenvalue(Pu) > 0.0);
+    CHECK(test::min_symmetric_eigenvalue(P - Pu) > -1e-12);  // information never hurts
   }
 }
 
@@ -131,7 +128,7 @@ TEST_CASE("new tracks start at the measurement with zero velocity and a large ve
   REQUIRE(P(kTrackV, kTrackV) == Approx(params.initial_sigma_v_xy_mps * params.initial_sigma_v_xy_mps));
   REQUIRE(P(kTrackV + 2, kTrackV + 2) == Approx(params.initial_sigma_v_z_mps * params.initial_sigma_v_z_mps));
   REQUIRE(P.block<3, 3>(kTrackP, kTrackP) == d.sigma_p_w);
-  REQUIRE(min_eigenvalue(P) > 0.0);
+  REQUIRE(test::min_symmetric_eigenvalue(P) > 0.0);
 }
 
 TEST_CASE("boxes cut by the image border or the range limit get an inflated size covariance") {

@@ -1,11 +1,11 @@
 // Prediction over the MPC horizon (eqs. 8, 9 with erratum 2) and selection of the K closest.
 #include <catch2/catch.hpp>
-#include <Eigen/Eigenvalues>
 #include <cmath>
 
 #include "dodge/track/kalman.hpp"
 #include "dodge/track/predictor.hpp"
 #include "dodge/track/selection.hpp"
+#include "support/symmetric_eigenvalues.hpp"
 #include "track_sim.hpp"
 
 using namespace dodge;
@@ -75,9 +75,9 @@ TEST_CASE("the velocity covariance used for prediction is bounded (paper IV-B)")
   PredictedObstacle out;
   REQUIRE(predict_obstacle(track, track.t_s, 10, 0.06, params, out) == Status::Ok);
   const Mat3 increment = (out.sigma_p_w[10] - out.sigma_p_w[9]) / (0.06 * 0.06);
-  const Eigen::SelfAdjointEigenSolver<Mat3> eig(increment);
-  REQUIRE(eig.eigenvalues().maxCoeff() == Approx(0.25).epsilon(1e-9));
-  REQUIRE(eig.eigenvalues().minCoeff() > 0.0);
+  const Eigen::VectorXd eig = test::symmetric_eigenvalues(increment);
+  REQUIRE(eig.maxCoeff() == Approx(0.25).epsilon(1e-9));
+  REQUIRE(eig.minCoeff() > 0.0);
 
   SECTION("the bound keeps the joint (p, v) covariance positive semi-definite") {
     track.P(kTrackP, kTrackV) = track.P(kTrackV, kTrackP) = 0.15;
@@ -86,7 +86,7 @@ TEST_CASE("the velocity covariance used for prediction is bounded (paper IV-B)")
     Eigen::Matrix<double, 6, 6> m = Eigen::Matrix<double, 6, 6>::Identity();
     m.bottomRightCorner<3, 3>() = t;
     joint = m * joint * m.transpose();
-    REQUIRE(Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>>(joint).eigenvalues().minCoeff() > -1e-12);
+    REQUIRE(test::min_symmetric_eigenvalue(joint) > -1e-12);
   }
   SECTION("below the bound nothing changes, bit for bit") {
     REQUIRE(velocity_bound_transform(Mat3::Identity() * 0.01, 0.5) == Mat3::Identity());

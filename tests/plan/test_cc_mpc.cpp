@@ -275,29 +275,48 @@ TEST_CASE("the horizontal speed limit is a norm: a diagonal dash stays within ma
 }
 
 namespace {
-// The SQP's k-th iterate on a scenario: the plan of a fresh MPC allowed k iterations (the SQP
-// is deterministic); iterate 0 is the hover guess.
+// The SQP's iterates on a scenario, up to `last`, from one MPC step observed iterate by iterate
+// (set_iterate_observer); iterate 0 is the hover guess. Each iterate's merit is evaluated here
+// from its inputs, rolled out again, not taken from the MPC.
 struct Iterate {
   double objective = 0.0, state_violation = 0.0, merit_penalty = 0.0;
 };
+struct IterateLog {
+  const test::AvoidanceScenario* scenario = nullptr;
+  const CcMpc* mpc = nullptr;
+  std::vector<Iterate> iterates;
+  bool in_order = true;  // no Catch2 assertion in the callback: it would throw through core
+};
+Iterate evaluate_iterate(const IterateLog& log, const InputVector* inputs, double merit_penalty) {
+  const MpcParams& p = log.mpc->params();
+  StateVector x[kMaxHorizon + 1];
+  InputVector us[kMaxHorizon];
+  for (int j = 0; j < p.num_stages; ++j) us[j] = inputs ? inputs[j] : InputVector::Zero();
+  x[0] = log.scenario->state.x;
+  roll_out(p, p.num_stages, us, x);
+  const MeritValue m =
+      evaluate_merit(log.mpc->problem(), p, log.mpc->condensed_qp().layout, x, us, 0.0);
+  return {m.objective, m.state_violation, merit_penalty};
+}
 std::vector<Iterate> iterates(const test::AvoidanceScenario& sc, MpcParams p, int last) {
-  std::vector<Iterate> out;
-  for (int k = 0; k <= last; ++k) {
-    // Converge mode (more than one iteration allowed) with exactly max(k, 1) iterations.
-    p.max_sqp_iterations = k < 2 ? 2 : k;
-    p.sqp_step_tolerance = k < 2 ? 1e9 : 0.0;
-    auto mpc = std::make_unique<CcMpc>(p);
-    InputVector u;
-    REQUIRE(mpc->step(sc.state, sc.goal, sc.obstacles, &u) == Status::Ok);
-    StateVector x[kMaxHorizon + 1];
-    InputVector us[kMaxHorizon];
-    for (int j = 0; j < p.num_stages; ++j) us[j] = k == 0 ? InputVector::Zero() : mpc->plan().u[j];
-    x[0] = sc.state.x;
-    roll_out(p, p.num_stages, us, x);
-    const MeritValue m = evaluate_merit(mpc->problem(), p, mpc->condensed_qp().layout, x, us, 0.0);
-    out.push_back({m.objective, m.state_violation, mpc->info().merit_penalty});
-  }
-  return out;
+  p.max_sqp_iterations = last;
+  p.sqp_step_tolerance = 0.0;
+  auto mpc = std::make_unique<CcMpc>(p);
+  IterateLog log{&sc, mpc.get(), {}};
+  log.iterates.push_back({});  // iterate 0, evaluated once the step has set up its problem
+  mpc->set_iterate_observer(
+      [](void* context, int iteration, const MpcPlan& iterate, const MpcInfo& info) {
+        auto* log = static_cast<IterateLog*>(context);
+        log->in_order = log->in_order && iteration == static_cast<int>(log->iterates.size());
+        log->iterates.push_back(evaluate_iterate(*log, iterate.u, info.merit_penalty));
+      },
+      &log);
+  InputVector u;
+  REQUIRE(mpc->step(sc.state, sc.goal, sc.obstacles, &u) == Status::Ok);
+  log.iterates[0] = evaluate_iterate(log, nullptr, 0.0);
+  REQUIRE(log.in_order);
+  REQUIRE(static_cast<int>(log.iterates.size()) == mpc->info().sqp_iterations + 1);
+  return log.iterates;
 }
 // M of iterate `at` with the penalty iterate k's line search used.
 double merit(const std::vector<Iterate>& it, int at, int k) {
@@ -312,8 +331,9 @@ TEST_CASE("iterated SQP: every iterate lowers the exact-penalty merit (line sear
   std::mt19937_64 rng(8);
   test::AvoidanceScenario sc;
   for (int i = 0; i <= 14; ++i) sc = test::random_avoidance_scenario(rng, p);
-  const int last = 30;
-  const std::vector<Iterate> searched = iterates(sc, p, last);
+  const std::vector<Iterate> searched = iterates(sc, p, 30);
+  const int last = static_cast<int>(searched.size()) - 1;
+  REQUIRE(last >= 10);  // the SQP does not settle at once on this scenario
   for (int k = 1; k <= last; ++k) {
     INFO("iterate " << k << ": merit " << merit(searched, k, k) << " after "
                     << merit(searched, k - 1, k) << ", nu " << searched[k].merit_penalty);
@@ -323,9 +343,9 @@ TEST_CASE("iterated SQP: every iterate lowers the exact-penalty merit (line sear
   REQUIRE(searched[last].objective < searched[0].objective);
   // The same with full steps rises somewhere: this scenario does exercise the line search.
   p.sqp_line_search = false;
-  const std::vector<Iterate> full = iterates(sc, p, last);
+  const std::vector<Iterate> full = iterates(sc, p, 30);
   bool rose = false;
-  for (int k = 1; k <= last; ++k) {
+  for (int k = 1; k < static_cast<int>(full.size()); ++k) {
     const double nu = p.weights.slack_l1;
     const double now = full[k].objective + nu * full[k].state_violation;
     const double before = full[k - 1].objective + nu * full[k - 1].state_violation;

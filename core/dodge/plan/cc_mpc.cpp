@@ -432,6 +432,7 @@ Status CcMpc::feedback(const MavState& state, InputVector* command) {
     apply_fallback(&state, status_from_qp(info_.qp_status), command);
     return info_.status;
   }
+  if (observer_) observer_(observer_context_, 1, candidate_, info_);
   // Optional extra SQP iterations: relinearise about the new iterate, same fixed data.
   for (int it = 1; it < params_.max_sqp_iterations; ++it) {
     if (info_.step_inf_norm <= params_.sqp_step_tolerance) break;
@@ -440,6 +441,7 @@ Status CcMpc::feedback(const MavState& state, InputVector* command) {
     linearize(params_, &lin_);
     condense(problem_, params_, lin_, &cqp_);
     if (!solve_iteration(state, false, globalise)) break;  // keep the last good iterate
+    if (observer_) observer_(observer_context_, it + 1, candidate_, info_);
   }
   finish_success(state);
   *command = plan_.u[0];

@@ -70,6 +70,12 @@ Status validate(const MpcParams& params);
 // Finite values, num_stages >= N and dt equal to the MPC's, positive semi-axes, SPD covariances.
 Status validate_obstacles(const PredictedObstacleList& obstacles, const MpcParams& params);
 
+// Called by feedback() after each SQP iterate (iteration 1 = the first QP's), with the iterate
+// and the step's info so far (merit_penalty, step_length, step_inf_norm of that iterate): for
+// convergence logs and tests. A plain function pointer and context: nothing allocated or captured.
+using SqpIterateObserver = void (*)(void* context, int iteration, const MpcPlan& iterate,
+                                    const MpcInfo& info);
+
 class CcMpc {
  public:
   using QpSolverType = MpcQpSolver;
@@ -89,6 +95,11 @@ class CcMpc {
 
   // Forgets the plan, the warm start and the last command (e.g. after landing).
   void reset();
+  // nullptr (the default) observes nothing.
+  void set_iterate_observer(SqpIterateObserver observer, void* context) {
+    observer_ = observer;
+    observer_context_ = context;
+  }
 
   const MpcPlan& plan() const { return plan_; }
   bool has_plan() const { return plan_valid_; }
@@ -136,6 +147,8 @@ class CcMpc {
   bool prepared_ = false;
   Status prepare_status_ = Status::NotReady;
   MpcInfo info_;
+  SqpIterateObserver observer_ = nullptr;
+  void* observer_context_ = nullptr;
 };
 
 }  // namespace dodge::plan

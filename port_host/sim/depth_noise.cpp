@@ -20,7 +20,7 @@ namespace dodge::sim {
 namespace {
 
 constexpr double kNoHitDepth = std::numeric_limits<double>::infinity();
-constexpr double kMaxNormal = 5.43;  // |NormalTable::normal()| <= 5.42
+constexpr double kMaxNormal = 5.0;  // |NormalSequence::value()| <= 4.92 (tests/sim)
 
 // A depth edge between neighbours a and b (+inf = no hit): |a - b| > ratio * min(a, b). With
 // one of them infinite the difference is infinite (an edge); with both, NaN (none).
@@ -48,9 +48,10 @@ bool valid(const DepthNoise& n) {
 
 namespace {
 
-// Streams of one frame, all from its key: the Gaussians (two per 64-bit value: pixels 2j and
-// 2j + 1 share value j of stream 0), the edge dropouts (stream 1, drawn only in the band) and
-// the random dropouts (stream 2, one value per dropout: the gaps between dropped pixels).
+// Random numbers of one frame, all from its key: the Gaussians (NormalSequence from the key's
+// top 20 bits on: pixel i takes value offset + i), the edge dropouts (a counter-based stream,
+// drawn only in the band) and the random dropouts (another, one value per dropout: the gaps
+// between dropped pixels).
 constexpr std::uint64_t kEdgeStream = 0x5851F42D4C957F2Dull;
 constexpr std::uint64_t kGapStream = 0x14057B7EF767814Full;
 
@@ -82,7 +83,8 @@ class DropoutGaps {
 };
 
 struct RowNoise {
-  const NormalTable* normal = nullptr;
+  const std::int16_t* sequence = nullptr;  // NormalSequence::values()
+  std::uint32_t offset = 0;                // the frame's start in it
   std::uint32_t edge_threshold = 0;
   double sigma_per_z2 = 0.0, z_min = 0.0, z_max = 0.0;
   std::uint64_t key = 0;
@@ -93,10 +95,8 @@ struct RowNoise {
 
 // Row scratch of measure_row().
 struct RowScratch {
-  double* normals;      // w
   std::int32_t* hit;    // w: 1 for a hit
   std::int32_t* mm;     // w
-  std::uint32_t* bits;  // w + 2: the Gaussians' uniform bits
 };
 
 }  // namespace
@@ -145,10 +145,10 @@ int measure_depth(const double* exact_m, int w, int h, const DepthNoise& noise, 
     return 0;
   }
   double* edge_flags = row_scratch;
-  const RowScratch scratch{row_scratch + w, int_scratch, int_scratch + w,
-                           reinterpret_cast<std::uint32_t*>(int_scratch + 2 * w)};
+  const RowScratch scratch{int_scratch, int_scratch + w};
   RowNoise rn;
-  rn.normal = &NormalTable::instance();
+  rn.sequence = NormalSequence::instance().values();
+  rn.offset = static_cast<std::uint32_t>(key >> (64 - NormalSequence::kLengthBits));
   rn.edge_threshold = threshold(noise.edge_dropout_prob, 16);
   rn.sigma_per_z2 = noise.sigma_m(1.0, f_px);
   rn.z_min = noise.min_range_m;

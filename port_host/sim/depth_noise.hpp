@@ -6,12 +6,14 @@
 // next to depth discontinuities, where only one imager sees the background.
 //
 // The random numbers: one key per frame drawn from the caller's std::mt19937_64 (whose output
-// the standard fixes), then pixel_random.hpp's counter-based generator: 24 bits per pixel for
-// the Gaussian (a tabulated inverse CDF; two pixels per 64-bit value), 16 bits for the edge
+// the standard fixes); the Gaussians read pixel_random.hpp's NormalSequence (a fixed sequence
+// of 2^20 standard normal values) from an offset taken from the key, pixel i of the frame
+// value offset + i; pixel_random.hpp's counter-based generator gives 16 bits for the edge
 // dropout of a pixel in the band, and the random dropouts as geometric gaps between them (one
-// value per dropped pixel, not one per pixel). Integer arithmetic and a table: one seed
+// value per dropped pixel, not one per pixel). Integer arithmetic and tables: one seed
 // renders the same image on every build, and cheaply (the simulator renders 60 frames of
-// 848 x 480 per simulated second).
+// 848 x 480 per simulated second: a sequential read per pixel, where hashing and a tabulated
+// inverse CDF per pixel cost 40 % of a simulation).
 #include <cstdint>
 
 #include "sim/simd_kernel.hpp"
@@ -40,9 +42,10 @@ bool valid(const DepthNoise& noise);
 // noise.enabled, else rounded to mm. The noise: a valid hit reads 0 when out of range, in the
 // band of edge_band_px pixels on the far side of a horizontal or vertical depth edge (with
 // edge_dropout_prob), or at random (dropout_prob); otherwise z + sigma_z * N(0, 1).
-// Scratch: band w x h bytes, row_scratch 2 w doubles, int_scratch 3 w + 2 ints. Returns the
-// number of valid hits the noise set to 0, and the number of hits in `hits`.
-// `kernel`: simd_kernel.hpp (the AVX2 code hashes four random values a vector).
+// Scratch: band w x h bytes, row_scratch w doubles, int_scratch 2 w ints (more is fine).
+// Returns the number of valid hits the noise set to 0, and the number of hits in `hits`.
+// `kernel`: simd_kernel.hpp (the same source built for AVX2: eight edge flags a test, four
+// pixels a vector).
 int measure_depth(const double* exact_m, int w, int h, const DepthNoise& noise, double f_px,
                   std::uint64_t key, std::uint8_t* band, double* row_scratch,
                   std::int32_t* int_scratch, std::uint16_t* depth_mm, int& hits,

@@ -60,108 +60,42 @@ DODGE_NOISE_TARGET void mark_row_edges(const double* depth, int w, int h, int v,
   }
 }
 
-#if DODGE_NOISE_AVX2
-// a * c mod 2^64 per lane, c = c_hi 2^32 + c_lo: a_lo c_lo + ((a_hi c_lo + a_lo c_hi) << 32).
-DODGE_NOISE_TARGET inline __m256i mul64(__m256i a, __m256i c_lo, __m256i c_hi) {
-  const __m256i lo = _mm256_mul_epu32(a, c_lo);
-  const __m256i cross =
-      _mm256_add_epi64(_mm256_mul_epu32(_mm256_srli_epi64(a, 32), c_lo), _mm256_mul_epu32(a, c_hi));
-  return _mm256_add_epi64(lo, _mm256_slli_epi64(cross, 32));
+// The noisy millimetres of n pixels in [z_min, z_max] (0 for the others; to_mm() without its
+// tests, as no noise value leaves (0.5 mm, 65.535 m]) and their hit flags, x_q the pixels'
+// Gaussians (NormalSequence's multiples of 2^-12). Branch-free: the loop vectorises.
+DODGE_NOISE_TARGET void noisy_run(const double* __restrict z, const std::int16_t* __restrict x_q,
+                                  int n, const RowNoise& rn, std::int32_t* __restrict mm,
+                                  std::int32_t* __restrict hit_flag) {
+  const double z_min = rn.z_min, z_max = rn.z_max, s = rn.sigma_per_z2;
+  for (int k = 0; k < n; ++k) {
+    const double zk = z[k];
+    const double keep = (zk >= z_min ? 1.0 : 0.0) * (zk <= z_max ? 1.0 : 0.0);
+    // Kept: z itself (x 1); otherwise 0, also for +inf (clamped to z_max first, x 0).
+    const double zc = (zk <= z_max ? zk : z_max) * keep;
+    const double x = static_cast<double>(x_q[k]) * NormalSequence::kScale;
+    // At least 1 when kept, 0 when not.
+    mm[k] = static_cast<std::int32_t>((zc + s * (zc * zc) * x) * 1000.0 + keep * 0.5);
+    hit_flag[k] = zk < kNoHitDepth ? 1 : 0;
+  }
 }
-#endif
 
-// The Gaussians of pixels [i0, i0 + w): pixels 2j and 2j + 1 take the high and the middle 24
-// bits of pixel_random(key, j). The AVX2 copy hashes four values a vector (64-bit products from
-// 32-bit ones: AVX2 has no 64-bit multiply) into `bits` and looks them up after; the portable
-// one hashes and looks up a pair at a time.
-DODGE_NOISE_TARGET void row_gaussians(int i0, int w, const RowNoise& rn, std::uint32_t* bits,
-                                      double* __restrict normals) {
-  const NormalTable& table = *rn.normal;
-#if DODGE_NOISE_AVX2
-  // bits[m] for the pixel with index 2 j0 + m, j0 = i0 / 2: the values j0 .. j1 - 1.
-  const std::uint64_t j0 = static_cast<std::uint64_t>(i0) >> 1;
-  const int pairs = static_cast<int>(((static_cast<std::uint64_t>(i0) + w + 1) >> 1) - j0);
-  const __m256i step = _mm256_set1_epi64x(static_cast<long long>(4 * kGoldenGamma));
-  const __m256i mask24 = _mm256_set1_epi64x(0xFFFFFF);
-  const __m256i m1_lo = _mm256_set1_epi64x(0xBF58476D1CE4E5B9ull & 0xFFFFFFFFull);
-  const __m256i m1_hi = _mm256_set1_epi64x(0xBF58476D1CE4E5B9ull >> 32);
-  const __m256i m2_lo = _mm256_set1_epi64x(0x94D049BB133111EBull & 0xFFFFFFFFull);
-  const __m256i m2_hi = _mm256_set1_epi64x(0x94D049BB133111EBull >> 32);
-  // Counters key + (j + 1) golden for j = j0 .. j0 + 3 (wrapping, as the scalar form).
-  const std::uint64_t c0 = rn.key + (j0 + 1) * kGoldenGamma;
-  __m256i counter = _mm256_set_epi64x(static_cast<long long>(c0 + 3 * kGoldenGamma),
-                                      static_cast<long long>(c0 + 2 * kGoldenGamma),
-                                      static_cast<long long>(c0 + kGoldenGamma),
-                                      static_cast<long long>(c0));
-  int j = 0;
-  for (; j + 4 <= pairs; j += 4) {
-    __m256i z = counter;
-    z = mul64(_mm256_xor_si256(z, _mm256_srli_epi64(z, 30)), m1_lo, m1_hi);
-    z = mul64(_mm256_xor_si256(z, _mm256_srli_epi64(z, 27)), m2_lo, m2_hi);
-    z = _mm256_xor_si256(z, _mm256_srli_epi64(z, 31));
-    // Little-endian 64-bit lanes (middle << 32) | high: bits 2j = high, 2j + 1 = middle.
-    const __m256i high = _mm256_srli_epi64(z, 40);
-    const __m256i middle = _mm256_and_si256(_mm256_srli_epi64(z, 16), mask24);
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(bits + 2 * j),
-                        _mm256_or_si256(high, _mm256_slli_epi64(middle, 32)));
-    counter = _mm256_add_epi64(counter, step);
+// The same with to_mm()'s tests (noise that may leave the mm range).
+DODGE_NOISE_TARGET void checked_run(const double* z, const std::int16_t* x_q, int n,
+                                    const RowNoise& rn, std::int32_t* mm, std::int32_t* hit_flag) {
+  const double z_min = rn.z_min, z_max = rn.z_max, s = rn.sigma_per_z2;
+  for (int k = 0; k < n; ++k) {
+    const bool keep = z[k] >= z_min && z[k] <= z_max;
+    const double x = static_cast<double>(x_q[k]) * NormalSequence::kScale;
+    // -1: kept, but the noisy depth reads 0 (negative or beyond 65.535 m), not a dropout.
+    const std::uint16_t m = keep ? to_mm(z[k] + s * (z[k] * z[k]) * x) : std::uint16_t{0};
+    mm[k] = keep ? (m != 0 ? std::int32_t{m} : -1) : 0;
+    hit_flag[k] = z[k] < kNoHitDepth ? 1 : 0;
   }
-  for (; j < pairs; ++j) {
-    const std::uint64_t r = pixel_random(rn.key, j0 + static_cast<std::uint64_t>(j));
-    bits[2 * j] = static_cast<std::uint32_t>(r >> 40);
-    bits[2 * j + 1] = static_cast<std::uint32_t>((r >> 16) & 0xFFFFFFu);
-  }
-  // Lookups four at a time: gathered chords, the rare tail values (1 in 256) after, scalar.
-  const std::uint32_t* b = bits + (i0 & 1);
-  const __m128i exact_cells = _mm_set1_epi32(static_cast<int>(NormalTable::kExactCells));
-  // cell - kExactCells >= 4096 - 2 kExactCells unsigned, as a signed test after flipping the sign bit.
-  const __m128i chord_limit = _mm_set1_epi32(static_cast<int>(
-      (4096u - 2u * NormalTable::kExactCells - 1u) ^ 0x80000000u));
-  const __m128i sign = _mm_set1_epi32(static_cast<int>(0x80000000u));
-  const __m128i fraction_mask = _mm_set1_epi32(static_cast<int>(NormalTable::kFractionMask));
-  const __m256d zero = _mm256_setzero_pd();
-  const __m256d all_lanes = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
-  const double* bases = table.bases();
-  const double* steps = table.steps();
-  int u = 0;
-  for (; u + 4 <= w; u += 4) {
-    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(b + u));
-    const __m128i cell = _mm_srli_epi32(v, NormalTable::kFractionBits);
-    const __m128i off = _mm_xor_si128(_mm_sub_epi32(cell, exact_cells), sign);
-    const int tails = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(off, chord_limit)));
-    // Tail lanes gather cell 0's (unused) chord, so every index stays in the table.
-    const __m128i safe_cell = _mm_andnot_si128(_mm_cmpgt_epi32(off, chord_limit), cell);
-    const __m256d frac = _mm256_cvtepi32_pd(_mm_and_si128(v, fraction_mask));
-    // The masked form with a zero source: the plain one trips GCC 12's -Wmaybe-uninitialized.
-    const __m256d base = _mm256_mask_i32gather_pd(zero, bases, safe_cell, all_lanes, 8);
-    const __m256d stepv = _mm256_mask_i32gather_pd(zero, steps, safe_cell, all_lanes, 8);
-    _mm256_storeu_pd(normals + u, _mm256_add_pd(base, _mm256_mul_pd(stepv, frac)));
-    if (tails != 0)
-      for (int l = 0; l < 4; ++l)
-        if (tails & (1 << l)) normals[u + l] = table.normal(b[u + l]);
-  }
-  for (; u < w; ++u) normals[u] = table.normal(b[u]);
-#else
-  (void)bits;
-  auto middle = [](std::uint64_t r) { return static_cast<std::uint32_t>((r >> 16) & 0xFFFFFFu); };
-  auto high = [](std::uint64_t r) { return static_cast<std::uint32_t>(r >> 40); };
-  int u = 0;
-  if (i0 & 1) {
-    normals[0] = table.normal(middle(pixel_random(rn.key, static_cast<std::uint64_t>(i0) >> 1)));
-    u = 1;
-  }
-  for (; u + 1 < w; u += 2) {
-    const std::uint64_t r = pixel_random(rn.key, static_cast<std::uint64_t>(i0 + u) >> 1);
-    normals[u] = table.normal(high(r));
-    normals[u + 1] = table.normal(middle(r));
-  }
-  if (u < w) normals[u] = table.normal(high(pixel_random(rn.key, static_cast<std::uint64_t>(i0 + u) >> 1)));
-#endif
 }
 
 // Pixels [i0, i0 + w) with the noise model; returns the dropped ones, counts hits. In passes
-// over the row: the Gaussians (row_gaussians()); the noisy depths of the pixels in
-// [z_min, z_max] (branch-free: the loop vectorises); then the sparse dropouts: the band's edge
+// over the row: the noisy depths of the pixels in [z_min, z_max] with their Gaussians read
+// from NormalSequence (noisy_run(), or checked_run()); then the sparse dropouts: the band's edge
 // dropouts (band bytes set to 2 when dropped: the row's band is final) and the random ones
 // from the gaps.
 DODGE_NOISE_TARGET int measure_row(const double* exact_m, std::uint8_t* band, int i0, int w,
@@ -170,36 +104,24 @@ DODGE_NOISE_TARGET int measure_row(const double* exact_m, std::uint8_t* band, in
   const double* z = exact_m + i0;
   std::uint8_t* b = band + i0;
   std::uint16_t* __restrict out = depth_mm + i0;
-  double* __restrict normals = scratch.normals;
   std::int32_t* __restrict hit_flag = scratch.hit;
   std::int32_t* __restrict mm = scratch.mm;
-  row_gaussians(i0, w, rn, scratch.bits, normals);
-
-  const double z_min = rn.z_min, z_max = rn.z_max, s = rn.sigma_per_z2;
+  const double z_min = rn.z_min, z_max = rn.z_max;
+  // The Gaussians of pixels [i0, i0 + w): the sequence from (offset + i0) mod its length, in
+  // at most two runs (it wraps).
+  const std::uint32_t start = (rn.offset + static_cast<std::uint32_t>(i0)) & NormalSequence::kMask;
+  const int first = static_cast<int>(std::min<std::int64_t>(w, NormalSequence::kLength - start));
+  auto run = rn.in_encodable_range ? noisy_run : checked_run;
+  run(z, rn.sequence + start, first, rn, mm, hit_flag);
+  run(z + first, rn.sequence, w - first, rn, mm + first, hit_flag + first);
+  // mm: the millimetres of kept pixels (>= 1), 0 for those out of range, -1 for kept ones
+  // whose noisy depth left the mm range (they read 0 but are not dropouts: checked_run).
   int hit = 0, kept = 0;
-  if (rn.in_encodable_range) {
-    for (int k = 0; k < w; ++k) {
-      const double zk = z[k];
-      const double keep = (zk >= z_min ? 1.0 : 0.0) * (zk <= z_max ? 1.0 : 0.0);
-      // Kept: z itself (x 1); otherwise 0, also for +inf (clamped to z_max first, x 0).
-      const double zc = (zk <= z_max ? zk : z_max) * keep;
-      // to_mm(z + sigma_z N) without its tests (no noise value leaves (0.5 mm, 65.535 m]):
-      // at least 1 when kept, 0 when not.
-      mm[k] = static_cast<std::int32_t>((zc + s * (zc * zc) * normals[k]) * 1000.0 + keep * 0.5);
-      hit_flag[k] = zk < kNoHitDepth ? 1 : 0;
-    }
-    for (int k = 0; k < w; ++k) {
-      out[k] = static_cast<std::uint16_t>(mm[k]);
-      kept += mm[k] != 0 ? 1 : 0;
-      hit += hit_flag[k];
-    }
-  } else {
-    for (int k = 0; k < w; ++k) {
-      const bool keep = z[k] >= z_min && z[k] <= z_max;
-      out[k] = keep ? to_mm(z[k] + s * (z[k] * z[k]) * normals[k]) : std::uint16_t{0};
-      kept += keep ? 1 : 0;
-      hit += z[k] < kNoHitDepth ? 1 : 0;
-    }
+  for (int k = 0; k < w; ++k) {
+    const std::int32_t m = mm[k];
+    out[k] = static_cast<std::uint16_t>(m > 0 ? m : 0);
+    kept += m != 0 ? 1 : 0;
+    hit += hit_flag[k];
   }
   int dropped = hit - kept;  // the hits out of range
   auto kept_pixel = [&](int k) { return z[k] >= z_min && z[k] <= z_max; };

@@ -60,4 +60,28 @@ double NormalTable::tail(std::uint32_t bits24) const {
   return -lower_tail_[(1u << 24) - 1u - bits24];
 }
 
+NormalSequence::NormalSequence() {
+  const NormalTable& table = NormalTable::instance();
+  // Quantile k at p = (k + 0.5) / 2^20: the 24-bit value k * 16 + 8 of NormalTable.
+  for (std::uint32_t k = 0; k < kLength; ++k) {
+    const double x = table.normal((k << (24 - kLengthBits)) + (1u << (23 - kLengthBits)));
+    q_[k] = static_cast<std::int16_t>(std::lround(x / kScale));
+  }
+  // Fisher-Yates with a fixed stream: j uniform in [0, k] from the top 32 bits (bias 2^-12 at
+  // most, irrelevant for a shuffle).
+  std::uint64_t counter = 0x243F6A8885A308D3ull;  // any fixed value
+  for (std::uint32_t k = kLength - 1; k > 0; --k) {
+    counter += kGoldenGamma;
+    const auto j = static_cast<std::uint32_t>(((mix64(counter) >> 32) * (k + 1ull)) >> 32);
+    const std::int16_t t = q_[k];
+    q_[k] = q_[j];
+    q_[j] = t;
+  }
+}
+
+const NormalSequence& NormalSequence::instance() {
+  static const NormalSequence sequence;
+  return sequence;
+}
+
 }  // namespace dodge::sim

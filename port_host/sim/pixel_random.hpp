@@ -67,4 +67,33 @@ class NormalTable {
   double lower_tail_[kExactCells << kFractionBits]{};
 };
 
+// The depth noise's Gaussians: one fixed sequence of 2^20 standard normal values, read from a
+// per-frame offset, pixel i of a frame taking value (offset + i) mod 2^20 (depth_noise.cpp).
+// A frame's pixels (fewer than 2^20: up to 1280 x 800) get distinct values, so within a frame
+// they are independent; at a pixel, consecutive frames read values a random distance apart in
+// the sequence. The values: the 2^20 quantiles Phi^-1((k + 0.5) / 2^20) (NormalTable::normal,
+// exact in the tails), shuffled by a fixed Fisher-Yates permutation, so the sequence has the
+// normal distribution's moments to its sampling resolution (|x| <= 4.92) and no order;
+// stored as multiples of 2^-12 (int16: a quarter of the doubles' memory, read sequentially;
+// at the D435's sigma_z of 0.37 m at 10 m that is 0.09 mm, under the image's 1 mm).
+// What this gives up against a fresh draw per pixel and frame: two frames' noise fields are
+// the same field shifted by a random number of pixels (in raster order), not independent
+// fields; a pixel's noise over time, and neighbouring pixels' within a frame, are independent.
+class NormalSequence {
+ public:
+  static constexpr int kLengthBits = 20;
+  static constexpr std::uint32_t kLength = 1u << kLengthBits;
+  static constexpr std::uint32_t kMask = kLength - 1u;
+  static constexpr double kScale = 0x1p-12;  // value(i) = values()[i] * kScale
+
+  static const NormalSequence& instance();  // built on first use, no heap
+
+  const std::int16_t* values() const { return q_; }
+  double value(std::uint32_t i) const { return q_[i & kMask] * kScale; }
+
+ private:
+  NormalSequence();
+  std::int16_t q_[kLength]{};
+};
+
 }  // namespace dodge::sim

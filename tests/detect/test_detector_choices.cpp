@@ -1,7 +1,9 @@
 // The tests behind the detector's design choices (DetectorParams comments): T_ho, the binning,
 // ground removal. They print what they measure; run in the host Release build only.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cstdio>
+#include <initializer_list>
 
 #include "scenario.hpp"
 
@@ -16,7 +18,7 @@ struct Score {
 };
 
 // Noisy people on a reduced grid plus empty rooms, for one parameter set.
-Score score(const DetectorParams& params) {
+Score score(const DetectorParams& params, std::uint64_t seed = 77) {
   const CameraIntrinsics k = d435_848x480();
   auto detector = std::make_unique<UDepthDetector>(params);
   REQUIRE(detector->configuration_status() == Status::Ok);
@@ -27,7 +29,7 @@ Score score(const DetectorParams& params) {
       add_far_room(scene);
       const Placement place{range, frac * max_bearing_rad(k, 848, range)};
       add_person(scene, place);
-      const auto frame = render_frame(scene, k, 848, 480, camera_pose(), true, 77);
+      const auto frame = render_frame(scene, k, 848, 480, camera_pose(), true, seed);
       DetectionList out;
       REQUIRE(detector->detect(frame->image.view(), k, frame->pose, out) == Status::Ok);
       ++s.frames;
@@ -51,6 +53,20 @@ Score score(const DetectorParams& params) {
     s.false_obstacles += count_obstacles(out);
   }
   return s;
+}
+
+// The same over several noise realisations (seeds of the renderer's noise), summed.
+Score score_over_seeds(const DetectorParams& params, std::initializer_list<std::uint64_t> seeds) {
+  Score total;
+  for (std::uint64_t seed : seeds) {
+    const Score s = score(params, seed);
+    total.frames += s.frames;
+    total.found += s.found;
+    total.false_obstacles += s.false_obstacles;
+    total.worst_height_rel = std::max(total.worst_height_rel, s.worst_height_rel);
+    total.worst_thickness_rel = std::max(total.worst_thickness_rel, s.worst_thickness_rel);
+  }
+  return total;
 }
 
 void print(const char* what, double value, const Score& s) {
@@ -85,13 +101,19 @@ TEST_CASE("binning choice: uniform 0.1 m bins against bins growing with d^2", "[
   growing.bin_growth_per_m = 0.01;
   const Score g = score(growing);
   print("d^2 growth (1/m)", growing.bin_growth_per_m, g);
+  // 5 cm bins split a far person's noisy pixels below T_POI in some noise realisations, not
+  // in all (measured over seeds 70-81: 0.1 m found all 18 in each, 0.05 m missed 1-2 in 8 of
+  // the 12), so that comparison is over four seeds.
   DetectorParams fine;
   fine.bin_size_m = 0.05;
-  const Score f = score(fine);
-  print("uniform bin (m)", fine.bin_size_m, f);
+  const Score f = score_over_seeds(fine, {77, 78, 79, 80});
+  print("uniform bin (m), 4x", fine.bin_size_m, f);
+  const Score u4 = score_over_seeds(uniform, {77, 78, 79, 80});
+  print("uniform bin (m), 4x", uniform.bin_size_m, u4);
   CHECK(u.found == u.frames);
   CHECK(u.false_obstacles == 0);
-  CHECK(f.found < u.found);  // 5 cm bins split a far person's noisy pixels below T_POI
+  CHECK(u4.found == u4.frames);
+  CHECK(f.found < u4.found);
   CHECK(g.worst_thickness_rel >= u.worst_thickness_rel);
 }
 

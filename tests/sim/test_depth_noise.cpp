@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sim/depth_renderer.hpp"
+#include "sim/pixel_random.hpp"
 
 using namespace dodge;
 using namespace dodge::sim;
@@ -54,6 +55,78 @@ TEST_CASE("noise: a wall's depth scatter follows sigma_z = z^2 * 0.08 / (f * B)"
   // mm rounding adds 1/12 mm^2 of variance
   CHECK(std::abs(sd - std::sqrt(expected * expected + 1e-6 / 12.0)) < 0.03 * expected + 1e-4);
   CHECK(std::abs(zeros / (848.0 * 480.0) - 0.05) < 0.003);
+}
+
+TEST_CASE("noise: a pixel's noise in one frame is uncorrelated with the next frame's", "[property]") {
+  // The Gaussians are windows of one sequence (pixel_random.hpp): frames must read it at
+  // different places, so that a pixel's errors over time are independent.
+  Scene scene;
+  scene.add_plane(Vec3(4.0, 0, 0), Vec3::UnitX());
+  DepthNoise noise;
+  noise.enabled = true;
+  noise.dropout_prob = 0.0;
+  DepthImage a(848, 480), b(848, 480);
+  std::mt19937_64 rng(21);
+  for (int pair = 0; pair < 4; ++pair) {
+    REQUIRE(render(scene, kK, level_camera(), noise, rng, a) == Status::Ok);
+    REQUIRE(render(scene, kK, level_camera(), noise, rng, b) == Status::Ok);
+    double sab = 0.0, saa = 0.0, sbb = 0.0;
+    for (int v = 0; v < 480; ++v)
+      for (int u = 0; u < 848; ++u) {
+        const double ea = a.depth_mm(u, v) - 4000.0, eb = b.depth_mm(u, v) - 4000.0;
+        sab += ea * eb;
+        saa += ea * ea;
+        sbb += eb * eb;
+      }
+    const double r = sab / std::sqrt(saa * sbb);
+    INFO("frames " << 2 * pair << ", " << 2 * pair + 1 << ": correlation " << r);
+    CHECK(std::abs(r) < 5.0 / std::sqrt(848.0 * 480.0));
+  }
+}
+
+TEST_CASE("noise: pixel i takes the sequence's value offset + i, across the sequence's end") {
+  // A wall, no dropouts: every pixel is to_mm(z + sigma(z) x) with x the sequence's value at
+  // the frame's offset (the key's top 20 bits) + i. Keys placing the frame across the end of
+  // the sequence (mid-row and at an odd pixel) and at its start; odd and even widths.
+  auto key_offset = GENERATE(NormalSequence::kLength - 1000u, NormalSequence::kLength - 1u, 0u, 123457u);
+  auto w = GENERATE(848, 37);
+  const int h = 60;
+  const std::uint64_t key = (static_cast<std::uint64_t>(key_offset) << 44) | 0x5A5Au;
+  Scene scene;
+  scene.add_plane(Vec3(3.0, 0, 0), Vec3::UnitX());
+  const CameraIntrinsics k{430.0, 430.0, 0.5 * (w - 1), 0.5 * (h - 1)};
+  DepthImage image(w, h);
+  DepthNoise exact;
+  std::mt19937_64 rng(1);
+  REQUIRE(render(scene, k, level_camera(), exact, rng, image) == Status::Ok);
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  std::vector<double> z(n);
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) z[static_cast<std::size_t>(v) * w + u] = image.exact_depth_m(u, v);
+  DepthNoise noise;
+  noise.enabled = true;
+  noise.dropout_prob = 0.0;
+  noise.edge_dropout_prob = 0.0;
+  const double s = noise.sigma_m(1.0, k.fx);
+  const NormalSequence& seq = NormalSequence::instance();
+  for (SimdKernel kernel : {SimdKernel::Portable, SimdKernel::Avx2}) {
+    if (!simd_kernel_available(kernel)) continue;
+    std::vector<std::uint8_t> band(n);
+    std::vector<double> rows(static_cast<std::size_t>(w));
+    std::vector<std::int32_t> ints(2 * static_cast<std::size_t>(w));
+    std::vector<std::uint16_t> mm(n);
+    int hits = 0;
+    CHECK(measure_depth(z.data(), w, h, noise, k.fx, key, band.data(), rows.data(), ints.data(),
+                        mm.data(), hits, kernel) == 0);
+    long wrong = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double x = seq.value(key_offset + static_cast<std::uint32_t>(i));
+      wrong += mm[i] != to_mm(z[i] + s * (z[i] * z[i]) * x);
+    }
+    INFO("kernel " << static_cast<int>(kernel));
+    CHECK(wrong == 0);
+    CHECK(hits == static_cast<int>(n));
+  }
 }
 
 TEST_CASE("noise: the same seed renders the same image, another seed another one") {
@@ -199,7 +272,8 @@ TEST_CASE("noise: noise too large for the mm range reads 0 where negative, not a
 }
 
 TEST_CASE("noise: every kernel measures the same image, bit for bit, as render() does") {
-  // Odd width and height: rows start at odd pixel indices too (the Gaussians come in pairs).
+  // Odd width and height: rows start at odd pixel indices and end at odd columns (the vector
+  // loops' remainders).
   auto size = GENERATE(std::make_pair(848, 480), std::make_pair(847, 481), std::make_pair(37, 5));
   auto config = GENERATE(0, 1, 2, 3);
   const int w = size.first, h = size.second;

@@ -1,5 +1,6 @@
 // The noise's random numbers: the tabulated Gaussian against the exact inverse CDF and its
-// moments, the per-pixel generator's independence of the pixel index, and to_mm's rounding.
+// moments, the normal sequence built from it (moments, no order), the per-pixel generator's
+// independence of the pixel index, and to_mm's rounding.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
@@ -56,6 +57,58 @@ TEST_CASE("tabulated normal: moments and coverage of uniform bits", "[property]"
   CHECK(std::abs(in1 / double(n) - 0.682689) < 0.001);
   CHECK(std::abs(in2 / double(n) - 0.954500) < 0.0005);
   CHECK(std::abs(in3 / double(n) - 0.997300) < 0.0002);
+}
+
+TEST_CASE("normal sequence: the normal distribution's moments, coverage and tails", "[property]") {
+  const NormalSequence& seq = NormalSequence::instance();
+  double sum = 0.0, sum2 = 0.0, sum3 = 0.0, sum4 = 0.0, worst = 0.0;
+  long in1 = 0, in2 = 0, in3 = 0;
+  const long n = NormalSequence::kLength;
+  for (long i = 0; i < n; ++i) {
+    const double x = seq.value(static_cast<std::uint32_t>(i));
+    sum += x;
+    sum2 += x * x;
+    sum3 += x * x * x;
+    sum4 += x * x * x * x;
+    worst = std::max(worst, std::abs(x));
+    in1 += std::abs(x) < 1.0;
+    in2 += std::abs(x) < 2.0;
+    in3 += std::abs(x) < 3.0;
+  }
+  INFO("mean " << sum / n << " var " << sum2 / n << " kurtosis " << sum4 / n << " max " << worst);
+  // The quantiles of 2^20 strata: the moments to their resolution (a random sample of this
+  // size would be off by about 1e-3 in the mean and 1.4e-3 in the variance).
+  CHECK(std::abs(sum / n) < 1e-5);
+  CHECK(std::abs(sum2 / n - 1.0) < 1e-4);
+  CHECK(std::abs(sum3 / n) < 1e-4);
+  CHECK(std::abs(sum4 / n - 3.0) < 2e-3);
+  // Coverage: values are multiples of 2^-12, which moves a boundary's count by up to
+  // 2 phi(x) 2^-13 of the values.
+  CHECK(std::abs(in1 / double(n) - 0.682689) < 1e-4);
+  CHECK(std::abs(in2 / double(n) - 0.954500) < 1e-4);
+  CHECK(std::abs(in3 / double(n) - 0.997300) < 1e-4);
+  CHECK(worst < 4.92);  // under depth_noise.cpp's kMaxNormal
+  CHECK(worst > 4.9);   // Phi^-1(0.5 / 2^20) = -4.9136
+}
+
+TEST_CASE("normal sequence: no order, so neighbouring pixels' noise is uncorrelated") {
+  const NormalSequence& seq = NormalSequence::instance();
+  const long n = NormalSequence::kLength;
+  // Lags of horizontal neighbours, a few pixels apart, and the rows of 848 and 640 pixels
+  // (vertical neighbours); 5 / sqrt(n) is five standard errors of a sample correlation.
+  for (long lag : {1L, 2L, 3L, 8L, 640L, 848L, 1696L, 4096L}) {
+    double c = 0.0;
+    for (long i = 0; i < n; ++i)
+      c += seq.value(static_cast<std::uint32_t>(i)) * seq.value(static_cast<std::uint32_t>(i + lag));
+    INFO("lag " << lag << " correlation " << c / n);
+    CHECK(std::abs(c / n) < 5.0 / std::sqrt(static_cast<double>(n)));
+  }
+  // Long runs of one sign would show a sorted remnant: the runs of a random sequence have mean
+  // length 2.
+  long runs = 1;
+  for (long i = 1; i < n; ++i)
+    runs += (seq.value(static_cast<std::uint32_t>(i)) < 0.0) != (seq.value(static_cast<std::uint32_t>(i - 1)) < 0.0);
+  CHECK(std::abs(static_cast<double>(n) / runs - 2.0) < 0.01);
 }
 
 TEST_CASE("pixel_random: a counter-based stream, the same as the stepped counter") {

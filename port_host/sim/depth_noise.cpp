@@ -48,56 +48,10 @@ bool valid(const DepthNoise& n) {
 
 namespace {
 
-// Random numbers of one frame, all from its key: the Gaussians (NormalSequence from the key's
-// top 20 bits on: pixel i takes value offset + i), the edge dropouts (a counter-based stream,
-// drawn only in the band) and the random dropouts (another, one value per dropout: the gaps
-// between dropped pixels).
-constexpr std::uint64_t kEdgeStream = 0x5851F42D4C957F2Dull;
-constexpr std::uint64_t kGapStream = 0x14057B7EF767814Full;
-
-// Random dropouts, i.i.d. Bernoulli(p) per pixel index, as the gaps between them: the number
-// of kept pixels before the next dropped one is geometric, floor(ln U / ln(1 - p)).
-class DropoutGaps {
- public:
-  DropoutGaps(double p, std::uint64_t key, std::int64_t pixels)
-      : log_keep_(std::log1p(-p)), never_(p <= 0.0), counter_(key ^ kGapStream), limit_(pixels) {
-    next_ = never_ ? limit_ : gap();
-  }
-  // The next dropped pixel index (pixels are visited in increasing order); advance() moves on
-  // to the one after.
-  std::int64_t next() const { return next_; }
-  void advance() { next_ += 1 + gap(); }
-
- private:
-  std::int64_t gap() {
-    counter_ += kGoldenGamma;
-    const double u = (static_cast<double>(mix64(counter_) >> 11) + 1.0) * 0x1p-53;  // (0, 1]
-    const double g = std::floor(std::log(u) / log_keep_);  // p = 1: -0
-    return g < static_cast<double>(limit_) ? static_cast<std::int64_t>(g) : limit_;
-  }
-  double log_keep_;
-  bool never_;
-  std::uint64_t counter_;
-  std::int64_t limit_;
-  std::int64_t next_ = 0;
-};
-
-struct RowNoise {
-  const std::int16_t* sequence = nullptr;  // NormalSequence::values()
-  std::uint32_t offset = 0;                // the frame's start in it
-  std::uint32_t edge_threshold = 0;
-  double sigma_per_z2 = 0.0, z_min = 0.0, z_max = 0.0;
-  std::uint64_t key = 0;
-  // Every depth in [z_min, z_max] stays in (0.5 mm, 65.535 m] with any noise value: to_mm()'s
-  // tests are not needed.
-  bool in_encodable_range = false;
-};
-
-// Row scratch of measure_row().
-struct RowScratch {
-  std::int32_t* hit;    // w: 1 for a hit
-  std::int32_t* mm;     // w
-};
+constexpr std::uint64_t kEdgeStream = noise_detail::kEdgeStream;
+using noise_detail::DropoutGaps;
+using noise_detail::RowNoise;
+using noise_detail::RowScratch;
 
 }  // namespace
 
@@ -128,43 +82,69 @@ namespace {
 
 }  // namespace
 
+FrameMeasurer::FrameMeasurer(const double* exact_m, int w, int h, const DepthNoise& noise,
+                             double f_px, std::uint64_t key, std::uint8_t* band,
+                             double* row_scratch, std::int32_t* int_scratch,
+                             std::uint16_t* depth_mm, SimdKernel kernel)
+    : exact_m_(exact_m), w_(w), h_(h), noise_(noise), band_(band), edge_flags_(row_scratch),
+      scratch_{int_scratch, int_scratch + w}, depth_mm_(depth_mm), avx2_(use_avx2(kernel)),
+      gaps_(noise.dropout_prob, key, static_cast<std::int64_t>(w) * h) {
+  rn_.sequence = NormalSequence::instance().values();
+  rn_.offset = static_cast<std::uint32_t>(key >> (64 - NormalSequence::kLengthBits));
+  rn_.edge_threshold = threshold(noise.edge_dropout_prob, 16);
+  rn_.sigma_per_z2 = noise.sigma_m(1.0, f_px);
+  rn_.z_min = noise.min_range_m;
+  rn_.z_max = noise.max_range_m;
+  rn_.key = key;
+  // z - s z^2 x and z + s z^2 x over [z_min, z_max] and |x| <= kMaxNormal: the lower one is
+  // concave (least at an end), the upper one increasing.
+  auto low = [&](double z) { return z - rn_.sigma_per_z2 * z * z * kMaxNormal; };
+  rn_.in_encodable_range = low(rn_.z_min) > 0.0005 && low(rn_.z_max) > 0.0005 &&
+                           rn_.z_max + rn_.sigma_per_z2 * rn_.z_max * rn_.z_max * kMaxNormal < 65.535;
+  const int lag = noise.edge_band_px > 0 ? noise.edge_band_px - 1 : 0;
+  steps_total_ = noise.enabled ? h + lag : h;
+}
+
+void FrameMeasurer::rows_ready(int rows) {
+  rows = std::min(rows, h_);
+  if (!noise_.enabled) {
+    // Row by row, nothing carried over: the rows themselves.
+    if (rows <= steps_done_) return;
+    const std::size_t i0 = static_cast<std::size_t>(steps_done_) * w_;
+    const int pixels = (rows - steps_done_) * w_;
+#if DODGE_SIM_HAVE_AVX2
+    if (avx2_)
+      hits_ += avx2::exact_frame(exact_m_ + i0, pixels, depth_mm_ + i0);
+    else
+#endif
+      hits_ += portable::exact_frame(exact_m_ + i0, pixels, depth_mm_ + i0);
+    steps_done_ = rows;
+    return;
+  }
+  // Step s reads rows s and s + 1: with rows [0, rows) final, steps below rows - 1 (all of them
+  // once the frame is complete).
+  const int s_end = rows == h_ ? steps_total_ : std::max(steps_done_, rows - 1);
+  if (s_end <= steps_done_) return;
+#if DODGE_SIM_HAVE_AVX2
+  if (avx2_)
+    dropped_ += avx2::noisy_steps(exact_m_, w_, h_, noise_, rn_, gaps_, band_, edge_flags_, scratch_,
+                                  depth_mm_, hits_, steps_done_, s_end);
+  else
+#endif
+    dropped_ += portable::noisy_steps(exact_m_, w_, h_, noise_, rn_, gaps_, band_, edge_flags_,
+                                      scratch_, depth_mm_, hits_, steps_done_, s_end);
+  steps_done_ = s_end;
+}
+
 int measure_depth(const double* exact_m, int w, int h, const DepthNoise& noise, double f_px,
                   std::uint64_t key, std::uint8_t* band, double* row_scratch,
                   std::int32_t* int_scratch, std::uint16_t* depth_mm, int& hits,
                   SimdKernel kernel) {
-  [[maybe_unused]] const bool avx2_code = use_avx2(kernel);
-  hits = 0;
-  if (!noise.enabled) {
-#if DODGE_SIM_HAVE_AVX2
-    if (avx2_code) {
-      hits = avx2::exact_frame(exact_m, w * h, depth_mm);
-      return 0;
-    }
-#endif
-    hits = portable::exact_frame(exact_m, w * h, depth_mm);
-    return 0;
-  }
-  double* edge_flags = row_scratch;
-  const RowScratch scratch{int_scratch, int_scratch + w};
-  RowNoise rn;
-  rn.sequence = NormalSequence::instance().values();
-  rn.offset = static_cast<std::uint32_t>(key >> (64 - NormalSequence::kLengthBits));
-  rn.edge_threshold = threshold(noise.edge_dropout_prob, 16);
-  rn.sigma_per_z2 = noise.sigma_m(1.0, f_px);
-  rn.z_min = noise.min_range_m;
-  rn.z_max = noise.max_range_m;
-  rn.key = key;
-  // z - s z^2 x and z + s z^2 x over [z_min, z_max] and |x| <= kMaxNormal: the lower one is
-  // concave (least at an end), the upper one increasing.
-  auto low = [&](double z) { return z - rn.sigma_per_z2 * z * z * kMaxNormal; };
-  rn.in_encodable_range = low(rn.z_min) > 0.0005 && low(rn.z_max) > 0.0005 &&
-                          rn.z_max + rn.sigma_per_z2 * rn.z_max * rn.z_max * kMaxNormal < 65.535;
-  DropoutGaps gaps(noise.dropout_prob, key, static_cast<std::int64_t>(w) * h);
-#if DODGE_SIM_HAVE_AVX2
-  if (avx2_code)
-    return avx2::noisy_frame(exact_m, w, h, noise, rn, gaps, band, edge_flags, scratch, depth_mm, hits);
-#endif
-  return portable::noisy_frame(exact_m, w, h, noise, rn, gaps, band, edge_flags, scratch, depth_mm, hits);
+  FrameMeasurer measurer(exact_m, w, h, noise, f_px, key, band, row_scratch, int_scratch,
+                         depth_mm, kernel);
+  measurer.rows_ready(h);
+  hits = measurer.hits();
+  return measurer.dropped();
 }
 
 }  // namespace dodge::sim

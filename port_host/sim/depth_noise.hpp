@@ -14,8 +14,10 @@
 // renders the same image on every build, and cheaply (the simulator renders 60 frames of
 // 848 x 480 per simulated second: a sequential read per pixel, where hashing and a tabulated
 // inverse CDF per pixel cost 40 % of a simulation).
+#include <cmath>
 #include <cstdint>
 
+#include "sim/pixel_random.hpp"
 #include "sim/simd_kernel.hpp"
 
 namespace dodge::sim {
@@ -36,6 +38,90 @@ struct DepthNoise {
 };
 
 bool valid(const DepthNoise& noise);
+
+namespace noise_detail {
+
+// Random numbers of one frame, all from its key: the Gaussians (NormalSequence from the key's
+// top 20 bits on: pixel i takes value offset + i), the edge dropouts (a counter-based stream,
+// drawn only in the band) and the random dropouts (another, one value per dropout: the gaps
+// between dropped pixels).
+inline constexpr std::uint64_t kEdgeStream = 0x5851F42D4C957F2Dull;
+inline constexpr std::uint64_t kGapStream = 0x14057B7EF767814Full;
+
+// Random dropouts, i.i.d. Bernoulli(p) per pixel index, as the gaps between them: the number
+// of kept pixels before the next dropped one is geometric, floor(ln U / ln(1 - p)).
+class DropoutGaps {
+ public:
+  DropoutGaps(double p, std::uint64_t key, std::int64_t pixels)
+      : log_keep_(std::log1p(-p)), never_(p <= 0.0), counter_(key ^ kGapStream), limit_(pixels) {
+    next_ = never_ ? limit_ : gap();
+  }
+  // The next dropped pixel index (pixels are visited in increasing order); advance() moves on
+  // to the one after.
+  std::int64_t next() const { return next_; }
+  void advance() { next_ += 1 + gap(); }
+
+ private:
+  std::int64_t gap() {
+    counter_ += kGoldenGamma;
+    const double u = (static_cast<double>(mix64(counter_) >> 11) + 1.0) * 0x1p-53;  // (0, 1]
+    const double g = std::floor(std::log(u) / log_keep_);  // p = 1: -0
+    return g < static_cast<double>(limit_) ? static_cast<std::int64_t>(g) : limit_;
+  }
+  double log_keep_;
+  bool never_;
+  std::uint64_t counter_;
+  std::int64_t limit_;
+  std::int64_t next_ = 0;
+};
+
+struct RowNoise {
+  const std::int16_t* sequence = nullptr;  // NormalSequence::values()
+  std::uint32_t offset = 0;                // the frame's start in it
+  std::uint32_t edge_threshold = 0;
+  double sigma_per_z2 = 0.0, z_min = 0.0, z_max = 0.0;
+  std::uint64_t key = 0;
+  // Every depth in [z_min, z_max] stays in (0.5 mm, 65.535 m] with any noise value: to_mm()'s
+  // tests are not needed.
+  bool in_encodable_range = false;
+};
+
+// Row scratch of the row kernels.
+struct RowScratch {
+  std::int32_t* hit;    // w: 1 for a hit
+  std::int32_t* mm;     // w
+};
+
+}  // namespace noise_detail
+
+// measure_depth() in steps, for a renderer that completes the exact depth in bands of rows
+// (depth_renderer.cpp: each band is measured while it is in cache): rows_ready(r) says rows
+// [0, r) are final, and measures every row whose band and noise they settle. The same image as
+// measure_depth() (which is rows_ready(h) at once), whatever the steps.
+class FrameMeasurer {
+ public:
+  FrameMeasurer(const double* exact_m, int w, int h, const DepthNoise& noise, double f_px,
+                std::uint64_t key, std::uint8_t* band, double* row_scratch,
+                std::int32_t* int_scratch, std::uint16_t* depth_mm,
+                SimdKernel kernel = SimdKernel::Auto);
+  void rows_ready(int rows);  // non-decreasing; h completes the image
+  int dropped() const { return dropped_; }
+  int hits() const { return hits_; }
+
+ private:
+  const double* exact_m_;
+  int w_, h_;
+  DepthNoise noise_;
+  std::uint8_t* band_;
+  double* edge_flags_;
+  noise_detail::RowScratch scratch_;
+  std::uint16_t* depth_mm_;
+  bool avx2_;
+  noise_detail::DropoutGaps gaps_;
+  noise_detail::RowNoise rn_;
+  int steps_total_ = 0, steps_done_ = 0;
+  int dropped_ = 0, hits_ = 0;
+};
 
 // The measured image (w x h): depth_mm[i] from exact_m[i] (+inf = no hit: 0), with the noise
 // model applied using `key`'s random numbers (the streams of depth_noise.cpp) when

@@ -4,6 +4,16 @@
 // hashing, table lookups and IEEE double arithmetic without contraction (-ffp-contract=off)
 // or reassociation: every copy computes the same image, bit for bit (tests/sim).
 
+#if DODGE_NOISE_AVX2
+// edge_flag() of four lanes as a bit mask: its operations lane by lane (min(a, b) as
+// a < b ? a : b, |a - b| by clearing the sign bit, an ordered >), so the same edges.
+DODGE_NOISE_TARGET inline int edge_mask(__m256d a, __m256d b, __m256d ratio) {
+  const __m256d lo = _mm256_min_pd(a, b);
+  const __m256d diff = _mm256_andnot_pd(_mm256_set1_pd(-0.0), _mm256_sub_pd(a, b));
+  return _mm256_movemask_pd(_mm256_cmp_pd(diff, _mm256_mul_pd(ratio, lo), _CMP_GT_OQ));
+}
+#endif
+
 // Step v of the edge marking: the edges right of row v's pixels and those between rows v and
 // v + 1 mark the band on their far side (rows v - n + 1 .. v + n).
 DODGE_NOISE_TARGET void mark_row_edges(const double* depth, int w, int h, int v,
@@ -14,31 +24,52 @@ DODGE_NOISE_TARGET void mark_row_edges(const double* depth, int w, int h, int v,
   auto mark = [&](int u, int row) {
     if (u >= 0 && u < w && row >= 0 && row < h) band[static_cast<std::size_t>(row) * w + u] = 1;
   };
-  // flags[u]: 1 for an edge between u and u + 1, 2 for one between rows v and v + 1.
-  double* __restrict flags = edge_scratch;
   const double* row = depth + static_cast<std::size_t>(v) * w;
   const double* below = row + w;
+  // Pixel u's edges: to the right (right_edge), to the row below (below_edge).
+  auto mark_pixel = [&](int u, bool right_edge, bool below_edge) {
+    if (right_edge) {
+      const bool right_far = row[u + 1] > row[u];
+      for (int k = 0; k < n; ++k) mark(right_far ? u + 1 + k : u - k, v);
+    }
+    if (below_edge) {
+      const bool below_far = below[u] > row[u];
+      for (int k = 0; k < n; ++k) mark(u, below_far ? v + 1 + k : v - k);
+    }
+  };
+  const bool has_below = v + 1 < h;
+  int u = 0;
+#if DODGE_NOISE_AVX2
+  // Four pixels a step, as masks (edge_mask(); no flag array). Edges are rare: most steps
+  // test the masks and move on.
+  (void)edge_scratch;
+  if (has_below) {
+    const __m256d ratio4 = _mm256_set1_pd(ratio);
+    for (; u + 5 <= w; u += 4) {  // row[u + 4] is the last right neighbour read
+      const __m256d a = _mm256_loadu_pd(row + u);
+      const int right = edge_mask(a, _mm256_loadu_pd(row + u + 1), ratio4);
+      const int down = edge_mask(a, _mm256_loadu_pd(below + u), ratio4);
+      if ((right | down) == 0) continue;
+      for (int l = 0; l < 4; ++l) mark_pixel(u + l, (right >> l) & 1, (down >> l) & 1);
+    }
+  }
+  // The rest of the row (and the last row: right edges only), pixel by pixel.
+  for (; u < w; ++u)
+    mark_pixel(u, u + 1 < w && edge_flag(row[u], row[u + 1], ratio) != 0.0,
+               has_below && edge_flag(row[u], below[u], ratio) != 0.0);
+#else
+  // flags[u]: 1 for an edge between u and u + 1, 2 for one between rows v and v + 1.
+  double* __restrict flags = edge_scratch;
   // Branch-free flag loops (they vectorise); edges are rare, so the marking mostly skips.
-  if (v + 1 < h) {
-    for (int u = 0; u + 1 < w; ++u)
-      flags[u] = edge_flag(row[u], row[u + 1], ratio) + 2.0 * edge_flag(row[u], below[u], ratio);
+  if (has_below) {
+    for (int k = 0; k + 1 < w; ++k)
+      flags[k] = edge_flag(row[k], row[k + 1], ratio) + 2.0 * edge_flag(row[k], below[k], ratio);
     flags[w - 1] = 2.0 * edge_flag(row[w - 1], below[w - 1], ratio);
   } else {
-    for (int u = 0; u + 1 < w; ++u) flags[u] = edge_flag(row[u], row[u + 1], ratio);
+    for (int k = 0; k + 1 < w; ++k) flags[k] = edge_flag(row[k], row[k + 1], ratio);
     flags[w - 1] = 0.0;
   }
-  for (int u = 0; u < w; ++u) {
-#if DODGE_NOISE_AVX2
-    // Eight flags at a time: +0.0 is all zero bits.
-    if ((u & 7) == 0 && u + 8 <= w) {
-      const __m256i any = _mm256_or_si256(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(flags + u)),
-                                          _mm256_loadu_si256(reinterpret_cast<const __m256i*>(flags + u + 4)));
-      if (_mm256_testz_si256(any, any)) {
-        u += 7;
-        continue;
-      }
-    }
-#endif
+  for (; u < w; ++u) {
     // Four flags at a time: +0.0 is all zero bits.
     if ((u & 3) == 0 && u + 4 <= w) {
       std::uint64_t bits[4];
@@ -49,15 +80,9 @@ DODGE_NOISE_TARGET void mark_row_edges(const double* depth, int w, int h, int v,
       }
     }
     if (flags[u] == 0.0) continue;
-    if (flags[u] != 2.0) {  // 1 or 3: an edge to the right
-      const bool right_far = row[u + 1] > row[u];
-      for (int k = 0; k < n; ++k) mark(right_far ? u + 1 + k : u - k, v);
-    }
-    if (flags[u] >= 2.0) {
-      const bool below_far = below[u] > row[u];
-      for (int k = 0; k < n; ++k) mark(u, below_far ? v + 1 + k : v - k);
-    }
+    mark_pixel(u, flags[u] != 2.0, flags[u] >= 2.0);  // 1 or 3: right; 2 or 3: below
   }
+#endif
 }
 
 // The noisy millimetres of n pixels in [z_min, z_max] (0 for the others; to_mm() without its
@@ -157,21 +182,24 @@ DODGE_NOISE_TARGET int measure_row(const double* exact_m, std::uint8_t* band, in
 
 // The rows of a noisy frame, while they are in cache: step s marks the edges of row s (rows
 // s - n + 1 .. s + n), after which row s - n + 1 has its final band and is measured. A band row
-// is cleared when it first becomes reachable (step r - n).
-DODGE_NOISE_TARGET int noisy_frame(const double* exact_m, int w, int h, const DepthNoise& noise,
+// is cleared when it first becomes reachable (step r - n). Steps [s_begin, s_end) (step s
+// reads exact rows s and s + 1; all steps: 0 .. h + max(n - 1, 0)); returns the dropped pixels.
+DODGE_NOISE_TARGET int noisy_steps(const double* exact_m, int w, int h, const DepthNoise& noise,
                                    const RowNoise& rn, DropoutGaps& gaps, std::uint8_t* band,
                                    double* edge_flags, const RowScratch& scratch,
-                                   std::uint16_t* depth_mm, int& hits) {
+                                   std::uint16_t* depth_mm, int& hits, int s_begin, int s_end) {
   const int n = noise.edge_band_px;
   const std::size_t ws = static_cast<std::size_t>(w);
   auto clear_band_row = [&](int r) {
     if (r >= 0 && r < h) std::fill(band + r * ws, band + (r + 1) * ws, std::uint8_t{0});
   };
-  if (n == 0) std::fill(band, band + ws * static_cast<std::size_t>(h), std::uint8_t{0});
-  for (int r = 0; r < n; ++r) clear_band_row(r);
+  if (s_begin == 0) {
+    if (n == 0) std::fill(band, band + ws * static_cast<std::size_t>(h), std::uint8_t{0});
+    for (int r = 0; r < n; ++r) clear_band_row(r);
+  }
   int dropped = 0;
   const int lag = n > 0 ? n - 1 : 0;  // row s - lag is final after step s
-  for (int s = 0; s < h + lag; ++s) {
+  for (int s = s_begin; s < s_end; ++s) {
     if (s < h && n > 0) {
       clear_band_row(s + n);
       mark_row_edges(exact_m, w, h, s, noise, band, edge_flags);

@@ -9,6 +9,13 @@
 #include "sim/ray_intersect.hpp"
 
 namespace dodge::sim {
+namespace {
+
+// Rows per band: 32 rows of 848 pixels are 217 kB of depths and 54 kB of labels, which stay in
+// a core's L2 cache from the rasterisers to the measurement.
+constexpr int kBandRows = 32;
+
+}  // namespace
 
 void DepthImage::resize(int width, int height) {
   width_ = std::max(0, width);
@@ -62,15 +69,25 @@ Status render(const Scene& scene, const CameraIntrinsics& k, const PoseEstimate&
   target.p_w = pose.p_w;
   target.k = k;
 
-  raster_planes(scene, target, kernel);
-  for (int id = 0; id < scene.size(); ++id) raster_object(scene, id, target);
-
   // One draw per frame (noise on): the frame's key for the per-pixel generator.
   const std::uint64_t key = noise.enabled ? rng() : 0;
-  info.pixels_dropped =
-      measure_depth(out.exact_m_.data(), w, h, noise, k.fx, key, out.edge_band_.data(),
-                    out.noise_rows_.data(), out.noise_ints_.data(), out.depth_mm_.data(), info.pixels_hit,
-                    kernel);
+  FrameMeasurer measurer(out.exact_m_.data(), w, h, noise, k.fx, key, out.edge_band_.data(),
+                         out.noise_rows_.data(), out.noise_ints_.data(), out.depth_mm_.data(),
+                         kernel);
+  // In bands of rows: planes, objects, then the measurement of the rows the band completes,
+  // while the band's depths are still in cache (a whole frame's 3.3 MB of doubles is not:
+  // measuring after rasterising read it back from memory). Every pixel is the same as drawing
+  // the whole image first: the rasterisers' pixels do not depend on the other rows, and the
+  // measurer's steps wait for the rows they read.
+  for (int v0 = 0; v0 < h; v0 += kBandRows) {
+    target.row_begin = v0;
+    target.row_end = std::min(h, v0 + kBandRows);
+    raster_planes(scene, target, kernel);
+    for (int id = 0; id < scene.size(); ++id) raster_object(scene, id, target);
+    measurer.rows_ready(target.row_end);
+  }
+  info.pixels_dropped = measurer.dropped();
+  info.pixels_hit = measurer.hits();
   return Status::Ok;
 }
 

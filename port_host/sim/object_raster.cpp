@@ -166,7 +166,9 @@ void raster_object(const Scene& scene, int id, const RasterTarget& target) {
   const Primitive& prim = scene.primitive(id);
   if (prim.kind == PrimitiveKind::Plane) return;
   const PreparedPrimitive p = prepare(prim, target.p_w);
-  const PixelRect rect = screen_bounds(prim, p.to_local.transpose(), target);
+  PixelRect rect = screen_bounds(prim, p.to_local.transpose(), target);
+  rect.v0 = std::max(rect.v0, target.row_begin);
+  rect.v1 = std::min(rect.v1, std::min(target.height, target.row_end) - 1);
   if (rect.u0 > rect.u1 || rect.v0 > rect.v1) return;
   const Mat3 m = p.to_local * target.r_wb;
   if (prim.kind == PrimitiveKind::Ellipsoid)

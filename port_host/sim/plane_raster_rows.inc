@@ -87,7 +87,8 @@ void raster_chunk(const RowPlane* chunk, int n, const RasterTarget& target) {
   RowPlane planes[kChunk];
   std::copy(chunk, chunk + n, planes);
   const int w = target.width;
-  for (int v = 0; v < target.height; ++v) {
+  const int v_end = std::min(target.height, target.row_end);
+  for (int v = std::max(0, target.row_begin); v < v_end; ++v) {
     const double b = target.ray_b[v];
     for (int k = 0; k < n; ++k) planes[k].g0 = planes[k].n0 + planes[k].n2 * b;
     double* depth = target.depth_m + static_cast<std::size_t>(v) * w;

@@ -15,6 +15,9 @@ struct RasterTarget {
   int height = 0;
   const double* ray_a = nullptr;  // per column: -(u - cx) / fx
   const double* ray_b = nullptr;  // per row: -(v - cy) / fy
+  // The rows drawn: [row_begin, min(row_end, height)) (the renderer draws in bands of rows).
+  int row_begin = 0;
+  int row_end = 1 << 30;
   double* depth_m = nullptr;
   std::int16_t* label = nullptr;
   Mat3 r_wb = Mat3::Identity();   // camera -> world

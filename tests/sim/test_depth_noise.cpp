@@ -338,3 +338,48 @@ TEST_CASE("noise: every kernel measures the same image, bit for bit, as render()
     CHECK(h0 == h1);
   }
 }
+
+TEST_CASE("noise: measuring in bands of rows gives measure_depth()'s image, whatever the bands") {
+  // render() measures each band of rows as soon as it is rasterised (FrameMeasurer).
+  auto step = GENERATE(1, 2, 7, 32, 1000);
+  auto band_px = GENERATE(0, 1, 3);
+  const int w = 211, h = 97;
+  Scene scene;
+  scene.add_room(-1, 8, -4, 4, 3);
+  scene.add_person(2.0, 0.3);
+  scene.add_box(Vec3(3.0, -1.0, 0.5), Vec3(0.6, 0.8, 1.0), 0.4);
+  const CameraIntrinsics k{110.0, 110.0, 105.0, 48.0};
+  DepthImage image(w, h);
+  DepthNoise noise;
+  noise.enabled = true;
+  noise.edge_band_px = band_px;
+  noise.dropout_prob = 0.05;
+  std::mt19937_64 rng(5);
+  REQUIRE(render(scene, k, level_camera(), noise, rng, image) == Status::Ok);
+  const std::size_t n = static_cast<std::size_t>(w) * h;
+  std::vector<double> exact(n);
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) exact[static_cast<std::size_t>(v) * w + u] = image.exact_depth_m(u, v);
+  for (bool enabled : {true, false}) {
+    noise.enabled = enabled;
+    for (SimdKernel kernel : {SimdKernel::Portable, SimdKernel::Auto}) {
+      std::vector<std::uint8_t> band_a(n), band_b(n);
+      std::vector<double> rows_a(w), rows_b(w);
+      std::vector<std::int32_t> ints_a(2 * w), ints_b(2 * w);
+      std::vector<std::uint16_t> whole(n), banded(n);
+      int hits = 0;
+      const int dropped = measure_depth(exact.data(), w, h, noise, k.fx, 0xC0FFEEull << 20, band_a.data(),
+                                        rows_a.data(), ints_a.data(), whole.data(), hits, kernel);
+      FrameMeasurer m(exact.data(), w, h, noise, k.fx, 0xC0FFEEull << 20, band_b.data(), rows_b.data(),
+                      ints_b.data(), banded.data(), kernel);
+      for (int r = step; r < h + step; r += step) m.rows_ready(std::min(r, h));
+      long differing = 0;
+      for (std::size_t i = 0; i < n; ++i) differing += whole[i] != banded[i];
+      INFO("step " << step << " band " << band_px << " noise " << enabled << " kernel " << static_cast<int>(kernel));
+      CHECK(differing == 0);
+      CHECK(m.dropped() == dropped);
+      CHECK(m.hits() == hits);
+      if (enabled) CHECK(dropped > 0);
+    }
+  }
+}

@@ -104,6 +104,58 @@ DODGE_NOISE_TARGET void noisy_run(const double* __restrict z, const std::int16_t
   }
 }
 
+#if DODGE_NOISE_AVX2
+// noisy_run() and the millimetres' store and counts in one pass, four pixels a vector: the same
+// operations in the same order lane by lane (keep as a mask: z x 1 = z, and 0 x z = +0 = the
+// masked value; the truncating conversion; packus, as every value is in [0, 65535] here), so
+// the same image; kept and hit count the pixels with mm != 0 and with a hit.
+DODGE_NOISE_TARGET void noisy_run_avx2(const double* z, const std::int16_t* x_q, int n,
+                                       const RowNoise& rn, std::uint16_t* out, int& kept,
+                                       int& hit) {
+  const __m256d z_min = _mm256_set1_pd(rn.z_min), z_max = _mm256_set1_pd(rn.z_max);
+  const __m256d s = _mm256_set1_pd(rn.sigma_per_z2), scale = _mm256_set1_pd(NormalSequence::kScale);
+  const __m256d thousand = _mm256_set1_pd(1000.0), half = _mm256_set1_pd(0.5);
+  const __m256d no_hit = _mm256_set1_pd(kNoHitDepth);
+  __m128i zeros = _mm_setzero_si128();
+  __m256i hits = _mm256_setzero_si256();
+  int k = 0;
+  for (; k + 4 <= n; k += 4) {
+    const __m256d zk = _mm256_loadu_pd(z + k);
+    const __m256d keep = _mm256_and_pd(_mm256_cmp_pd(zk, z_min, _CMP_GE_OQ),
+                                       _mm256_cmp_pd(zk, z_max, _CMP_LE_OQ));
+    const __m256d zc = _mm256_and_pd(zk, keep);
+    const __m128i q = _mm_cvtepi16_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(x_q + k)));
+    const __m256d x = _mm256_mul_pd(_mm256_cvtepi32_pd(q), scale);
+    const __m256d noise = _mm256_mul_pd(_mm256_mul_pd(s, _mm256_mul_pd(zc, zc)), x);
+    const __m256d y = _mm256_add_pd(_mm256_mul_pd(_mm256_add_pd(zc, noise), thousand),
+                                    _mm256_and_pd(keep, half));
+    const __m128i mm = _mm256_cvttpd_epi32(y);
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(out + k), _mm_packus_epi32(mm, mm));
+    // Lane counters (a true comparison is -1): no scalar work per vector.
+    zeros = _mm_sub_epi32(zeros, _mm_cmpeq_epi32(mm, _mm_setzero_si128()));
+    hits = _mm256_sub_epi64(hits, _mm256_castpd_si256(_mm256_cmp_pd(zk, no_hit, _CMP_LT_OQ)));
+  }
+  alignas(32) std::int64_t hit_lanes[4];
+  alignas(16) std::int32_t zero_lanes[4];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(hit_lanes), hits);
+  _mm_store_si128(reinterpret_cast<__m128i*>(zero_lanes), zeros);
+  kept += k - (zero_lanes[0] + zero_lanes[1] + zero_lanes[2] + zero_lanes[3]);
+  hit += static_cast<int>(hit_lanes[0] + hit_lanes[1] + hit_lanes[2] + hit_lanes[3]);
+  // The last pixels: noisy_run()'s expression.
+  const double zmin = rn.z_min, zmax = rn.z_max, sz = rn.sigma_per_z2;
+  for (; k < n; ++k) {
+    const double zk = z[k];
+    const double keep = (zk >= zmin ? 1.0 : 0.0) * (zk <= zmax ? 1.0 : 0.0);
+    const double zc = (zk <= zmax ? zk : zmax) * keep;
+    const double x = static_cast<double>(x_q[k]) * NormalSequence::kScale;
+    const auto mm = static_cast<std::int32_t>((zc + sz * (zc * zc) * x) * 1000.0 + keep * 0.5);
+    out[k] = static_cast<std::uint16_t>(mm);
+    kept += mm != 0 ? 1 : 0;
+    hit += zk < kNoHitDepth ? 1 : 0;
+  }
+}
+#endif
+
 // The same with to_mm()'s tests (noise that may leave the mm range).
 DODGE_NOISE_TARGET void checked_run(const double* z, const std::int16_t* x_q, int n,
                                     const RowNoise& rn, std::int32_t* mm, std::int32_t* hit_flag) {
@@ -136,17 +188,25 @@ DODGE_NOISE_TARGET int measure_row(const double* exact_m, std::uint8_t* band, in
   // at most two runs (it wraps).
   const std::uint32_t start = (rn.offset + static_cast<std::uint32_t>(i0)) & NormalSequence::kMask;
   const int first = static_cast<int>(std::min<std::int64_t>(w, NormalSequence::kLength - start));
-  auto run = rn.in_encodable_range ? noisy_run : checked_run;
-  run(z, rn.sequence + start, first, rn, mm, hit_flag);
-  run(z + first, rn.sequence, w - first, rn, mm + first, hit_flag + first);
-  // mm: the millimetres of kept pixels (>= 1), 0 for those out of range, -1 for kept ones
-  // whose noisy depth left the mm range (they read 0 but are not dropouts: checked_run).
   int hit = 0, kept = 0;
-  for (int k = 0; k < w; ++k) {
-    const std::int32_t m = mm[k];
-    out[k] = static_cast<std::uint16_t>(m > 0 ? m : 0);
-    kept += m != 0 ? 1 : 0;
-    hit += hit_flag[k];
+#if DODGE_NOISE_AVX2
+  if (rn.in_encodable_range) {
+    noisy_run_avx2(z, rn.sequence + start, first, rn, out, kept, hit);
+    noisy_run_avx2(z + first, rn.sequence, w - first, rn, out + first, kept, hit);
+  } else
+#endif
+  {
+    auto run = rn.in_encodable_range ? noisy_run : checked_run;
+    run(z, rn.sequence + start, first, rn, mm, hit_flag);
+    run(z + first, rn.sequence, w - first, rn, mm + first, hit_flag + first);
+    // mm: the millimetres of kept pixels (>= 1), 0 for those out of range, -1 for kept ones
+    // whose noisy depth left the mm range (they read 0 but are not dropouts: checked_run).
+    for (int k = 0; k < w; ++k) {
+      const std::int32_t m = mm[k];
+      out[k] = static_cast<std::uint16_t>(m > 0 ? m : 0);
+      kept += m != 0 ? 1 : 0;
+      hit += hit_flag[k];
+    }
   }
   int dropped = hit - kept;  // the hits out of range
   auto kept_pixel = [&](int k) { return z[k] >= z_min && z[k] <= z_max; };

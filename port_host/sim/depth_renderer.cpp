@@ -25,8 +25,8 @@ void DepthImage::resize(int width, int height) {
   exact_m_.assign(n, kNoHit);
   label_.assign(n, -1);
   edge_band_.assign(n, 0);
-  noise_rows_.assign(2 * static_cast<std::size_t>(width_), 0.0);
-  noise_ints_.assign(3 * static_cast<std::size_t>(width_) + 2, 0);
+  noise_rows_.assign(static_cast<std::size_t>(width_), 0.0);
+  noise_ints_.assign(2 * static_cast<std::size_t>(width_), 0);
   ray_a_.assign(static_cast<std::size_t>(width_), 0.0);
   ray_b_.assign(static_cast<std::size_t>(height_), 0.0);
 }

@@ -71,8 +71,8 @@ class DepthImage {
   std::vector<double> exact_m_;
   std::vector<std::int16_t> label_;
   std::vector<std::uint8_t> edge_band_;  // scratch: pixels beside a depth edge
-  std::vector<double> noise_rows_;       // scratch: rows of edge flags and Gaussians
-  std::vector<std::int32_t> noise_ints_; // scratch: a row of millimetres, hit flags, random bits
+  std::vector<double> noise_rows_;       // scratch: a row of edge flags (portable kernel)
+  std::vector<std::int32_t> noise_ints_; // scratch: a row of millimetres and one of hit flags
   std::vector<double> ray_a_, ray_b_;     // scratch: per-column and per-row ray directions
 };
 

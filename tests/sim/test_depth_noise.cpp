@@ -300,8 +300,8 @@ TEST_CASE("noise: every kernel measures the same image, bit for bit, as render()
     for (int u = 0; u < w; ++u) exact[static_cast<std::size_t>(v) * w + u] = image.exact_depth_m(u, v);
   auto measure = [&](SimdKernel kernel, const DepthNoise& nz, int& dropped, int& hits) {
     std::vector<std::uint8_t> band(n);
-    std::vector<double> rows(2 * static_cast<std::size_t>(w));
-    std::vector<std::int32_t> ints(3 * static_cast<std::size_t>(w) + 2);
+    std::vector<double> rows(static_cast<std::size_t>(w));
+    std::vector<std::int32_t> ints(2 * static_cast<std::size_t>(w));
     std::vector<std::uint16_t> mm(n);
     dropped = measure_depth(exact.data(), w, h, nz, k.fx, key, band.data(), rows.data(),
                             ints.data(), mm.data(), hits, kernel);

@@ -4,6 +4,16 @@
 // hashing, table lookups and IEEE double arithmetic without contraction (-ffp-contract=off)
 // or reassociation: every copy computes the same image, bit for bit (tests/sim).
 
+#if DODGE_NOISE_AVX2
+// edge_flag() of four lanes as a bit mask: its operations lane by lane (min(a, b) as
+// a < b ? a : b, |a - b| by clearing the sign bit, an ordered >), so the same edges.
+DODGE_NOISE_TARGET inline int edge_mask(__m256d a, __m256d b, __m256d ratio) {
+  const __m256d lo = _mm256_min_pd(a, b);
+  const __m256d diff = _mm256_andnot_pd(_mm256_set1_pd(-0.0), _mm256_sub_pd(a, b));
+  return _mm256_movemask_pd(_mm256_cmp_pd(diff, _mm256_mul_pd(ratio, lo), _CMP_GT_OQ));
+}
+#endif
+
 // Step v of the edge marking: the edges right of row v's pixels and those between rows v and
 // v + 1 mark the band on their far side (rows v - n + 1 .. v + n).
 DODGE_NOISE_TARGET void mark_row_edges(const double* depth, int w, int h, int v,
@@ -14,31 +24,52 @@ DODGE_NOISE_TARGET void mark_row_edges(const double* depth, int w, int h, int v,
   auto mark = [&](int u, int row) {
     if (u >= 0 && u < w && row >= 0 && row < h) band[static_cast<std::size_t>(row) * w + u] = 1;
   };
-  // flags[u]: 1 for an edge between u and u + 1, 2 for one between rows v and v + 1.
-  double* __restrict flags = edge_scratch;
   const double* row = depth + static_cast<std::size_t>(v) * w;
   const double* below = row + w;
+  // Pixel u's edges: to the right (right_edge), to the row below (below_edge).
+  auto mark_pixel = [&](int u, bool right_edge, bool below_edge) {
+    if (right_edge) {
+      const bool right_far = row[u + 1] > row[u];
+      for (int k = 0; k < n; ++k) mark(right_far ? u + 1 + k : u - k, v);
+    }
+    if (below_edge) {
+      const bool below_far = below[u] > row[u];
+      for (int k = 0; k < n; ++k) mark(u, below_far ? v + 1 + k : v - k);
+    }
+  };
+  const bool has_below = v + 1 < h;
+  int u = 0;
+#if DODGE_NOISE_AVX2
+  // Four pixels a step, as masks (edge_mask(); no flag array). Edges are rare: most steps
+  // test the masks and move on.
+  (void)edge_scratch;
+  if (has_below) {
+    const __m256d ratio4 = _mm256_set1_pd(ratio);
+    for (; u + 5 <= w; u += 4) {  // row[u + 4] is the last right neighbour read
+      const __m256d a = _mm256_loadu_pd(row + u);
+      const int right = edge_mask(a, _mm256_loadu_pd(row + u + 1), ratio4);
+      const int down = edge_mask(a, _mm256_loadu_pd(below + u), ratio4);
+      if ((right | down) == 0) continue;
+      for (int l = 0; l < 4; ++l) mark_pixel(u + l, (right >> l) & 1, (down >> l) & 1);
+    }
+  }
+  // The rest of the row (and the last row: right edges only), pixel by pixel.
+  for (; u < w; ++u)
+    mark_pixel(u, u + 1 < w && edge_flag(row[u], row[u + 1], ratio) != 0.0,
+               has_below && edge_flag(row[u], below[u], ratio) != 0.0);
+#else
+  // flags[u]: 1 for an edge between u and u + 1, 2 for one between rows v and v + 1.
+  double* __restrict flags = edge_scratch;
   // Branch-free flag loops (they vectorise); edges are rare, so the marking mostly skips.
-  if (v + 1 < h) {
-    for (int u = 0; u + 1 < w; ++u)
-      flags[u] = edge_flag(row[u], row[u + 1], ratio) + 2.0 * edge_flag(row[u], below[u], ratio);
+  if (has_below) {
+    for (int k = 0; k + 1 < w; ++k)
+      flags[k] = edge_flag(row[k], row[k + 1], ratio) + 2.0 * edge_flag(row[k], below[k], ratio);
     flags[w - 1] = 2.0 * edge_flag(row[w - 1], below[w - 1], ratio);
   } else {
-    for (int u = 0; u + 1 < w; ++u) flags[u] = edge_flag(row[u], row[u + 1], ratio);
+    for (int k = 0; k + 1 < w; ++k) flags[k] = edge_flag(row[k], row[k + 1], ratio);
     flags[w - 1] = 0.0;
   }
-  for (int u = 0; u < w; ++u) {
-#if DODGE_NOISE_AVX2
-    // Eight flags at a time: +0.0 is all zero bits.
-    if ((u & 7) == 0 && u + 8 <= w) {
-      const __m256i any = _mm256_or_si256(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(flags + u)),
-                                          _mm256_loadu_si256(reinterpret_cast<const __m256i*>(flags + u + 4)));
-      if (_mm256_testz_si256(any, any)) {
-        u += 7;
-        continue;
-      }
-    }
-#endif
+  for (; u < w; ++u) {
     // Four flags at a time: +0.0 is all zero bits.
     if ((u & 3) == 0 && u + 4 <= w) {
       std::uint64_t bits[4];
@@ -49,119 +80,99 @@ DODGE_NOISE_TARGET void mark_row_edges(const double* depth, int w, int h, int v,
       }
     }
     if (flags[u] == 0.0) continue;
-    if (flags[u] != 2.0) {  // 1 or 3: an edge to the right
-      const bool right_far = row[u + 1] > row[u];
-      for (int k = 0; k < n; ++k) mark(right_far ? u + 1 + k : u - k, v);
-    }
-    if (flags[u] >= 2.0) {
-      const bool below_far = below[u] > row[u];
-      for (int k = 0; k < n; ++k) mark(u, below_far ? v + 1 + k : v - k);
-    }
+    mark_pixel(u, flags[u] != 2.0, flags[u] >= 2.0);  // 1 or 3: right; 2 or 3: below
+  }
+#endif
+}
+
+// The noisy millimetres of n pixels in [z_min, z_max] (0 for the others; to_mm() without its
+// tests, as no noise value leaves (0.5 mm, 65.535 m]) and their hit flags, x_q the pixels'
+// Gaussians (NormalSequence's multiples of 2^-12). Branch-free: the loop vectorises.
+DODGE_NOISE_TARGET void noisy_run(const double* __restrict z, const std::int16_t* __restrict x_q,
+                                  int n, const RowNoise& rn, std::int32_t* __restrict mm,
+                                  std::int32_t* __restrict hit_flag) {
+  const double z_min = rn.z_min, z_max = rn.z_max, s = rn.sigma_per_z2;
+  for (int k = 0; k < n; ++k) {
+    const double zk = z[k];
+    const double keep = (zk >= z_min ? 1.0 : 0.0) * (zk <= z_max ? 1.0 : 0.0);
+    // Kept: z itself (x 1); otherwise 0, also for +inf (clamped to z_max first, x 0).
+    const double zc = (zk <= z_max ? zk : z_max) * keep;
+    const double x = static_cast<double>(x_q[k]) * NormalSequence::kScale;
+    // At least 1 when kept, 0 when not.
+    mm[k] = static_cast<std::int32_t>((zc + s * (zc * zc) * x) * 1000.0 + keep * 0.5);
+    hit_flag[k] = zk < kNoHitDepth ? 1 : 0;
   }
 }
 
 #if DODGE_NOISE_AVX2
-// a * c mod 2^64 per lane, c = c_hi 2^32 + c_lo: a_lo c_lo + ((a_hi c_lo + a_lo c_hi) << 32).
-DODGE_NOISE_TARGET inline __m256i mul64(__m256i a, __m256i c_lo, __m256i c_hi) {
-  const __m256i lo = _mm256_mul_epu32(a, c_lo);
-  const __m256i cross =
-      _mm256_add_epi64(_mm256_mul_epu32(_mm256_srli_epi64(a, 32), c_lo), _mm256_mul_epu32(a, c_hi));
-  return _mm256_add_epi64(lo, _mm256_slli_epi64(cross, 32));
+// noisy_run() and the millimetres' store and counts in one pass, four pixels a vector: the same
+// operations in the same order lane by lane (keep as a mask: z x 1 = z, and 0 x z = +0 = the
+// masked value; the truncating conversion; packus, as every value is in [0, 65535] here), so
+// the same image; kept and hit count the pixels with mm != 0 and with a hit.
+DODGE_NOISE_TARGET void noisy_run_avx2(const double* z, const std::int16_t* x_q, int n,
+                                       const RowNoise& rn, std::uint16_t* out, int& kept,
+                                       int& hit) {
+  const __m256d z_min = _mm256_set1_pd(rn.z_min), z_max = _mm256_set1_pd(rn.z_max);
+  const __m256d s = _mm256_set1_pd(rn.sigma_per_z2), scale = _mm256_set1_pd(NormalSequence::kScale);
+  const __m256d thousand = _mm256_set1_pd(1000.0), half = _mm256_set1_pd(0.5);
+  const __m256d no_hit = _mm256_set1_pd(kNoHitDepth);
+  __m128i zeros = _mm_setzero_si128();
+  __m256i hits = _mm256_setzero_si256();
+  int k = 0;
+  for (; k + 4 <= n; k += 4) {
+    const __m256d zk = _mm256_loadu_pd(z + k);
+    const __m256d keep = _mm256_and_pd(_mm256_cmp_pd(zk, z_min, _CMP_GE_OQ),
+                                       _mm256_cmp_pd(zk, z_max, _CMP_LE_OQ));
+    const __m256d zc = _mm256_and_pd(zk, keep);
+    const __m128i q = _mm_cvtepi16_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(x_q + k)));
+    const __m256d x = _mm256_mul_pd(_mm256_cvtepi32_pd(q), scale);
+    const __m256d noise = _mm256_mul_pd(_mm256_mul_pd(s, _mm256_mul_pd(zc, zc)), x);
+    const __m256d y = _mm256_add_pd(_mm256_mul_pd(_mm256_add_pd(zc, noise), thousand),
+                                    _mm256_and_pd(keep, half));
+    const __m128i mm = _mm256_cvttpd_epi32(y);
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(out + k), _mm_packus_epi32(mm, mm));
+    // Lane counters (a true comparison is -1): no scalar work per vector.
+    zeros = _mm_sub_epi32(zeros, _mm_cmpeq_epi32(mm, _mm_setzero_si128()));
+    hits = _mm256_sub_epi64(hits, _mm256_castpd_si256(_mm256_cmp_pd(zk, no_hit, _CMP_LT_OQ)));
+  }
+  alignas(32) std::int64_t hit_lanes[4];
+  alignas(16) std::int32_t zero_lanes[4];
+  _mm256_store_si256(reinterpret_cast<__m256i*>(hit_lanes), hits);
+  _mm_store_si128(reinterpret_cast<__m128i*>(zero_lanes), zeros);
+  kept += k - (zero_lanes[0] + zero_lanes[1] + zero_lanes[2] + zero_lanes[3]);
+  hit += static_cast<int>(hit_lanes[0] + hit_lanes[1] + hit_lanes[2] + hit_lanes[3]);
+  // The last pixels: noisy_run()'s expression.
+  const double zmin = rn.z_min, zmax = rn.z_max, sz = rn.sigma_per_z2;
+  for (; k < n; ++k) {
+    const double zk = z[k];
+    const double keep = (zk >= zmin ? 1.0 : 0.0) * (zk <= zmax ? 1.0 : 0.0);
+    const double zc = (zk <= zmax ? zk : zmax) * keep;
+    const double x = static_cast<double>(x_q[k]) * NormalSequence::kScale;
+    const auto mm = static_cast<std::int32_t>((zc + sz * (zc * zc) * x) * 1000.0 + keep * 0.5);
+    out[k] = static_cast<std::uint16_t>(mm);
+    kept += mm != 0 ? 1 : 0;
+    hit += zk < kNoHitDepth ? 1 : 0;
+  }
 }
 #endif
 
-// The Gaussians of pixels [i0, i0 + w): pixels 2j and 2j + 1 take the high and the middle 24
-// bits of pixel_random(key, j). The AVX2 copy hashes four values a vector (64-bit products from
-// 32-bit ones: AVX2 has no 64-bit multiply) into `bits` and looks them up after; the portable
-// one hashes and looks up a pair at a time.
-DODGE_NOISE_TARGET void row_gaussians(int i0, int w, const RowNoise& rn, std::uint32_t* bits,
-                                      double* __restrict normals) {
-  const NormalTable& table = *rn.normal;
-#if DODGE_NOISE_AVX2
-  // bits[m] for the pixel with index 2 j0 + m, j0 = i0 / 2: the values j0 .. j1 - 1.
-  const std::uint64_t j0 = static_cast<std::uint64_t>(i0) >> 1;
-  const int pairs = static_cast<int>(((static_cast<std::uint64_t>(i0) + w + 1) >> 1) - j0);
-  const __m256i step = _mm256_set1_epi64x(static_cast<long long>(4 * kGoldenGamma));
-  const __m256i mask24 = _mm256_set1_epi64x(0xFFFFFF);
-  const __m256i m1_lo = _mm256_set1_epi64x(0xBF58476D1CE4E5B9ull & 0xFFFFFFFFull);
-  const __m256i m1_hi = _mm256_set1_epi64x(0xBF58476D1CE4E5B9ull >> 32);
-  const __m256i m2_lo = _mm256_set1_epi64x(0x94D049BB133111EBull & 0xFFFFFFFFull);
-  const __m256i m2_hi = _mm256_set1_epi64x(0x94D049BB133111EBull >> 32);
-  // Counters key + (j + 1) golden for j = j0 .. j0 + 3 (wrapping, as the scalar form).
-  const std::uint64_t c0 = rn.key + (j0 + 1) * kGoldenGamma;
-  __m256i counter = _mm256_set_epi64x(static_cast<long long>(c0 + 3 * kGoldenGamma),
-                                      static_cast<long long>(c0 + 2 * kGoldenGamma),
-                                      static_cast<long long>(c0 + kGoldenGamma),
-                                      static_cast<long long>(c0));
-  int j = 0;
-  for (; j + 4 <= pairs; j += 4) {
-    __m256i z = counter;
-    z = mul64(_mm256_xor_si256(z, _mm256_srli_epi64(z, 30)), m1_lo, m1_hi);
-    z = mul64(_mm256_xor_si256(z, _mm256_srli_epi64(z, 27)), m2_lo, m2_hi);
-    z = _mm256_xor_si256(z, _mm256_srli_epi64(z, 31));
-    // Little-endian 64-bit lanes (middle << 32) | high: bits 2j = high, 2j + 1 = middle.
-    const __m256i high = _mm256_srli_epi64(z, 40);
-    const __m256i middle = _mm256_and_si256(_mm256_srli_epi64(z, 16), mask24);
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(bits + 2 * j),
-                        _mm256_or_si256(high, _mm256_slli_epi64(middle, 32)));
-    counter = _mm256_add_epi64(counter, step);
+// The same with to_mm()'s tests (noise that may leave the mm range).
+DODGE_NOISE_TARGET void checked_run(const double* z, const std::int16_t* x_q, int n,
+                                    const RowNoise& rn, std::int32_t* mm, std::int32_t* hit_flag) {
+  const double z_min = rn.z_min, z_max = rn.z_max, s = rn.sigma_per_z2;
+  for (int k = 0; k < n; ++k) {
+    const bool keep = z[k] >= z_min && z[k] <= z_max;
+    const double x = static_cast<double>(x_q[k]) * NormalSequence::kScale;
+    // -1: kept, but the noisy depth reads 0 (negative or beyond 65.535 m), not a dropout.
+    const std::uint16_t m = keep ? to_mm(z[k] + s * (z[k] * z[k]) * x) : std::uint16_t{0};
+    mm[k] = keep ? (m != 0 ? std::int32_t{m} : -1) : 0;
+    hit_flag[k] = z[k] < kNoHitDepth ? 1 : 0;
   }
-  for (; j < pairs; ++j) {
-    const std::uint64_t r = pixel_random(rn.key, j0 + static_cast<std::uint64_t>(j));
-    bits[2 * j] = static_cast<std::uint32_t>(r >> 40);
-    bits[2 * j + 1] = static_cast<std::uint32_t>((r >> 16) & 0xFFFFFFu);
-  }
-  // Lookups four at a time: gathered chords, the rare tail values (1 in 256) after, scalar.
-  const std::uint32_t* b = bits + (i0 & 1);
-  const __m128i exact_cells = _mm_set1_epi32(static_cast<int>(NormalTable::kExactCells));
-  // cell - kExactCells >= 4096 - 2 kExactCells unsigned, as a signed test after flipping the sign bit.
-  const __m128i chord_limit = _mm_set1_epi32(static_cast<int>(
-      (4096u - 2u * NormalTable::kExactCells - 1u) ^ 0x80000000u));
-  const __m128i sign = _mm_set1_epi32(static_cast<int>(0x80000000u));
-  const __m128i fraction_mask = _mm_set1_epi32(static_cast<int>(NormalTable::kFractionMask));
-  const __m256d zero = _mm256_setzero_pd();
-  const __m256d all_lanes = _mm256_castsi256_pd(_mm256_set1_epi64x(-1));
-  const double* bases = table.bases();
-  const double* steps = table.steps();
-  int u = 0;
-  for (; u + 4 <= w; u += 4) {
-    const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(b + u));
-    const __m128i cell = _mm_srli_epi32(v, NormalTable::kFractionBits);
-    const __m128i off = _mm_xor_si128(_mm_sub_epi32(cell, exact_cells), sign);
-    const int tails = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(off, chord_limit)));
-    // Tail lanes gather cell 0's (unused) chord, so every index stays in the table.
-    const __m128i safe_cell = _mm_andnot_si128(_mm_cmpgt_epi32(off, chord_limit), cell);
-    const __m256d frac = _mm256_cvtepi32_pd(_mm_and_si128(v, fraction_mask));
-    // The masked form with a zero source: the plain one trips GCC 12's -Wmaybe-uninitialized.
-    const __m256d base = _mm256_mask_i32gather_pd(zero, bases, safe_cell, all_lanes, 8);
-    const __m256d stepv = _mm256_mask_i32gather_pd(zero, steps, safe_cell, all_lanes, 8);
-    _mm256_storeu_pd(normals + u, _mm256_add_pd(base, _mm256_mul_pd(stepv, frac)));
-    if (tails != 0)
-      for (int l = 0; l < 4; ++l)
-        if (tails & (1 << l)) normals[u + l] = table.normal(b[u + l]);
-  }
-  for (; u < w; ++u) normals[u] = table.normal(b[u]);
-#else
-  (void)bits;
-  auto middle = [](std::uint64_t r) { return static_cast<std::uint32_t>((r >> 16) & 0xFFFFFFu); };
-  auto high = [](std::uint64_t r) { return static_cast<std::uint32_t>(r >> 40); };
-  int u = 0;
-  if (i0 & 1) {
-    normals[0] = table.normal(middle(pixel_random(rn.key, static_cast<std::uint64_t>(i0) >> 1)));
-    u = 1;
-  }
-  for (; u + 1 < w; u += 2) {
-    const std::uint64_t r = pixel_random(rn.key, static_cast<std::uint64_t>(i0 + u) >> 1);
-    normals[u] = table.normal(high(r));
-    normals[u + 1] = table.normal(middle(r));
-  }
-  if (u < w) normals[u] = table.normal(high(pixel_random(rn.key, static_cast<std::uint64_t>(i0 + u) >> 1)));
-#endif
 }
 
 // Pixels [i0, i0 + w) with the noise model; returns the dropped ones, counts hits. In passes
-// over the row: the Gaussians (row_gaussians()); the noisy depths of the pixels in
-// [z_min, z_max] (branch-free: the loop vectorises); then the sparse dropouts: the band's edge
+// over the row: the noisy depths of the pixels in [z_min, z_max] with their Gaussians read
+// from NormalSequence (noisy_run(), or checked_run()); then the sparse dropouts: the band's edge
 // dropouts (band bytes set to 2 when dropped: the row's band is final) and the random ones
 // from the gaps.
 DODGE_NOISE_TARGET int measure_row(const double* exact_m, std::uint8_t* band, int i0, int w,
@@ -170,35 +181,31 @@ DODGE_NOISE_TARGET int measure_row(const double* exact_m, std::uint8_t* band, in
   const double* z = exact_m + i0;
   std::uint8_t* b = band + i0;
   std::uint16_t* __restrict out = depth_mm + i0;
-  double* __restrict normals = scratch.normals;
   std::int32_t* __restrict hit_flag = scratch.hit;
   std::int32_t* __restrict mm = scratch.mm;
-  row_gaussians(i0, w, rn, scratch.bits, normals);
-
-  const double z_min = rn.z_min, z_max = rn.z_max, s = rn.sigma_per_z2;
+  const double z_min = rn.z_min, z_max = rn.z_max;
+  // The Gaussians of pixels [i0, i0 + w): the sequence from (offset + i0) mod its length, in
+  // at most two runs (it wraps).
+  const std::uint32_t start = (rn.offset + static_cast<std::uint32_t>(i0)) & NormalSequence::kMask;
+  const int first = static_cast<int>(std::min<std::int64_t>(w, NormalSequence::kLength - start));
   int hit = 0, kept = 0;
+#if DODGE_NOISE_AVX2
   if (rn.in_encodable_range) {
+    noisy_run_avx2(z, rn.sequence + start, first, rn, out, kept, hit);
+    noisy_run_avx2(z + first, rn.sequence, w - first, rn, out + first, kept, hit);
+  } else
+#endif
+  {
+    auto run = rn.in_encodable_range ? noisy_run : checked_run;
+    run(z, rn.sequence + start, first, rn, mm, hit_flag);
+    run(z + first, rn.sequence, w - first, rn, mm + first, hit_flag + first);
+    // mm: the millimetres of kept pixels (>= 1), 0 for those out of range, -1 for kept ones
+    // whose noisy depth left the mm range (they read 0 but are not dropouts: checked_run).
     for (int k = 0; k < w; ++k) {
-      const double zk = z[k];
-      const double keep = (zk >= z_min ? 1.0 : 0.0) * (zk <= z_max ? 1.0 : 0.0);
-      // Kept: z itself (x 1); otherwise 0, also for +inf (clamped to z_max first, x 0).
-      const double zc = (zk <= z_max ? zk : z_max) * keep;
-      // to_mm(z + sigma_z N) without its tests (no noise value leaves (0.5 mm, 65.535 m]):
-      // at least 1 when kept, 0 when not.
-      mm[k] = static_cast<std::int32_t>((zc + s * (zc * zc) * normals[k]) * 1000.0 + keep * 0.5);
-      hit_flag[k] = zk < kNoHitDepth ? 1 : 0;
-    }
-    for (int k = 0; k < w; ++k) {
-      out[k] = static_cast<std::uint16_t>(mm[k]);
-      kept += mm[k] != 0 ? 1 : 0;
+      const std::int32_t m = mm[k];
+      out[k] = static_cast<std::uint16_t>(m > 0 ? m : 0);
+      kept += m != 0 ? 1 : 0;
       hit += hit_flag[k];
-    }
-  } else {
-    for (int k = 0; k < w; ++k) {
-      const bool keep = z[k] >= z_min && z[k] <= z_max;
-      out[k] = keep ? to_mm(z[k] + s * (z[k] * z[k]) * normals[k]) : std::uint16_t{0};
-      kept += keep ? 1 : 0;
-      hit += z[k] < kNoHitDepth ? 1 : 0;
     }
   }
   int dropped = hit - kept;  // the hits out of range
@@ -235,21 +242,24 @@ DODGE_NOISE_TARGET int measure_row(const double* exact_m, std::uint8_t* band, in
 
 // The rows of a noisy frame, while they are in cache: step s marks the edges of row s (rows
 // s - n + 1 .. s + n), after which row s - n + 1 has its final band and is measured. A band row
-// is cleared when it first becomes reachable (step r - n).
-DODGE_NOISE_TARGET int noisy_frame(const double* exact_m, int w, int h, const DepthNoise& noise,
+// is cleared when it first becomes reachable (step r - n). Steps [s_begin, s_end) (step s
+// reads exact rows s and s + 1; all steps: 0 .. h + max(n - 1, 0)); returns the dropped pixels.
+DODGE_NOISE_TARGET int noisy_steps(const double* exact_m, int w, int h, const DepthNoise& noise,
                                    const RowNoise& rn, DropoutGaps& gaps, std::uint8_t* band,
                                    double* edge_flags, const RowScratch& scratch,
-                                   std::uint16_t* depth_mm, int& hits) {
+                                   std::uint16_t* depth_mm, int& hits, int s_begin, int s_end) {
   const int n = noise.edge_band_px;
   const std::size_t ws = static_cast<std::size_t>(w);
   auto clear_band_row = [&](int r) {
     if (r >= 0 && r < h) std::fill(band + r * ws, band + (r + 1) * ws, std::uint8_t{0});
   };
-  if (n == 0) std::fill(band, band + ws * static_cast<std::size_t>(h), std::uint8_t{0});
-  for (int r = 0; r < n; ++r) clear_band_row(r);
+  if (s_begin == 0) {
+    if (n == 0) std::fill(band, band + ws * static_cast<std::size_t>(h), std::uint8_t{0});
+    for (int r = 0; r < n; ++r) clear_band_row(r);
+  }
   int dropped = 0;
   const int lag = n > 0 ? n - 1 : 0;  // row s - lag is final after step s
-  for (int s = 0; s < h + lag; ++s) {
+  for (int s = s_begin; s < s_end; ++s) {
     if (s < h && n > 0) {
       clear_band_row(s + n);
       mark_row_edges(exact_m, w, h, s, noise, band, edge_flags);

@@ -81,6 +81,30 @@ TEST_CASE("a confirmed track coasts, is re-acquired after consecutive matches, a
   REQUIRE(s == Approx(params.max_coast_in_fov_s).margin(kFrameDt));
 }
 
+TEST_CASE("a person who leaves the view is kept for the planner until the MAV can pass it") {
+  // The lab's MAV loses a walker below or beside its FOV 1.5-2 s before it reaches the walker's
+  // path (lab_two_walkers seeds 65, 92): the default keeps such a track at least that long,
+  // while a track predicted inside the view but not seen still goes after max_coast_in_fov_s.
+  TrackerParams params;
+  Track t;
+  lifecycle_birth(1, 0.0, 0.0, t);
+  t.status = TrackStatus::Confirmed;
+  Track out = t, in = t;
+  double s = 0.0;
+  while (s < 1.9) {
+    s += kFrameDt;
+    lifecycle_frame(false, false, s, kFrameDt, params, out);
+    REQUIRE_FALSE(lifecycle_expired(out, params));
+  }
+  REQUIRE(out.status == TrackStatus::Coasting);
+  s = 0.0;
+  while (!lifecycle_expired(in, params)) {
+    s += kFrameDt;
+    lifecycle_frame(false, true, s, kFrameDt, params, in);
+  }
+  REQUIRE(s < 1.0);
+}
+
 TEST_CASE("field of view: inside the pyramid and the range, in the conventions of DESIGN.md") {
   TrackerParams params;
   const CameraView view = make_camera_view(camera_pose(0.0), d435_intrinsics(), kWidth, kHeight);

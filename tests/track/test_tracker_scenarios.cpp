@@ -176,7 +176,7 @@ ClutterResult run_clutter(double duration_s, std::uint64_t seed) {
         confirmed_clutter_ids.insert(track.id);
       // Diagnostic: frames where a confirmed track is not near the person, who keeps walking
       // while undetected (a coasting track may follow it for max_coast_s).
-      const bool person_recent = t >= appear && t < vanish + 1.2;
+      const bool person_recent = t >= appear && t < vanish + TrackerParams{}.max_coast_s + 0.2;
       if (!person_recent || (track.p_w() - person.at(t)).norm() > 1.5) ++r.stray_frames;
     }
     if (person_present && !confirmed_this_person) {
@@ -260,7 +260,7 @@ TEST_CASE("a person missed for 10 consecutive frames keeps the same track") {
 }
 
 TEST_CASE("an unmatched track inside the view is dropped sooner than one outside it") {
-  TrackerParams params;  // 0.5 s in view, 1.0 s out of view
+  TrackerParams params;  // 0.5 s in view, 2.0 s out of view
   for (const bool leaves_view : {false, true}) {
     std::mt19937_64 rng(13);
     Tracker tracker(params);

@@ -70,8 +70,14 @@ struct TrackerParams {
   // A tentative track is deleted after more consecutive misses than N − M (it cannot reach
   // M of N any more), or when it is older than 3 N frames without being confirmed.
   // A confirmed track is deleted when unmatched for longer than this (it may be outside the
-  // camera's view and still there: people walk out of the view, §III-B).
-  double max_coast_s = 1.0;
+  // camera's view and still there: people walk out of the view, §III-B). 2 s, not 1: a MAV
+  // that passes over or beside a person loses the next one below or beside its FOV for 1.5-2 s
+  // before it reaches it (lab_two_walkers seeds 65, 92: walker 2 left the view at 2.5 s, its
+  // track was deleted at 3.4 s and the MAV descended onto it at 4.5-5 s; 100 runs: 2 collisions
+  // with 1 s, 0 with 2 s; corridor 4 -> 3; false tracks 0.56 -> 0.58 per min). The coasting
+  // prediction's covariance grows meanwhile (eq. 8), and a track predicted inside the view but
+  // not seen still goes after max_coast_in_fov_s.
+  double max_coast_s = 2.0;
   // A coasting track is re-acquired (back to confirmed, its coast timers reset) only after this
   // many consecutive matches: its gate grows while it coasts, and one stray clutter point in
   // it must not keep a vanished obstacle alive.

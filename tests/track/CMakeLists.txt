@@ -7,4 +7,5 @@ dodge_add_catch_test(NAME test_track
     test_prediction.cpp
     test_tracker_scenarios.cpp
     test_tracker_resources.cpp
+    test_cut_manoeuvre.cpp
   LABELS unit property slow)

@@ -6,6 +6,17 @@
 
 namespace dodge {
 
+// Which sides of a box are not the obstacle's own edge: the image border (left, right, top,
+// bottom) or the U-depth map's range limit (near, far) cut the obstacle there, so its extent
+// along that axis is a lower bound and its centre is the visible part's. One record of the cut
+// for every consumer (the tracker's measurement model, track/cut_box.hpp).
+struct BoxCut {
+  bool left = false, right = false;  // u_left / u_right within the border margin
+  bool top = false, bottom = false;  // v_top / v_bottom within the border margin
+  bool range_near = false, range_far = false;  // the region's first / last depth bin (near_m / far_m)
+  bool any() const { return left || right || top || bottom || range_near || range_far; }
+};
+
 struct Detection {
   double t_s = 0.0;            // frame time
   Vec3 p_w = Vec3::Zero();     // box centre in W (eq. 4)
@@ -22,6 +33,7 @@ struct Detection {
   double d_top_m = 0.0, d_bottom_m = 0.0;
   int pixel_count = 0;
 
+  BoxCut cut;                         // which edges are cut (the two flags below summarise it)
   bool touches_image_border = false;  // the box reaches the image's edge: size may be cut
   bool touches_range_limit = false;   // the box reaches the near or far depth limit
   bool structure = false;             // larger than a person-scale obstacle (a wall): not tracked

@@ -208,9 +208,15 @@ bool UDepthDetector::measure(const DepthImageView& image, const CameraIntrinsics
   d.d_bottom_m = bins_.upper_m(region.bin_bottom);
   d.pixel_count = static_cast<int>(total);
   const int m = params_.border_margin_px;
-  const bool cut_vertical = rows.v_top <= m || rows.v_bottom >= image.height - 1 - m;
-  d.touches_image_border = u_l <= m || u_r >= image.width - 1 - m || cut_vertical;
-  d.touches_range_limit = region.bin_top == 0 || region.bin_bottom == map_.bins() - 1;
+  d.cut.left = u_l <= m;
+  d.cut.right = u_r >= image.width - 1 - m;
+  d.cut.top = rows.v_top <= m;
+  d.cut.bottom = rows.v_bottom >= image.height - 1 - m;
+  d.cut.range_near = region.bin_top == 0;
+  d.cut.range_far = region.bin_bottom == map_.bins() - 1;
+  const bool cut_vertical = d.cut.top || d.cut.bottom;
+  d.touches_image_border = d.cut.left || d.cut.right || cut_vertical;
+  d.touches_range_limit = d.cut.range_near || d.cut.range_far;
 
   const Mat3 sigma_p_b =
       position_covariance_b(d.p_b, k, params_) + cut_box_covariance_b(cut_vertical, params_);

@@ -6,6 +6,7 @@ target_sources(dodge_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/assignment.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/association.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/lifecycle.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/manoeuvre.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/field_of_view.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/predictor.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/selection.cpp

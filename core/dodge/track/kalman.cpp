@@ -46,6 +46,17 @@ void correct_side_cut(const Detection& d, int side, const Eigen::Quaterniond& q_
 
 void bound_cut_sizes(const Detection& d, int side, int image_height, const TrackerParams& params,
                      const TrackVector& x, MeasurementVector& z) {
+  if (params.far_cut_model && d.cut.range_far && !d.cut.range_near) {
+    // rho_b (eq. 2) is the far limit, not the silhouette; rho_t is the obstacle's own front.
+    const double visible_l = z(3);
+    const double l = std::fmax(visible_l, x(kTrackS + 0));
+    z(3) = l;
+    // From the visible slab's middle to rho_t + l/2, along the box's l axis (the horizontal
+    // line of sight, yaw_w; eq. 2's range axis).
+    const double shift = 0.5 * (l - visible_l);
+    z(0) += shift * std::cos(d.yaw_w);
+    z(1) += shift * std::sin(d.yaw_w);
+  }
   if (!d.touches_image_border) return;
   if (side != 0) z(4) = std::fmax(z(4), x(kTrackS + 1));
   const int m = params.side_cut_margin_px;
@@ -61,17 +72,22 @@ void bound_cut_sizes(const Detection& d, int side, int image_height, const Track
 void bound_cut_birth(const Detection& d, int side, int image_height, const TrackerParams& params,
                      MeasurementVector& z) {
   TrackVector prior = TrackVector::Zero();
+  prior(kTrackS + 0) = params.cut_birth_thickness_m;
   prior(kTrackS + 1) = params.cut_birth_width_m;
   prior(kTrackS + 2) = params.cut_birth_height_m;
   bound_cut_sizes(d, side, image_height, params, prior, z);
 }
 
 TrackCovariance process_noise(double dt, const TrackerParams& params) {
+  return process_noise(dt, params, params.sigma_accel_xy_mps2);
+}
+
+TrackCovariance process_noise(double dt, const TrackerParams& params, double sigma_accel_xy) {
   TrackCovariance q = TrackCovariance::Zero();
   const double dt2 = dt * dt;
   const double dt3 = dt2 * dt;
   for (int axis = 0; axis < 3; ++axis) {
-    const double sa = axis < 2 ? params.sigma_accel_xy_mps2 : params.sigma_accel_z_mps2;
+    const double sa = axis < 2 ? sigma_accel_xy : params.sigma_accel_z_mps2;
     const double qa = sa * sa;
     const int ip = kTrackP + axis;
     const int iv = kTrackV + axis;
@@ -86,6 +102,11 @@ TrackCovariance process_noise(double dt, const TrackerParams& params) {
 }
 
 void kalman_predict(double dt, const TrackerParams& params, TrackVector& x, TrackCovariance& P) {
+  kalman_predict(dt, params, params.sigma_accel_xy_mps2, x, P);
+}
+
+void kalman_predict(double dt, const TrackerParams& params, double sigma_accel_xy, TrackVector& x,
+                    TrackCovariance& P) {
   if (dt == 0.0) return;  // a repeated time changes nothing (and keeps P bit-identical)
   x.segment<3>(kTrackP) += dt * x.segment<3>(kTrackV);
   // F P Fᵀ by blocks: only the p rows and columns change.
@@ -93,7 +114,7 @@ void kalman_predict(double dt, const TrackerParams& params, TrackVector& x, Trac
   P.block<3, kTrackStateDim>(kTrackP, 0) += dt * v_rows;
   const Eigen::Matrix<double, kTrackStateDim, 3> v_cols = P.block<kTrackStateDim, 3>(0, kTrackV);
   P.block<kTrackStateDim, 3>(0, kTrackP) += dt * v_cols;
-  P += process_noise(dt, params);
+  P += process_noise(dt, params, sigma_accel_xy);
   P = 0.5 * (P + P.transpose()).eval();
 }
 
@@ -112,6 +133,9 @@ bool compute_innovation(const TrackVector& x, const TrackCovariance& P, const Me
   if (out.s_llt.info() != Eigen::Success) return false;
   const MeasurementVector w = out.s_llt.matrixL().solve(out.nu);
   out.d2 = w.squaredNorm();
+  // L is lower triangular, so L's leading 2×2 block factors S_xy and w's first two entries
+  // are L_xy⁻¹ ν_xy.
+  out.d2_xy = w(0) * w(0) + w(1) * w(1);
   double log_det = 0.0;
   for (int i = 0; i < kTrackMeasurementDim; ++i) {
     const double l = out.s_llt.matrixLLT()(i, i);

@@ -35,27 +35,39 @@ void correct_side_cut(const Detection& detection, int side, const Eigen::Quatern
 // max(visible, track's width), one cut at the top/bottom its height as max(visible, track's
 // height), and the latter's vertical centre is moved to the uncut edge ∓ half that height (the
 // top edge of a person whose feet are below the image is the person's own). `height` is the
-// image height; side_cut_of gives the side.
+// image height; side_cut_of gives the side. A box cut by the far range limit (Detection::cut,
+// range_far: its depth bins reach the U-depth map's last one) measures its thickness as
+// max(visible, track's thickness) and its centre is moved along the line of sight (yaw_w) to
+// its front + half that thickness: the front is the obstacle's, the back is the limit's (lab:
+// the far walker at ~5 m, whose visible slab's middle wandered by ±0.2 m with the noise at the
+// limit: 29 % of the updated samples, 39 % of the squared velocity error at 0.74 m/s RMSE).
 void bound_cut_sizes(const Detection& detection, int side, int image_height,
                      const TrackerParams& params, const TrackVector& x, MeasurementVector& z);
 
-// A birth's measurement from a cut box: bound_cut_sizes against a prior track of width
-// cut_birth_width_m and height cut_birth_height_m (tracker_params.hpp).
+// A birth's measurement from a cut box: bound_cut_sizes against a prior track of thickness
+// cut_birth_thickness_m, width cut_birth_width_m and height cut_birth_height_m
+// (tracker_params.hpp).
 void bound_cut_birth(const Detection& detection, int side, int image_height,
                      const TrackerParams& params, MeasurementVector& z);
 
 // Q(Δt): per axis the continuous white-acceleration block σ_a² [Δt³/3 Δt²/2; Δt²/2 Δt] for
-// (p, v), and σ_s² Δt for the size.
+// (p, v), and σ_s² Δt for the size. σ_a: sigma_accel_xy_mps2 (or the given horizontal one),
+// sigma_accel_z_mps2.
 TrackCovariance process_noise(double dt_s, const TrackerParams& params);
+TrackCovariance process_noise(double dt_s, const TrackerParams& params, double sigma_accel_xy);
 
 // x ← F x, P ← F P Fᵀ + Q with F = [I ΔtI 0; 0 I 0; 0 0 I]. Δt ≥ 0.
 void kalman_predict(double dt_s, const TrackerParams& params, TrackVector& x, TrackCovariance& P);
+// The same with the horizontal white-acceleration density given (manoeuvre.hpp).
+void kalman_predict(double dt_s, const TrackerParams& params, double sigma_accel_xy,
+                    TrackVector& x, TrackCovariance& P);
 
 // The innovation ν = z − Hx and S = HPHᵀ + R of one (track, detection) pair, factorised.
 struct Innovation {
   MeasurementVector nu = MeasurementVector::Zero();
   Eigen::LLT<MeasurementCovariance> s_llt;
   double d2 = 0.0;        // νᵀS⁻¹ν, the Mahalanobis distance² (the exponent of eq. 5)
+  double d2_xy = 0.0;     // the same for the horizontal position alone (ν_xyᵀ S_xy⁻¹ ν_xy)
   double log_det_s = 0.0; // ln det S (the normaliser of eq. 5)
 };
 // False when S is not positive definite (it always is for validated inputs).

@@ -54,6 +54,10 @@ struct Track {
   int consecutive_misses = 0;
   int consecutive_hits = 0;
   double last_d2 = 0.0;               // Mahalanobis distance² of the latest match
+  // Manoeuvre detector (manoeuvre.hpp): the averaged horizontal normalised innovation and
+  // whether the track is predicted with the manoeuvre process noise.
+  double nis_xy_avg = 0.0;
+  bool manoeuvring = false;
   // The coasting state before the first match of a re-acquisition attempt: restored when the
   // attempt fails (a miss before reacquire_hits matches), so that stray clutter in a coasting
   // track's wide gate does not drag it away.

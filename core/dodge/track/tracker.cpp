@@ -8,6 +8,7 @@
 #include "dodge/track/field_of_view.hpp"
 #include "dodge/track/kalman.hpp"
 #include "dodge/track/lifecycle.hpp"
+#include "dodge/track/manoeuvre.hpp"
 #include "dodge/track/predictor.hpp"
 #include "dodge/track/selection.hpp"
 #include "dodge/validate.hpp"
@@ -123,7 +124,7 @@ Status Tracker::update(const DetectionList& detections, const PoseEstimate& pose
 
   // Predict every track to the frame time (its own Δt: tracks are born at different frames).
   for (Track& track : tracks_) {
-    kalman_predict(t - track.t_s, params_, track.x, track.P);
+    kalman_predict(t - track.t_s, params_, sigma_accel_xy_of(track, params_), track.x, track.P);
     track.t_s = t;
   }
 
@@ -154,12 +155,18 @@ Status Tracker::update(const DetectionList& detections, const PoseEstimate& pose
       MeasurementVector z = measurements.z[j];
       bound_cut_sizes(detections[j], side_cut_of(detections[j], width, params_), height, params_,
                       track.x, z);
-      if (compute_innovation(track.x, track.P, z, measurements.r[j], innovation)) {
-        if (track.status == TrackStatus::Coasting && !trial) {  // a re-acquisition attempt
-          track.trial_x = track.x;
-          track.trial_P = track.P;
-          track.trial_t_s = t;
-        }
+      bool ok = compute_innovation(track.x, track.P, z, measurements.r[j], innovation);
+      if (ok && track.status == TrackStatus::Coasting && !trial) {  // a re-acquisition attempt
+        track.trial_x = track.x;
+        track.trial_P = track.P;
+        track.trial_t_s = t;
+      }
+      // A manoeuvre starting in this frame: reset the velocity covariance before the update.
+      if (ok && manoeuvre_book(innovation.d2_xy, t - track.last_matched_t_s, params_, track)) {
+        inflate_for_manoeuvre(params_, track.P);
+        ok = compute_innovation(track.x, track.P, z, measurements.r[j], innovation);
+      }
+      if (ok) {
         kalman_update(innovation, measurements.r[j], track.x, track.P);
         track.yaw_w = detections[j].yaw_w;
         track.last_d2 = association.d2[i];
@@ -171,7 +178,8 @@ Status Tracker::update(const DetectionList& detections, const PoseEstimate& pose
     if (!matched && trial) {  // the attempt failed: back to the coasting prediction
       track.x = track.trial_x;
       track.P = track.trial_P;
-      kalman_predict(t - track.trial_t_s, params_, track.x, track.P);
+      kalman_predict(t - track.trial_t_s, params_, sigma_accel_xy_of(track, params_), track.x,
+                     track.P);
     }
     const bool in_view = track.confirmed() && in_field_of_view(track.p_w(), view, params_) &&
                          !hidden_by_nearer_track(i, view);

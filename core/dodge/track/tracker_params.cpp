@@ -17,13 +17,16 @@ Status validate(const TrackerParams& p) {
       non_negative(p.sigma_size_rate_mps) && positive(p.initial_sigma_v_xy_mps) &&
       positive(p.initial_sigma_v_z_mps) && positive(p.gate_chi2) &&
       non_negative(p.cut_box_size_sigma_m) &&
-      non_negative(p.cut_box_nominal_width_m) && non_negative(p.cut_birth_width_m) &&
+      non_negative(p.cut_box_nominal_width_m) && non_negative(p.cut_birth_width_m) && non_negative(p.cut_birth_thickness_m) &&
       non_negative(p.cut_birth_height_m) && positive(p.max_coast_s) &&
       positive(p.max_coast_in_fov_s) && positive(p.fov_max_range_m) &&
       non_negative(p.fov_min_range_m) && p.fov_min_range_m < p.fov_max_range_m &&
       non_negative(p.fov_margin_px) && non_negative(p.dynamic_speed_off_mps) &&
       positive(p.dynamic_speed_on_mps) && p.dynamic_speed_off_mps < p.dynamic_speed_on_mps &&
-      positive(p.max_sigma_v_mps) && positive(p.min_size_m);
+      positive(p.max_sigma_v_mps) && positive(p.min_size_m) &&
+      non_negative(p.manoeuvre_sigma_accel_xy_mps2) && positive(p.manoeuvre_nis_on) &&
+      non_negative(p.manoeuvre_nis_off) && p.manoeuvre_nis_off < p.manoeuvre_nis_on &&
+      positive(p.manoeuvre_nis_time_s) && non_negative(p.manoeuvre_sigma_v_mps);
   if (!ok_values) return Status::InvalidInput;
   if (p.side_cut_margin_px < 0) return Status::InvalidInput;
   if (p.confirm_window < 1 || p.confirm_window > 32) return Status::InvalidInput;

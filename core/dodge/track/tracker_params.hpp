@@ -29,6 +29,22 @@ struct TrackerParams {
   double initial_sigma_v_xy_mps = 1.5;  // a track at birth: v = 0 with this σ (people walk ≤ ~2 m/s)
   double initial_sigma_v_z_mps = 0.3;
 
+  // --- Manoeuvres: innovation-adaptive process noise (manoeuvre.hpp) ----------------------
+  // While the averaged horizontal normalised innovation (χ²(2): mean 2) is above
+  // manoeuvre_nis_on (until below manoeuvre_nis_off) the track is predicted with this
+  // horizontal white-acceleration density instead of sigma_accel_xy_mps2, and at the switch
+  // its velocity variance gets manoeuvre_sigma_v_mps². 0 disables: OFF by default. On a
+  // synthetic walker reversing every 2 s (tests) it keeps the track through the reversal (1
+  // track instead of 3) and lowers the velocity RMSE within 0.5 s of it 1.39 -> 1.02 m/s, but in
+  // closed loop (1.0 m/s²/√Hz, on 4.0, off 2.4, σ_v 1.0; far-cut model on) the real boxes'
+  // correlated noise sets it off too often: lab 0.601 -> 0.633 m/s (collisions 2 -> 0), corridor
+  // 0.999 -> 1.103 m/s (5 -> 5, deeper). harness/README.md.
+  double manoeuvre_sigma_accel_xy_mps2 = 0.0;
+  double manoeuvre_nis_on = 6.0;
+  double manoeuvre_nis_off = 3.0;
+  double manoeuvre_nis_time_s = 0.05;  // time constant of the average (3 frames at 60 Hz)
+  double manoeuvre_sigma_v_mps = 1.0;  // velocity σ added at the switch (people: ±1.2 m/s)
+
   // --- Association (eq. 5) ------------------------------------------------------------------
   // Gate on the Mahalanobis distance² of the 6-D innovation [p s] with S = HPHᵀ + R:
   // 22.46 is the χ²(6) 99.9 % quantile, so a true match is rejected once in a thousand frames.
@@ -60,6 +76,15 @@ struct TrackerParams {
   // 0 disables.
   double cut_birth_width_m = 0.8;
   double cut_birth_height_m = 1.8;
+  // A box cut by the far range limit (Detection::cut.range_far) is measured as its front +
+  // half the track's thickness (kalman.hpp, bound_cut_sizes); a birth from one starts from
+  // cut_birth_thickness_m. The visible slab's middle wanders with the noise at the limit and
+  // moves at half a person's speed as the person walks through it (tests: 0.52 -> 0.09 m/s).
+  // Closed loop, seeds 1-100 / 1-50 (harness/README.md): lab updated tracks 0.196 m / 0.643
+  // m/s -> 0.187 / 0.601, false tracks 0.56 -> 0.07 /min, collisions 2 -> 2; corridor 0.239 /
+  // 1.099 -> 0.237 / 0.999, collisions 4 -> 5 (two grazes of < 2 cm appeared, one went).
+  bool far_cut_model = true;
+  double cut_birth_thickness_m = 0.8;
 
   // --- Life cycle ---------------------------------------------------------------------------
   // Tentative -> confirmed after M matched frames of the last N. 8 of 10 at 60 Hz confirms a

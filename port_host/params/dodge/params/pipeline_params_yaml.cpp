@@ -54,6 +54,11 @@ template <class V> void visit(V& v, TrackerParams& p) {
   v("sigma_accel_xy_mps2", p.sigma_accel_xy_mps2);
   v("sigma_accel_z_mps2", p.sigma_accel_z_mps2);
   v("sigma_size_rate_mps", p.sigma_size_rate_mps);
+  v("manoeuvre_sigma_accel_xy_mps2", p.manoeuvre_sigma_accel_xy_mps2);
+  v("manoeuvre_nis_on", p.manoeuvre_nis_on);
+  v("manoeuvre_nis_off", p.manoeuvre_nis_off);
+  v("manoeuvre_nis_time_s", p.manoeuvre_nis_time_s);
+  v("manoeuvre_sigma_v_mps", p.manoeuvre_sigma_v_mps);
   v("initial_sigma_v_xy_mps", p.initial_sigma_v_xy_mps);
   v("initial_sigma_v_z_mps", p.initial_sigma_v_z_mps);
   v("gate_chi2", p.gate_chi2);
@@ -61,6 +66,8 @@ template <class V> void visit(V& v, TrackerParams& p) {
   v("cut_box_nominal_width_m", p.cut_box_nominal_width_m);
   v("cut_birth_width_m", p.cut_birth_width_m);
   v("cut_birth_height_m", p.cut_birth_height_m);
+  v("far_cut_model", p.far_cut_model);
+  v("cut_birth_thickness_m", p.cut_birth_thickness_m);
   v("side_cut_margin_px", p.side_cut_margin_px);
   v("confirm_hits", p.confirm_hits);
   v("confirm_window", p.confirm_window);

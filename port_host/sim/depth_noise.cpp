@@ -25,9 +25,9 @@ constexpr double kMaxNormal = 5.0;  // |NormalSequence::value()| <= 4.92 (tests/
 // A depth edge between neighbours a and b (+inf = no hit): |a - b| > ratio * min(a, b). With
 // one of them infinite the difference is infinite (an edge); with both, NaN (none).
 // As 1.0 / 0.0: this form vectorises (SSE2, NEON).
-inline double edge_flag(double a, double b, double ratio) {
-  const double lo = a < b ? a : b;
-  return std::abs(a - b) > ratio * lo ? 1.0 : 0.0;
+inline float edge_flag(float a, float b, float ratio) {
+  const float lo = a < b ? a : b;
+  return std::abs(a - b) > ratio * lo ? 1.0f : 0.0f;
 }
 
 // Probability p as a threshold on `bits` uniform bits: P(r < threshold) = p.
@@ -82,9 +82,9 @@ namespace {
 
 }  // namespace
 
-FrameMeasurer::FrameMeasurer(const double* exact_m, int w, int h, const DepthNoise& noise,
+FrameMeasurer::FrameMeasurer(const float* exact_m, int w, int h, const DepthNoise& noise,
                              double f_px, std::uint64_t key, std::uint8_t* band,
-                             double* row_scratch, std::int32_t* int_scratch,
+                             float* row_scratch, std::int32_t* int_scratch,
                              std::uint16_t* depth_mm, SimdKernel kernel)
     : exact_m_(exact_m), w_(w), h_(h), noise_(noise), band_(band), edge_flags_(row_scratch),
       scratch_{int_scratch, int_scratch + w}, depth_mm_(depth_mm), avx2_(use_avx2(kernel)),
@@ -95,6 +95,9 @@ FrameMeasurer::FrameMeasurer(const double* exact_m, int w, int h, const DepthNoi
   rn_.sigma_per_z2 = noise.sigma_m(1.0, f_px);
   rn_.z_min = noise.min_range_m;
   rn_.z_max = noise.max_range_m;
+  rn_.sigma_per_z2_f = static_cast<float>(rn_.sigma_per_z2);
+  rn_.z_min_f = static_cast<float>(rn_.z_min);
+  rn_.z_max_f = static_cast<float>(rn_.z_max);
   rn_.key = key;
   // z - s z^2 x and z + s z^2 x over [z_min, z_max] and |x| <= kMaxNormal: the lower one is
   // concave (least at an end), the upper one increasing.
@@ -136,8 +139,8 @@ void FrameMeasurer::rows_ready(int rows) {
   steps_done_ = s_end;
 }
 
-int measure_depth(const double* exact_m, int w, int h, const DepthNoise& noise, double f_px,
-                  std::uint64_t key, std::uint8_t* band, double* row_scratch,
+int measure_depth(const float* exact_m, int w, int h, const DepthNoise& noise, double f_px,
+                  std::uint64_t key, std::uint8_t* band, float* row_scratch,
                   std::int32_t* int_scratch, std::uint16_t* depth_mm, int& hits,
                   SimdKernel kernel) {
   FrameMeasurer measurer(exact_m, w, h, noise, f_px, key, band, row_scratch, int_scratch,

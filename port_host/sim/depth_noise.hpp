@@ -80,6 +80,8 @@ struct RowNoise {
   std::uint32_t offset = 0;                // the frame's start in it
   std::uint32_t edge_threshold = 0;
   double sigma_per_z2 = 0.0, z_min = 0.0, z_max = 0.0;
+  // The same as float, for the float kernels (the range's ends rounded to float).
+  float sigma_per_z2_f = 0.0f, z_min_f = 0.0f, z_max_f = 0.0f;
   std::uint64_t key = 0;
   // Every depth in [z_min, z_max] stays in (0.5 mm, 65.535 m] with any noise value: to_mm()'s
   // tests are not needed.
@@ -100,8 +102,8 @@ struct RowScratch {
 // measure_depth() (which is rows_ready(h) at once), whatever the steps.
 class FrameMeasurer {
  public:
-  FrameMeasurer(const double* exact_m, int w, int h, const DepthNoise& noise, double f_px,
-                std::uint64_t key, std::uint8_t* band, double* row_scratch,
+  FrameMeasurer(const float* exact_m, int w, int h, const DepthNoise& noise, double f_px,
+                std::uint64_t key, std::uint8_t* band, float* row_scratch,
                 std::int32_t* int_scratch, std::uint16_t* depth_mm,
                 SimdKernel kernel = SimdKernel::Auto);
   void rows_ready(int rows);  // non-decreasing; h completes the image
@@ -109,11 +111,11 @@ class FrameMeasurer {
   int hits() const { return hits_; }
 
  private:
-  const double* exact_m_;
+  const float* exact_m_;
   int w_, h_;
   DepthNoise noise_;
   std::uint8_t* band_;
-  double* edge_flags_;
+  float* edge_flags_;
   noise_detail::RowScratch scratch_;
   std::uint16_t* depth_mm_;
   bool avx2_;
@@ -123,17 +125,20 @@ class FrameMeasurer {
   int dropped_ = 0, hits_ = 0;
 };
 
-// The measured image (w x h): depth_mm[i] from exact_m[i] (+inf = no hit: 0), with the noise
+// The measured image (w x h): depth_mm[i] from exact_m[i] (float metres, the renderer's depth
+// buffer; +inf = no hit: 0), with the noise
 // model applied using `key`'s random numbers (the streams of depth_noise.cpp) when
 // noise.enabled, else rounded to mm. The noise: a valid hit reads 0 when out of range, in the
 // band of edge_band_px pixels on the far side of a horizontal or vertical depth edge (with
 // edge_dropout_prob), or at random (dropout_prob); otherwise z + sigma_z * N(0, 1).
-// Scratch: band w x h bytes, row_scratch w doubles, int_scratch 2 w ints (more is fine).
+// Scratch: band w x h bytes, row_scratch w floats, int_scratch 2 w ints (more is fine).
+// The noisy depth z + sigma_z x and its millimetres are computed in float (noise-free: to_mm()
+// of the float depth as double), so within 1 mm of the double computation.
 // Returns the number of valid hits the noise set to 0, and the number of hits in `hits`.
 // `kernel`: simd_kernel.hpp (the same source built for AVX2: eight edge flags a test, four
 // pixels a vector).
-int measure_depth(const double* exact_m, int w, int h, const DepthNoise& noise, double f_px,
-                  std::uint64_t key, std::uint8_t* band, double* row_scratch,
+int measure_depth(const float* exact_m, int w, int h, const DepthNoise& noise, double f_px,
+                  std::uint64_t key, std::uint8_t* band, float* row_scratch,
                   std::int32_t* int_scratch, std::uint16_t* depth_mm, int& hits,
                   SimdKernel kernel = SimdKernel::Auto);
 

@@ -11,7 +11,7 @@
 namespace dodge::sim {
 namespace {
 
-// Rows per band: 32 rows of 848 pixels are 217 kB of depths and 54 kB of labels, which stay in
+// Rows per band: 32 rows of 848 pixels are 109 kB of depths and 54 kB of labels, which stay in
 // a core's L2 cache from the rasterisers to the measurement.
 constexpr int kBandRows = 32;
 
@@ -22,12 +22,13 @@ void DepthImage::resize(int width, int height) {
   height_ = std::max(0, height);
   const std::size_t n = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
   depth_mm_.assign(n, 0);
-  exact_m_.assign(n, kNoHit);
+  exact_m_.assign(n, static_cast<float>(kNoHit));
   label_.assign(n, -1);
   edge_band_.assign(n, 0);
-  noise_rows_.assign(static_cast<std::size_t>(width_), 0.0);
+  noise_rows_.assign(static_cast<std::size_t>(width_), 0.0f);
   noise_ints_.assign(2 * static_cast<std::size_t>(width_), 0);
   ray_a_.assign(static_cast<std::size_t>(width_), 0.0);
+  ray_a_f_.assign(static_cast<std::size_t>(width_), 0.0f);
   ray_b_.assign(static_cast<std::size_t>(height_), 0.0);
 }
 
@@ -56,13 +57,17 @@ Status render(const Scene& scene, const CameraIntrinsics& k, const PoseEstimate&
   if (scene.size() > 32767) return Status::InvalidInput;  // labels are int16
 
   info = RenderInfo{};
-  for (int u = 0; u < w; ++u) out.ray_a_[u] = -((u - k.cx) / k.fx);
+  for (int u = 0; u < w; ++u) {
+    out.ray_a_[u] = -((u - k.cx) / k.fx);
+    out.ray_a_f_[u] = static_cast<float>(out.ray_a_[u]);
+  }
   for (int v = 0; v < h; ++v) out.ray_b_[v] = -((v - k.cy) / k.fy);
   RasterTarget target;
   target.width = w;
   target.height = h;
   target.ray_a = out.ray_a_.data();
   target.ray_b = out.ray_b_.data();
+  target.ray_a_f = out.ray_a_f_.data();
   target.depth_m = out.exact_m_.data();
   target.label = out.label_.data();
   target.r_wb = pose.q_wb.normalized().toRotationMatrix();
@@ -75,7 +80,7 @@ Status render(const Scene& scene, const CameraIntrinsics& k, const PoseEstimate&
                          out.noise_rows_.data(), out.noise_ints_.data(), out.depth_mm_.data(),
                          kernel);
   // In bands of rows: planes, objects, then the measurement of the rows the band completes,
-  // while the band's depths are still in cache (a whole frame's 3.3 MB of doubles is not:
+  // while the band's depths are still in cache (a whole frame's 1.6 MB of floats is not:
   // measuring after rasterising read it back from memory). Every pixel is the same as drawing
   // the whole image first: the rasterisers' pixels do not depend on the other rows, and the
   // measurer's steps wait for the rows they read.

@@ -41,7 +41,7 @@ Status render(const Scene& scene, const CameraIntrinsics& intrinsics, const Pose
               SimdKernel kernel = SimdKernel::Auto);
 
 // An owned depth image with its ground truth: the exact depth (metres, +inf where nothing was
-// hit) and the id of the primitive each pixel shows (-1: none).
+// hit; held as float, the z-buffer's precision: within 1e-6 relative of the double ray cast) and the id of the primitive each pixel shows (-1: none).
 class DepthImage {
  public:
   DepthImage() = default;
@@ -52,7 +52,7 @@ class DepthImage {
   int height() const { return height_; }
   std::uint16_t depth_mm(int u, int v) const { return depth_mm_[index(u, v)]; }
   std::uint16_t& depth_mm(int u, int v) { return depth_mm_[index(u, v)]; }
-  double exact_depth_m(int u, int v) const { return exact_m_[index(u, v)]; }
+  double exact_depth_m(int u, int v) const { return static_cast<double>(exact_m_[index(u, v)]); }
   int label(int u, int v) const { return label_[index(u, v)]; }
   const std::uint16_t* data() const { return depth_mm_.data(); }
   std::uint16_t* data() { return depth_mm_.data(); }
@@ -68,12 +68,13 @@ class DepthImage {
   int width_ = 0;
   int height_ = 0;
   std::vector<std::uint16_t> depth_mm_;
-  std::vector<double> exact_m_;
+  std::vector<float> exact_m_;
   std::vector<std::int16_t> label_;
   std::vector<std::uint8_t> edge_band_;  // scratch: pixels beside a depth edge
-  std::vector<double> noise_rows_;       // scratch: a row of edge flags (portable kernel)
+  std::vector<float> noise_rows_;        // scratch: a row of edge flags (portable kernel)
   std::vector<std::int32_t> noise_ints_; // scratch: a row of millimetres and one of hit flags
   std::vector<double> ray_a_, ray_b_;     // scratch: per-column and per-row ray directions
+  std::vector<float> ray_a_f_;            // ray_a_ as float
 };
 
 // Renders `scene` into `out` (whose size must be set). InvalidInput, `out` unchanged, when the

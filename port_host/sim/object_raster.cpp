@@ -65,7 +65,9 @@ PixelRect screen_bounds(const Primitive& prim, const Mat3& local_to_w, const Ras
   return PixelRect{lo(u_lo, t.width), hi(u_hi, t.width), lo(v_lo, t.height), hi(v_hi, t.height)};
 }
 
-inline void z_test(double t, int id, std::size_t i, const RasterTarget& target) {
+// The z-buffer holds float: the hit's depth rounded to float is what is compared and stored.
+inline void z_test(double t_exact, int id, std::size_t i, const RasterTarget& target) {
+  const float t = static_cast<float>(t_exact);
   if (t < target.depth_m[i] || (t == target.depth_m[i] && id < target.label[i])) {
     target.depth_m[i] = t;
     target.label[i] = static_cast<std::int16_t>(id);
@@ -104,9 +106,9 @@ bool ellipsoid_row_span(const Vec3& o, double c, const Vec3& s_row, const Vec3& 
 // intersect_ellipsoid, the smaller root above t_min, else the larger one, else no hit (+inf,
 // which no z-test passes: a pixel at +inf is labelled -1). The products and sums in Eigen's
 // order for Vec3 (squaredNorm and dot from the left), so the depths are those of the
-// per-pixel reference, bit for bit.
+// per-pixel reference, bit for bit, before z_test()'s rounding to float.
 void ellipsoid_row(const Vec3& s_row, const Vec3& s1, const Vec3& o, double c, std::int16_t id,
-                   const double* ray_a, int u_lo, int u_hi, double* __restrict depth,
+                   const double* ray_a, int u_lo, int u_hi, float* __restrict depth,
                    std::int16_t* __restrict label) {
   const double sx = s_row.x(), sy = s_row.y(), sz = s_row.z();
   const double ax = s1.x(), ay = s1.y(), az = s1.z();
@@ -121,8 +123,8 @@ void ellipsoid_row(const Vec3& s_row, const Vec3& s1, const Vec3& o, double c, s
     const double t1 = (-qb - sq) / (2.0 * qa), t2 = (-qb + sq) / (2.0 * qa);
     const double t2_hit = t2 > kNearestHitM ? t2 : kNoHit;
     const double t_root = t1 > kNearestHitM ? t1 : t2_hit;
-    const double t = disc < 0.0 ? kNoHit : t_root;
-    const double d = depth[u];
+    const float t = static_cast<float>(disc < 0.0 ? kNoHit : t_root);
+    const float d = depth[u];
     const std::int16_t l = label[u];
     const bool nearer = (t < d) | ((t == d) & (id < l));  // no short circuit: no branch
     depth[u] = nearer ? t : d;

@@ -26,6 +26,8 @@ struct RowPlane {
   double o = 0.0, inv_o = 0.0;
   double w_min = 0.0;                    // |n . d| >= kParallel, as a bound on w
   double g0 = 0.0;                       // n0 + n2 b of the row
+  // The per-pixel depth in float (8 lanes a vector): t = o / (g0 + n1 a), each rounded to float.
+  float o_f = 0.0f, n1_f = 0.0f, g0_f = 0.0f;
   int id = 0;
 };
 
@@ -53,7 +55,7 @@ void raster_planes(const Scene& scene, const RasterTarget& target, SimdKernel ke
   RowPlane chunk[kChunk];
   int n = 0;
   bool first = true;  // the first pass writes every pixel (no separate clearing pass)
-  [[maybe_unused]] const bool wide = use_avx2(kernel);  // four divisions a vector
+  [[maybe_unused]] const bool wide = use_avx2(kernel);  // eight divisions a vector
   auto pass = [&] {
 #if DODGE_SIM_PLANES_AVX2
     if (wide) {
@@ -78,6 +80,8 @@ void raster_planes(const Scene& scene, const RasterTarget& target, SimdKernel ke
     p.n1 = n_c.y();
     p.n2 = n_c.z();
     p.o = o;
+    p.o_f = static_cast<float>(o);
+    p.n1_f = static_cast<float>(p.n1);
     p.inv_o = 1.0 / o;
     p.w_min = kParallel * std::abs(p.inv_o);
     p.id = id;

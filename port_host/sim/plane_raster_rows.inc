@@ -1,6 +1,7 @@
 // The plane rasteriser's row code, included by plane_raster.cpp once per instruction set it
 // dispatches to (portable; AVX2 on x86-64 with GCC, under #pragma GCC target). The same IEEE
-// double operations in every copy, without contraction (-ffp-contract=off): the same image.
+// operations in every copy, without contraction (-ffp-contract=off): the same image. Which plane
+// is nearest over a span: in double; the pixels' depths: in float (the depth buffer's type).
 
 inline double reciprocal_depth(const RowPlane& p, double a) { return (p.g0 + p.n1 * a) * p.inv_o; }
 inline bool valid(const RowPlane& p, double w) { return w >= p.w_min && w < kMaxW; }
@@ -37,8 +38,8 @@ bool nearest_throughout(const RowPlane* planes, int n, int c, double a0, double 
 
 // The first pass over a row (first = true) writes every pixel, later passes merge.
 template <bool first>
-inline void write(const RowPlane& p, double a, int u, double* depth, std::int16_t* label) {
-  const double t = p.o / (p.g0 + p.n1 * a);
+inline void write(const RowPlane& p, float a, int u, float* depth, std::int16_t* label) {
+  const float t = p.o_f / (p.g0_f + p.n1_f * a);
   if (first || t < depth[u]) {
     depth[u] = t;
     label[u] = static_cast<std::int16_t>(p.id);
@@ -46,9 +47,9 @@ inline void write(const RowPlane& p, double a, int u, double* depth, std::int16_
 }
 
 template <bool first>
-inline void write_none(int u0, int u1, double* depth, std::int16_t* label) {
+inline void write_none(int u0, int u1, float* depth, std::int16_t* label) {
   if (!first) return;
-  std::fill(depth + u0, depth + u1 + 1, std::numeric_limits<double>::infinity());
+  std::fill(depth + u0, depth + u1 + 1, std::numeric_limits<float>::infinity());
   std::fill(label + u0, label + u1 + 1, std::int16_t{-1});
 }
 
@@ -56,7 +57,7 @@ inline void write_none(int u0, int u1, double* depth, std::int16_t* label) {
 // in halves (the nearest plane changes at a few columns of a row), pixel by pixel when small.
 template <bool first>
 void raster_span(const RowPlane* planes, int n, int u0, int u1, const double* ray_a,
-                 double* depth, std::int16_t* label) {
+                 const float* ray_a_f, float* depth, std::int16_t* label) {
   if (u1 - u0 >= kMinSpan) {
     const double a0 = ray_a[u0], a1 = ray_a[u1];
     const int c = nearest(planes, n, a0);
@@ -65,18 +66,18 @@ void raster_span(const RowPlane* planes, int n, int u0, int u1, const double* ra
         write_none<first>(u0, u1, depth, label);
         return;
       }
-      for (int u = u0; u <= u1; ++u) write<first>(planes[c], ray_a[u], u, depth, label);
+      for (int u = u0; u <= u1; ++u) write<first>(planes[c], ray_a_f[u], u, depth, label);
       return;
     }
     const int mid = u0 + (u1 - u0) / 2;
-    raster_span<first>(planes, n, u0, mid, ray_a, depth, label);
-    raster_span<first>(planes, n, mid + 1, u1, ray_a, depth, label);
+    raster_span<first>(planes, n, u0, mid, ray_a, ray_a_f, depth, label);
+    raster_span<first>(planes, n, mid + 1, u1, ray_a, ray_a_f, depth, label);
     return;
   }
   for (int u = u0; u <= u1; ++u) {
     const int c = nearest(planes, n, ray_a[u]);
     if (c >= 0)
-      write<first>(planes[c], ray_a[u], u, depth, label);
+      write<first>(planes[c], ray_a_f[u], u, depth, label);
     else
       write_none<first>(u, u, depth, label);
   }
@@ -90,11 +91,15 @@ void raster_chunk(const RowPlane* chunk, int n, const RasterTarget& target) {
   const int v_end = std::min(target.height, target.row_end);
   for (int v = std::max(0, target.row_begin); v < v_end; ++v) {
     const double b = target.ray_b[v];
-    for (int k = 0; k < n; ++k) planes[k].g0 = planes[k].n0 + planes[k].n2 * b;
-    double* depth = target.depth_m + static_cast<std::size_t>(v) * w;
+    for (int k = 0; k < n; ++k) {
+      planes[k].g0 = planes[k].n0 + planes[k].n2 * b;
+      planes[k].g0_f = static_cast<float>(planes[k].g0);
+    }
+    float* depth = target.depth_m + static_cast<std::size_t>(v) * w;
     std::int16_t* label = target.label + static_cast<std::size_t>(v) * w;
     for (int u0 = 0; u0 < w; u0 += kBlock)
-      raster_span<first>(planes, n, u0, std::min(u0 + kBlock, w) - 1, target.ray_a, depth, label);
+      raster_span<first>(planes, n, u0, std::min(u0 + kBlock, w) - 1, target.ray_a, target.ray_a_f,
+                         depth, label);
   }
 }
 

@@ -7,6 +7,7 @@
 
 #include "sim/depth_renderer.hpp"
 #include "sim/pixel_random.hpp"
+#include "sim/ray_intersect.hpp"
 
 using namespace dodge;
 using namespace dodge::sim;
@@ -100,7 +101,7 @@ TEST_CASE("noise: pixel i takes the sequence's value offset + i, across the sequ
   std::mt19937_64 rng(1);
   REQUIRE(render(scene, k, level_camera(), exact, rng, image) == Status::Ok);
   const std::size_t n = static_cast<std::size_t>(w) * h;
-  std::vector<double> z(n);
+  std::vector<float> z(n);
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u) z[static_cast<std::size_t>(v) * w + u] = image.exact_depth_m(u, v);
   DepthNoise noise;
@@ -112,21 +113,66 @@ TEST_CASE("noise: pixel i takes the sequence's value offset + i, across the sequ
   for (SimdKernel kernel : {SimdKernel::Portable, SimdKernel::Avx2}) {
     if (!simd_kernel_available(kernel)) continue;
     std::vector<std::uint8_t> band(n);
-    std::vector<double> rows(static_cast<std::size_t>(w));
+    std::vector<float> rows(static_cast<std::size_t>(w));
     std::vector<std::int32_t> ints(2 * static_cast<std::size_t>(w));
     std::vector<std::uint16_t> mm(n);
     int hits = 0;
     CHECK(measure_depth(z.data(), w, h, noise, k.fx, key, band.data(), rows.data(), ints.data(),
                         mm.data(), hits, kernel) == 0);
+    // The kernels' float expression (the values are multiples of 2^-12: exact in float).
+    const float s_f = static_cast<float>(s);
     long wrong = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      const double x = seq.value(key_offset + static_cast<std::uint32_t>(i));
-      wrong += mm[i] != to_mm(z[i] + s * (z[i] * z[i]) * x);
+      const auto x = static_cast<float>(seq.value(key_offset + static_cast<std::uint32_t>(i)));
+      const float y = (z[i] + s_f * (z[i] * z[i]) * x) * 1000.0f + 0.5f;
+      wrong += mm[i] != static_cast<std::uint16_t>(static_cast<std::int32_t>(y));
     }
     INFO("kernel " << static_cast<int>(kernel));
     CHECK(wrong == 0);
     CHECK(hits == static_cast<int>(n));
   }
+}
+
+TEST_CASE("noise: the float kernels' millimetres are within 1 mm of the double computation", "[property]") {
+  // The depth buffer and the noise arithmetic are float; the model's reference is to_mm(z +
+  // sigma(z) x) in double (z from the double ray cast, x the pixel's sequence value). Both
+  // roundings (the depth to float, the noisy depth's float arithmetic) move a value by far less
+  // than a millimetre, so a pixel may read 1 mm otherwise only when the double value lies within
+  // a few float steps of a half millimetre: here < 0.2 % of the pixels (0.08 % measured at
+  // 9.9 m, where the float step of the millimetres is largest).
+  auto wall_m = GENERATE(0.5, 2.0, 5.0, 9.9);
+  Scene scene;
+  scene.add_plane(Vec3(wall_m, 0, 0), Vec3(1.0, 0.2, 0.1).normalized());  // depth varies
+  PoseEstimate pose = level_camera();
+  DepthNoise noise;
+  noise.enabled = true;
+  noise.dropout_prob = 0.0;
+  noise.edge_dropout_prob = 0.0;
+  DepthImage image(848, 480);
+  std::mt19937_64 rng(31);
+  REQUIRE(render(scene, kK, pose, noise, rng, image) == Status::Ok);
+  const std::uint64_t key = std::mt19937_64(31)();
+  const auto offset = static_cast<std::uint32_t>(key >> (64 - NormalSequence::kLengthBits));
+  const NormalSequence& seq = NormalSequence::instance();
+  const double s = noise.sigma_m(1.0, kK.fx);
+  const Mat3 r = pose.q_wb.toRotationMatrix();
+  const PreparedPrimitive wall = prepare(scene.primitive(0), pose.p_w);
+  long differ = 0, far_off = 0, kept = 0;
+  for (int v = 0; v < 480; ++v)
+    for (int u = 0; u < 848; ++u) {
+      const Vec3 d = r * Vec3(1.0, -(u - kK.cx) / kK.fx, -(v - kK.cy) / kK.fy);
+      const double z = intersect(wall, d, 1e-6);  // double
+      if (!(z >= noise.min_range_m && z <= noise.max_range_m)) continue;
+      ++kept;
+      const double x = seq.value(offset + static_cast<std::uint32_t>(v * 848 + u));
+      const int expected = to_mm(z + s * (z * z) * x), got = image.depth_mm(u, v);
+      differ += got != expected;
+      far_off += std::abs(got - expected) > 1;
+    }
+  INFO("wall at " << wall_m << " m: " << differ << " of " << kept << " pixels differ");
+  CHECK(kept > 848 * 480 / 2);
+  CHECK(far_off == 0);
+  CHECK(differ <= kept / 500);
 }
 
 TEST_CASE("noise: the same seed renders the same image, another seed another one") {
@@ -235,7 +281,11 @@ TEST_CASE("noise: the missing data is exactly the band beside the depth edges") 
       const double z = image.exact_depth_m(u, v);
       const bool hit = std::isfinite(z);
       const bool in_band = band[static_cast<std::size_t>(v) * 848 + u] != 0;
-      const int expected = !hit || in_band || z > noise.max_range_m ? 0 : to_mm(z);
+      // Not dropped: the float depth's millimetres as the float kernels round them (within
+      // 1 mm of to_mm(z); the test above bounds that).
+      const float z_f = static_cast<float>(z);
+      const int mm_f = static_cast<int>(z_f * 1000.0f + 0.5f);
+      const int expected = !hit || in_band || z_f > static_cast<float>(noise.max_range_m) ? 0 : mm_f;
       wrong += image.depth_mm(u, v) != expected;
       dropped += hit && image.depth_mm(u, v) == 0;
     }
@@ -295,12 +345,12 @@ TEST_CASE("noise: every kernel measures the same image, bit for bit, as render()
   const std::uint64_t key = std::mt19937_64(77)();  // render()'s one draw
 
   const std::size_t n = static_cast<std::size_t>(w) * h;
-  std::vector<double> exact(n);
+  std::vector<float> exact(n);
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u) exact[static_cast<std::size_t>(v) * w + u] = image.exact_depth_m(u, v);
   auto measure = [&](SimdKernel kernel, const DepthNoise& nz, int& dropped, int& hits) {
     std::vector<std::uint8_t> band(n);
-    std::vector<double> rows(static_cast<std::size_t>(w));
+    std::vector<float> rows(static_cast<std::size_t>(w));
     std::vector<std::int32_t> ints(2 * static_cast<std::size_t>(w));
     std::vector<std::uint16_t> mm(n);
     dropped = measure_depth(exact.data(), w, h, nz, k.fx, key, band.data(), rows.data(),
@@ -357,14 +407,14 @@ TEST_CASE("noise: measuring in bands of rows gives measure_depth()'s image, what
   std::mt19937_64 rng(5);
   REQUIRE(render(scene, k, level_camera(), noise, rng, image) == Status::Ok);
   const std::size_t n = static_cast<std::size_t>(w) * h;
-  std::vector<double> exact(n);
+  std::vector<float> exact(n);
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u) exact[static_cast<std::size_t>(v) * w + u] = image.exact_depth_m(u, v);
   for (bool enabled : {true, false}) {
     noise.enabled = enabled;
     for (SimdKernel kernel : {SimdKernel::Portable, SimdKernel::Auto}) {
       std::vector<std::uint8_t> band_a(n), band_b(n);
-      std::vector<double> rows_a(w), rows_b(w);
+      std::vector<float> rows_a(w), rows_b(w);
       std::vector<std::int32_t> ints_a(2 * w), ints_b(2 * w);
       std::vector<std::uint16_t> whole(n), banded(n);
       int hits = 0;

@@ -85,7 +85,12 @@ TEST_CASE("renderer: every pixel as casting its ray at every primitive gives", "
     RenderInfo info;
     REQUIRE(render(scene, k, pose, DepthNoise{}, unused, image, info) == Status::Ok);
     const Reference ref = cast_every_ray(scene, k, pose, w, h);
-    int depth_mismatch = 0, label_mismatch = 0, mm_mismatch = 0, hits = 0;
+    // The renderer's depth buffer is float (the planes' per-pixel division too): against the
+    // double ray cast, a relative difference of float rounding amplified by the plane's
+    // grazing angle (|n . d| small against its terms), kRelTol; the millimetres then differ by
+    // at most 1 and only where the double depth lies that close to a half millimetre.
+    constexpr double kRelTol = 2e-6;
+    int depth_mismatch = 0, label_mismatch = 0, mm_mismatch = 0, mm_far = 0, hits = 0;
     double worst = 0.0;
     for (int v = 0; v < h; ++v)
       for (int u = 0; u < w; ++u) {
@@ -93,17 +98,21 @@ TEST_CASE("renderer: every pixel as casting its ray at every primitive gives", "
         const double a = image.exact_depth_m(u, v), b = ref.depth[i];
         hits += std::isfinite(b) ? 1 : 0;
         const double diff = std::isinf(a) && std::isinf(b) ? 0.0 : std::abs(a - b);
-        worst = std::max(worst, diff);
-        // Rounding differs in the last bits only (the same formulas, grouped otherwise).
-        if (!(diff <= 1e-9 * std::max(1.0, b))) ++depth_mismatch;
+        const double rel = diff / std::max(1.0, b);
+        worst = std::max(worst, rel);
+        if (!(rel <= kRelTol)) ++depth_mismatch;
         // At equal depth (two surfaces meeting) either id may win by rounding.
-        if (image.label(u, v) != ref.label[i] && !(diff <= 1e-9)) ++label_mismatch;
-        if (image.depth_mm(u, v) != lround_mm(b)) ++mm_mismatch;
+        if (image.label(u, v) != ref.label[i] && !(rel <= kRelTol)) ++label_mismatch;
+        const int mm_diff = std::abs(int{image.depth_mm(u, v)} - int{lround_mm(b)});
+        mm_mismatch += mm_diff != 0;
+        mm_far += mm_diff > 1;
       }
-    INFO("trial " << trial << " worst depth difference " << worst << " m");
+    INFO("trial " << trial << " worst relative depth difference " << worst << ", "
+                  << mm_mismatch << " of " << hits << " hits 1 mm off");
     CHECK(depth_mismatch == 0);
     CHECK(label_mismatch == 0);
-    CHECK(mm_mismatch <= 2);  // only a depth within 1e-9 m of a half millimetre can round otherwise
+    CHECK(mm_far == 0);
+    CHECK(mm_mismatch <= hits / 500);
     CHECK(info.pixels_hit == hits);
   }
 }

@@ -2,7 +2,7 @@
 // Which code the renderer's pixel loops run: Portable C++ (SSE2 on x86-64, NEON on aarch64), or
 // on an x86-64 CPU with AVX2 the same source built for AVX2 (depth_noise_rows.inc,
 // plane_raster_rows.inc). Every kernel renders the same image, bit for bit (tests/sim): integer
-// hashing, table lookups and IEEE double operations without contraction (-ffp-contract=off) or
+// hashing, table lookups and IEEE float / double operations without contraction (-ffp-contract=off) or
 // reassociation. Auto takes AVX2 where the CPU has it; a kernel the CPU lacks runs as Portable.
 namespace dodge::sim {
 

@@ -46,6 +46,16 @@ DODGE_NOISE_TARGET void mark_row_edges(const float* depth, int w, int h, int v,
   (void)edge_scratch;
   if (has_below) {
     const __m256 ratio8 = _mm256_set1_ps(ratio);
+    // Sixteen pixels a test, then eight.
+    for (; u + 17 <= w; u += 16) {  // row[u + 16] is the last right neighbour read
+      const __m256 a0 = _mm256_loadu_ps(row + u), a1 = _mm256_loadu_ps(row + u + 8);
+      const int right = edge_mask(a0, _mm256_loadu_ps(row + u + 1), ratio8) |
+                        (edge_mask(a1, _mm256_loadu_ps(row + u + 9), ratio8) << 8);
+      const int down = edge_mask(a0, _mm256_loadu_ps(below + u), ratio8) |
+                       (edge_mask(a1, _mm256_loadu_ps(below + u + 8), ratio8) << 8);
+      if ((right | down) == 0) continue;
+      for (int l = 0; l < 16; ++l) mark_pixel(u + l, (right >> l) & 1, (down >> l) & 1);
+    }
     for (; u + 9 <= w; u += 8) {  // row[u + 8] is the last right neighbour read
       const __m256 a = _mm256_loadu_ps(row + u);
       const int right = edge_mask(a, _mm256_loadu_ps(row + u + 1), ratio8);
@@ -221,8 +231,16 @@ DODGE_NOISE_TARGET int measure_row(const float* exact_m, std::uint8_t* band, int
   }
   int dropped = hit - kept;  // the hits out of range
   auto kept_pixel = [&](int k) { return z[k] >= z_min && z[k] <= z_max; };
-  // Edge dropouts: band pixels, eight bytes at a time (zero but beside edges).
+  // Edge dropouts: band pixels, 32 then eight bytes at a time (zero but beside edges).
   for (int k = 0; k < w; ++k) {
+    if ((k & 31) == 0 && k + 32 <= w) {
+      std::uint64_t words[4];
+      std::memcpy(words, b + k, sizeof words);
+      if ((words[0] | words[1] | words[2] | words[3]) == 0) {
+        k += 31;
+        continue;
+      }
+    }
     if ((k & 7) == 0 && k + 8 <= w) {
       std::uint64_t word;
       std::memcpy(&word, b + k, sizeof word);

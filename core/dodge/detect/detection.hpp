@@ -9,7 +9,7 @@ namespace dodge {
 // Which sides of a box are not the obstacle's own edge: the image border (left, right, top,
 // bottom) or the U-depth map's range limit (near, far) cut the obstacle there, so its extent
 // along that axis is a lower bound and its centre is the visible part's. One record of the cut
-// for every consumer (the tracker's measurement model, track/cut_box.hpp).
+// for every consumer (the tracker's measurement model: kalman.cpp bound_cut_sizes).
 struct BoxCut {
   bool left = false, right = false;  // u_left / u_right within the border margin
   bool top = false, bottom = false;  // v_top / v_bottom within the border margin

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "dodge/track/kalman.hpp"
+#include "dodge/track/manoeuvre.hpp"
 
 namespace dodge {
 
@@ -29,8 +30,11 @@ Status predict_obstacle(const Track& track, double t0_s, int num_stages, double 
   TrackVector x = track.x;
   TrackCovariance P = track.P;
   const double lead = t0_s - track.t_s;
+  // The track's own motion model: a manoeuvring track is predicted with the manoeuvre noise,
+  // as the tracker predicts it (manoeuvre.hpp; the same as the default when detection is off).
+  const double sigma_accel_xy = sigma_accel_xy_of(track, params);
   if (lead > 0.0) {
-    kalman_predict(lead, params, x, P);
+    kalman_predict(lead, params, sigma_accel_xy, x, P);
   } else {
     x.segment<3>(kTrackP) += lead * x.segment<3>(kTrackV);  // MPC slightly behind the frame
   }
@@ -65,7 +69,7 @@ Status predict_obstacle(const Track& track, double t0_s, int num_stages, double 
       out.sigma_p_w[k + 1] = out.sigma_p_w[k] + sigma_v * dt2;  // eq. 8 with erratum 2
     } else {
       const double tau = (k + 1) * dt_s;
-      const TrackCovariance q = process_noise(tau, params);
+      const TrackCovariance q = process_noise(tau, params, sigma_accel_xy);
       out.sigma_p_w[k + 1] = sigma_p + tau * (sigma_pv + sigma_pv.transpose()) +
                              tau * tau * sigma_v + q.block<3, 3>(kTrackP, kTrackP);
     }

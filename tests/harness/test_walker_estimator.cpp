@@ -16,6 +16,7 @@ WalkerSpec back_and_forth() {
   WalkerSpec w;
   w.waypoints = {Vec3(0, -2, 0.9), Vec3(0, 2, 0.9)};
   w.speed_mps = 1.0;
+  w.turn_accel_mps2 = 0.0;  // the idealised walker: exact constant-speed positions below
   return w;
 }
 }  // namespace
@@ -47,10 +48,55 @@ TEST_CASE("a walker on a polygon closes the loop", "[walker]") {
   WalkerSpec spec;
   spec.waypoints = {Vec3(0, 0, 1), Vec3(3, 0, 1), Vec3(3, 4, 1)};  // 3 + 4 + 5 = 12 m
   spec.speed_mps = 2.0;
+  spec.turn_accel_mps2 = 0.0;
   const Walker w(spec);
   CHECK(w.state_at(2.5).center.isApprox(Vec3(3, 2, 1)));
   CHECK(w.state_at(5.0).center.isApprox(Vec3(3 - 0.6 * 3, 4 - 0.8 * 3, 1)));
   CHECK(w.state_at(6.0).center.isApprox(Vec3(0, 0, 1), 1e-9));
+}
+
+TEST_CASE("a walker with a turning acceleration stops at each waypoint and starts again",
+          "[walker]") {
+  WalkerSpec spec = back_and_forth();  // 4 m legs at 1 m/s
+  spec.turn_accel_mps2 = 0.5;          // ramps of 2 s over 1 m: a leg takes 2 + 2 + 2 = 6 s
+  const Walker w(spec);
+  CHECK(w.path_duration_s() == Approx(12.0));
+  // Speeding up: s = a t^2 / 2, v = a t.
+  CHECK(w.state_at(1.0).center.isApprox(Vec3(0, -2 + 0.25, 0.9)));
+  CHECK(w.state_at(1.0).velocity.isApprox(Vec3(0, 0.5, 0)));
+  // Cruising, then braking to a stand exactly at the far waypoint.
+  CHECK(w.state_at(3.0).center.isApprox(Vec3(0, 0, 0.9)));
+  CHECK(w.state_at(3.0).velocity.isApprox(Vec3(0, 1, 0)));
+  CHECK(w.state_at(5.0).center.isApprox(Vec3(0, 2 - 0.25, 0.9)));
+  CHECK(w.state_at(5.0).velocity.isApprox(Vec3(0, 0.5, 0)));
+  CHECK(w.state_at(6.0).center.isApprox(Vec3(0, 2, 0.9)));
+  CHECK(w.state_at(6.0).velocity.norm() == Approx(0.0).margin(1e-12));
+  // Back the other way; one lap later the same state.
+  CHECK(w.state_at(7.0).velocity.isApprox(Vec3(0, -0.5, 0)));
+  CHECK(w.state_at(13.0).center.isApprox(w.state_at(1.0).center));
+}
+
+TEST_CASE("a walker's velocity is continuous and integrates to its position", "[walker]") {
+  for (const double accel : {0.3, 1.5, 3.0}) {  // 0.3: 4 m legs too short to reach 1.2 m/s
+    WalkerSpec spec = back_and_forth();
+    spec.turn_accel_mps2 = accel;
+    spec.start_delay_s = 0.5;
+    spec.speed_mps = 1.2;
+    const Walker w(spec);
+    const double dt = 1e-3;
+    Vec3 integrated = w.state_at(0.0).center;
+    double max_speed = 0.0, max_jump = 0.0;
+    for (int k = 0; k < 20000; ++k) {  // 20 s: several laps
+      const WalkerState a = w.state_at(k * dt), b = w.state_at((k + 1) * dt);
+      integrated += 0.5 * (a.velocity + b.velocity) * dt;  // trapezoid rule
+      max_speed = std::max(max_speed, a.velocity.norm());
+      max_jump = std::max(max_jump, (b.velocity - a.velocity).norm());
+    }
+    INFO("turn_accel_mps2 " << accel);
+    CHECK((integrated - w.state_at(20000 * dt).center).norm() < 1e-6);
+    CHECK(max_speed <= 1.2 + 1e-12);
+    CHECK(max_jump <= accel * dt * (1 + 1e-9));  // never faster than the acceleration
+  }
 }
 
 TEST_CASE("walker specs are validated", "[walker]") {
@@ -59,6 +105,8 @@ TEST_CASE("walker specs are validated", "[walker]") {
   SECTION("zero speed") { spec.speed_mps = 0.0; }
   SECTION("negative semi-axis") { spec.semi_axes.z() = -1.0; }
   SECTION("negative delay") { spec.start_delay_s = -1.0; }
+  SECTION("negative acceleration") { spec.turn_accel_mps2 = -1.0; }
+  SECTION("non-finite acceleration") { spec.turn_accel_mps2 = std::nan(""); }
   CHECK_THROWS_AS(Walker(spec), std::invalid_argument);
 }
 

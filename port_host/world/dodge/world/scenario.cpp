@@ -67,10 +67,12 @@ WalkerSpec read_walker(MapReader r) {
   w.semi_axes = r.vec3("semi_axes", w.semi_axes);
   w.loop = r.boolean("loop", w.loop);
   w.start_delay_s = r.number("start_delay_s", w.start_delay_s);
+  w.turn_accel_mps2 = r.number("turn_accel_mps2", w.turn_accel_mps2);
   r.require(!w.waypoints.empty(), "waypoints", "needs at least one waypoint");
   r.require(w.speed_mps > 0.0, "speed_mps", "must be > 0");
   r.require((w.semi_axes.array() > 0.0).all(), "semi_axes", "every semi-axis must be > 0");
   r.require(w.start_delay_s >= 0.0, "start_delay_s", "must be >= 0");
+  r.require(w.turn_accel_mps2 >= 0.0, "turn_accel_mps2", "must be >= 0 (0: instant turns)");
   r.finish();
   return w;
 }

@@ -59,8 +59,9 @@ TEST_CASE("a nominal step reports its QP, slacks and margins", "[plan]") {
     REQUIRE_FALSE(info.fallback);
     REQUIRE(info.qp_status == qp::QpStatus::Solved);
     REQUIRE(info.sqp_iterations == 1);
-    REQUIRE(info.qp_variables == 4 * 25 + 1 + 1);
-    REQUIRE(info.qp_rows == 25 * (1 + 6 + 5));  // chance, 4 speed facets vz pz, FOV
+    REQUIRE(info.qp_variables == 4 * 25 + 1 + 1 + 1);  // chance, FOV and braking slacks
+    REQUIRE(info.qp_rows == 25 * (1 + 6 + 1 + 5));  // chance, 4 speed facets vz pz, braking, FOV
+    REQUIRE(info.max_braking_slack >= 0.0);
     REQUIRE(info.max_obstacle_slack >= 0.0);
     REQUIRE(info.fov_slack >= 0.0);
     REQUIRE(std::isfinite(info.min_chance_margin));
@@ -234,6 +235,10 @@ TEST_CASE("extra SQP iterations converge: the step shrinks to the tolerance", "[
   MpcParams p;
   p.max_sqp_iterations = 50;
   p.sqp_step_tolerance = 1e-9;
+  // The braking rows hold their gate at the linearisation (braking_constraint.hpp): not a
+  // smooth NLP constraint, so the iterated SQP need not settle with them; RTI (the default,
+  // one iteration) is what they are for.
+  p.braking.enabled = false;
   auto mpc = std::make_unique<CcMpc>(p);
   MavState s = test::hover_state(Vec3(0.0, 0.0, 1.5));
   s.x[kVx] = 1.0;
@@ -401,4 +406,35 @@ TEST_CASE("the merit is the objective at the smallest feasible slacks plus nu ti
   CHECK(m.state_violation == Approx(violation).epsilon(1e-9));
   CHECK(m.objective == Approx(mpc_objective(pb, p, x, us, m.slacks, 2)).epsilon(1e-14));
   CHECK(m.merit == Approx(m.objective + nu * violation).epsilon(1e-14));
+}
+
+TEST_CASE("a speed above the limit is shed, not held by the state-row relaxation", "[plan]") {
+  // The MAV starts at 3 m/s under a 2.4 m/s limit, the goal 40 m ahead (the plan wants all the
+  // speed it may have). The rows the free response violates are widened so the QP stays
+  // feasible; widened to the free response (the last plan repeated) they let the excess decay
+  // only slowly (still over the limit after 1.2 s), widened to a braking sequence's response
+  // the MAV is back at the limit.
+  auto final_speed = [](bool to_braking) {
+    MpcParams p;
+    p.limits.max_vxy_mps = 2.4;
+    p.relax_state_rows_to_braking = to_braking;
+    auto mpc = std::make_unique<CcMpc>(p);
+    MavState s = test::hover_state(Vec3(0.0, 0.0, 1.5));
+    s.x[kVx] = 3.0;
+    s.x[kTheta] = std::atan(p.model.k_drag_x * 3.0 / p.model.gravity);  // holding 3 m/s
+    Goal g;
+    g.p_w = Vec3(40.0, 0.0, 1.5);
+    for (int i = 0; i < 20; ++i) {
+      s.t_s = i * p.dt_s;
+      InputVector u;
+      REQUIRE(mpc->step(s, g, {}, &u) == Status::Ok);
+      s.x = rk4_step(s.x, u, p.dt_s, 6, p.model);
+    }
+    return s.x.segment<2>(kVx).norm();
+  };
+  const double held = final_speed(false), shed = final_speed(true);
+  const double facet = speed_polygon_bound(2.4);  // the polygon's limit straight ahead
+  CAPTURE(held, shed, facet);
+  REQUIRE(held > facet + 0.1);
+  REQUIRE(shed <= facet + 1e-3);
 }

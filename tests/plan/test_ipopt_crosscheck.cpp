@@ -411,6 +411,9 @@ MpcParams converged_sqp_params() {
   MpcParams params;
   params.max_sqp_iterations = 300;
   params.sqp_step_tolerance = 1e-10;
+  // The NLP modelled here is the paper's (chance, FOV, state rows): the braking rows of
+  // braking_constraint.hpp, whose gate is held at the linearisation, are not in it.
+  params.braking.enabled = false;
   return params;
 }
 

@@ -84,6 +84,10 @@ Status validate(const MpcParams& p) {
   if (!nonnegative_finite(p.yaw_reference_min_speed_mps) ||
       !nonnegative_finite(p.yaw_reference_min_goal_distance_m))
     return Status::InvalidInput;
+  const BrakingParams& b = p.braking;
+  if (!positive_finite(b.deceleration_fraction) || !nonnegative_finite(b.reaction_time_s) ||
+      !nonnegative_finite(b.margin_m) || !(std::isfinite(b.gate_miss_q) && b.gate_miss_q >= 1.0))
+    return Status::InvalidInput;
   if (p.max_sqp_iterations < 1 || !nonnegative_finite(p.sqp_step_tolerance) ||
       p.qp_max_iterations < 1)
     return Status::InvalidInput;
@@ -160,6 +164,9 @@ void CcMpc::setup_problem(const MavState& latest, const Goal& goal,
     }
     dst.logistic_radius_m =
         src.semi_axes.maxCoeff() + params_.mav_radius_m + params_.weights.collision_margin_m;
+    dst.v_w = src.v_w;
+    dst.braking = params_.braking.enabled && (src.dynamic || !params_.braking.dynamic_only) &&
+                  !(src.coasting && params_.braking.skip_coasting);
   }
   // Eq. 18 along the shifted last plan, from the estimator's Gamma0.
   StateCovariance gamma = latest.gamma;
@@ -239,9 +246,13 @@ void CcMpc::shift_warm_start() {
       if (last_obstacle_ids_[p] == obstacle_ids_[o]) match = p;
     if (match < 0) continue;
     warm_.bounds[now.slack_obstacle + o] = last_active_.bounds[old.slack_obstacle + match];
-    for (int k = 0; k < n; ++k)
+    warm_.bounds[now.slack_braking + o] = last_active_.bounds[old.slack_braking + match];
+    for (int k = 0; k < n; ++k) {
       warm_.rows[now.chance_row + k * now.num_obstacles + o] =
           last_active_.rows[old.chance_row + from_stage(k) * old.num_obstacles + match];
+      warm_.rows[now.braking_row + k * now.num_obstacles + o] =
+          last_active_.rows[old.braking_row + from_stage(k) * old.num_obstacles + match];
+    }
   }
   warm_.bounds[now.slack_fov] = last_active_.bounds[old.slack_fov];
   for (int k = 0; k < n; ++k)
@@ -258,7 +269,14 @@ void CcMpc::shift_warm_start() {
 bool CcMpc::solve_iteration(const MavState& state, bool first, bool globalise) {
   StateVector dx0 = state.x - lin_.x[0];
   dx0[kPsi] = angle_difference(state.x[kPsi], lin_.x[0][kPsi]);
-  embed_initial_state(&problem_, lin_, dx0, first, &cqp_);
+  const InputVector* recovery = nullptr;
+  if (first && params_.relax_state_rows_to_braking) {
+    // Held for the horizon: a constant braking command (fallback.hpp), within the input bounds.
+    const InputVector brake = braking_command(state.x, params_.limits);
+    for (int k = 0; k < lin_.num_stages; ++k) recovery_inputs_[k] = brake;
+    recovery = recovery_inputs_;
+  }
+  embed_initial_state(&problem_, lin_, dx0, first, &cqp_, recovery);
   const qp::QpStatus qs = solver_.solve(cqp_.qp, &warm_);
   ++info_.sqp_iterations;
   info_.qp_iterations += solver_.info().iterations;
@@ -284,7 +302,7 @@ bool CcMpc::solve_iteration(const MavState& state, bool first, bool globalise) {
     // The QP keeps u within bounds up to its tolerance; the clamp makes it exact.
     candidate_.u[k] = clamp_command(lin_.u[k] + du, params_.limits);
   }
-  for (int s = 0; s <= layout.num_obstacles; ++s)
+  for (int s = 0; s < num_slacks(layout); ++s)
     candidate_slack_[s] = std::fmax(0.0, z(layout.slack_obstacle + s));
   candidate_.x[0] = state.x;
   roll_out(params_, n, candidate_.u, candidate_.x);
@@ -311,7 +329,7 @@ bool CcMpc::line_search(const MavState& state, bool first) {
     roll_out(params_, n, candidate_.u, candidate_.x);
   }
   // nu above the state rows' multipliers makes the QP step a descent direction of M.
-  for (int r = layout.state_row; r < layout.fov_row; ++r)
+  for (int r = layout.state_row; r < layout.braking_row; ++r)
     merit_penalty_ = std::fmax(merit_penalty_, 2.0 * std::fabs(sol.y_rows(r)));
   info_.merit_penalty = merit_penalty_;
   const MeritValue now =
@@ -321,7 +339,7 @@ bool CcMpc::line_search(const MavState& state, bool first) {
   double slope = -merit_penalty_ * now.state_violation;
   for (int i = 0; i < layout.num_inputs; ++i) slope += cqp_.qp.g(i) * z(i);
   const MpcWeights& w = params_.weights;
-  for (int s = 0; s <= layout.num_obstacles; ++s)
+  for (int s = 0; s < num_slacks(layout); ++s)
     slope += (w.slack_l1 + 2.0 * w.slack_quadratic * now.slacks[s]) *
              (std::fmax(0.0, z(layout.slack_obstacle + s)) - now.slacks[s]);
   trial_.num_stages = n;
@@ -338,7 +356,7 @@ bool CcMpc::line_search(const MavState& state, bool first) {
         evaluate_merit(problem_, params_, layout, trial_.x, trial_.u, merit_penalty_);
     if (m.merit <= now.merit + kArmijo * alpha * slope + kRoundOff * (1.0 + std::fabs(now.merit))) {
       candidate_ = trial_;
-      for (int s = 0; s <= layout.num_obstacles; ++s) candidate_slack_[s] = m.slacks[s];
+      for (int s = 0; s < num_slacks(layout); ++s) candidate_slack_[s] = m.slacks[s];
       info_.step_length = alpha;
       return true;
     }
@@ -350,7 +368,7 @@ bool CcMpc::line_search(const MavState& state, bool first) {
   roll_out(params_, n, candidate_.u, candidate_.x);
   const MeritValue full =
       evaluate_merit(problem_, params_, layout, candidate_.x, candidate_.u, merit_penalty_);
-  for (int s = 0; s <= layout.num_obstacles; ++s) candidate_slack_[s] = full.slacks[s];
+  for (int s = 0; s < num_slacks(layout); ++s) candidate_slack_[s] = full.slacks[s];
   info_.step_length = 1.0;
   return true;
 }
@@ -373,11 +391,15 @@ void CcMpc::finish_success(const MavState& state) {
   info_.plan_age = 0;
   info_.relaxed_state_rows = cqp_.relaxed_state_rows;
   info_.objective = mpc_objective(problem_, params_, plan_.x, plan_.u, candidate_slack_,
-                                  layout.num_obstacles + 1);
+                                  num_slacks(layout));
   info_.max_obstacle_slack = 0.0;
   for (int o = 0; o < layout.num_obstacles; ++o)
     info_.max_obstacle_slack = std::fmax(info_.max_obstacle_slack, candidate_slack_[o]);
   info_.fov_slack = candidate_slack_[layout.num_obstacles];
+  info_.max_braking_slack = 0.0;
+  for (int o = 0; o < layout.num_obstacles; ++o)
+    info_.max_braking_slack =
+        std::fmax(info_.max_braking_slack, candidate_slack_[layout.num_obstacles + 1 + o]);
   // Margins of the nonlinear constraints along the plan actually returned.
   double chance = INFINITY, fov = INFINITY, state_violation = 0.0;
   for (int k = 1; k <= n; ++k) {

@@ -57,6 +57,7 @@ struct MpcInfo {
   double merit_penalty = 0.0;  // nu of merit.hpp in the last line search (0: none ran)
   double max_obstacle_slack = 0.0;  // slack used by the chance rows (q-space units)
   double fov_slack = 0.0;           // slack used by the FOV rows, metres
+  double max_braking_slack = 0.0;   // slack used by the braking rows, metres
   double min_chance_margin = 0.0;   // min over obstacles and stages of g (erratum 3) on the plan
   double min_fov_margin = 0.0;      // min over stages of the FOV margin on the plan, metres
   double max_state_violation = 0.0; // of the velocity / workspace bounds on the plan
@@ -65,7 +66,8 @@ struct MpcInfo {
 };
 
 // Validates the parameters CcMpc accepts: stages within capacity, positive dt, input weights
-// > 0 (strict convexity), 0 < delta < 0.5, positive limits, tilt <= 30 deg, FOV angles in (0, 90).
+// > 0 (strict convexity), 0 < delta < 0.5, positive limits, tilt <= 30 deg, FOV angles in (0, 90),
+// a positive braking deceleration and a braking gate >= 1.
 Status validate(const MpcParams& params);
 // Finite values, num_stages >= N and dt equal to the MPC's, positive semi-axes, SPD covariances.
 Status validate_obstacles(const PredictedObstacleList& obstacles, const MpcParams& params);
@@ -134,11 +136,12 @@ class CcMpc {
   int last_obstacle_ids_[kMaxMpcObstacles] = {};
   int obstacle_ids_[kMaxMpcObstacles] = {};
 
+  InputVector recovery_inputs_[kMaxHorizon];  // the braking sequence of the state-row relaxation
   MpcPlan plan_;
   MpcPlan candidate_;          // the SQP's iterate
   MpcPlan trial_;              // the line search's trial point
   double merit_penalty_ = 0.0; // nu of merit.hpp, non-decreasing within a step
-  double candidate_slack_[kMaxMpcObstacles + 1] = {};
+  double candidate_slack_[kMaxSlacks] = {};  // chance, FOV, braking (QpLayout order)
   bool plan_valid_ = false;
   int plan_age_ = 0;
   double psi_bar_prev_[kMaxHorizon + 1] = {};

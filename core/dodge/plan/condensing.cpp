@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "dodge/plan/braking_constraint.hpp"
 #include "dodge/plan/chance_constraint.hpp"
 #include "dodge/plan/speed_polygon.hpp"
 #include "dodge/plan/stage_cost.hpp"
@@ -21,7 +22,8 @@ QpLayout make_layout(const MpcParams& params, int num_stages, int num_obstacles)
   l.num_inputs = kInputDim * num_stages;
   l.slack_obstacle = l.num_inputs;
   l.slack_fov = l.num_inputs + num_obstacles;
-  l.num_vars = l.slack_fov + 1;
+  l.slack_braking = l.slack_fov + 1;
+  l.num_vars = l.slack_braking + num_obstacles;
   int s = 0;
   auto single = [&l](int row, int index, double lo, double hi) {
     l.state_index[row] = index;
@@ -52,7 +54,8 @@ QpLayout make_layout(const MpcParams& params, int num_stages, int num_obstacles)
   l.state_rows_per_stage = s;
   l.chance_row = 0;
   l.state_row = num_obstacles * num_stages;
-  l.fov_row = l.state_row + s * num_stages;
+  l.braking_row = l.state_row + s * num_stages;
+  l.fov_row = l.braking_row + num_obstacles * num_stages;
   l.num_rows = l.fov_row + (params.fov.enabled ? kNumFovPlanes * num_stages : 0);
   return l;
 }
@@ -163,6 +166,35 @@ void condense(const MpcProblem& problem, const MpcParams& params, const Lineariz
       out->u_base(r) = kInfinity;
     }
   }
+  // Braking rows (braking_constraint.hpp) linearised about the nominal (p_k, v_k):
+  //   h + dh/dp dp_k + dh/dv dv_k + b_o >= 0; free (no coefficients, no bounds) where the gate
+  //   is 0 or the obstacle is not braked for.
+  const double decel = braking_deceleration(params);
+  for (int k = 1; k <= n_stages; ++k) {
+    const int cols = kInputDim * k;
+    const Vec3 p = lin.x[k].segment<3>(kPx);
+    const Vec3 v = lin.x[k].segment<3>(kVx);
+    for (int o = 0; o < layout.num_obstacles; ++o) {
+      const MpcObstacleStages& ob = problem.obstacles[o];
+      const int r = layout.braking_row + (k - 1) * layout.num_obstacles + o;
+      auto row = qp.C.row(r);
+      row.head(nv).setZero();
+      out->row_dx0.row(r).setZero();
+      out->l_base(r) = -kInfinity;
+      out->u_base(r) = kInfinity;
+      if (!ob.braking) continue;
+      const BrakingConstraintValue bc = evaluate_braking_constraint(
+          p, v, ob.p_w[k], ob.v_w, ob.sqrt_shape[k], params.braking, decel);
+      if (!(bc.gate > 0.0)) continue;
+      row.head(cols).noalias() =
+          bc.gradient_p.transpose() * lin.dx_du[k].topRows<3>().leftCols(cols) +
+          bc.gradient_v.transpose() * lin.dx_du[k].middleRows<3>(kVx).leftCols(cols);
+      row(layout.slack_braking + o) = 1.0;
+      out->row_dx0.row(r).noalias() = bc.gradient_p.transpose() * lin.dx_dx0[k].topRows<3>() +
+                                      bc.gradient_v.transpose() * lin.dx_dx0[k].middleRows<3>(kVx);
+      out->l_base(r) = -bc.h;
+    }
+  }
   // State rows: speed polygon, vertical speed, altitude and the workspace box, l <= a·x_k <= u.
   for (int k = 1; k <= n_stages; ++k) {
     const int cols = kInputDim * k;
@@ -187,13 +219,14 @@ void condense(const MpcProblem& problem, const MpcParams& params, const Lineariz
 }
 
 void embed_initial_state(MpcProblem* problem_io, const Linearization& lin,
-                         const StateVector& dx0, bool relax_state_bounds, CondensedQp* out) {
+                         const StateVector& dx0, bool relax_state_bounds, CondensedQp* out,
+                         const InputVector* recovery_inputs) {
   const MpcProblem& problem = *problem_io;
   const QpLayout& layout = out->layout;
   const int nv = layout.num_vars;
   MpcQpData& qp = out->qp;
   qp.g.head(nv).noalias() = out->g_base.head(nv) + out->g_dx0.topRows(nv) * dx0;
-  const int n_lin_rows = layout.fov_row;  // chance + state rows
+  const int n_lin_rows = layout.fov_row;  // chance, state and braking rows
   if (n_lin_rows > 0) {
     Eigen::Matrix<double, kMaxQpRows, 1>& l = qp.l;
     Eigen::Matrix<double, kMaxQpRows, 1>& u = qp.u;
@@ -204,18 +237,36 @@ void embed_initial_state(MpcProblem* problem_io, const Linearization& lin,
     }
   }
   if (relax_state_bounds) {
+    // The reference point the widened rows must admit: dU = 0 (the free response), or, when a
+    // recovery sequence is given and the free response violates a row, that sequence's dU.
+    // Why not always the free response: it repeats the last plan's inputs, so a speed above
+    // the limit (a disturbance, an estimate jump) is held, the rows are widened to it and the
+    // next plan keeps it, step after step (the MAV cruised at 3 m/s under a 2.4 m/s limit).
+    // Widened to a braking sequence's response instead, the rows are still feasible (at its
+    // dU) but make every plan shed the excess as fast as braking does.
+    bool free_violates = false;
+    for (int r = layout.state_row; r < layout.braking_row; ++r)
+      if (qp.l(r) > 0.0 || qp.u(r) < 0.0) free_violates = true;
+    const bool use_recovery = free_violates && recovery_inputs != nullptr;
+    Eigen::Matrix<double, kMaxInputVars, 1> du_ref = Eigen::Matrix<double, kMaxInputVars, 1>::Zero();
+    if (use_recovery)
+      for (int k = 0; k < layout.num_stages; ++k)
+        du_ref.segment<kInputDim>(kInputDim * k) = recovery_inputs[k] - lin.u[k];
     int relaxed = 0;
-    for (int r = layout.state_row; r < layout.fov_row; ++r) {
+    for (int r = layout.state_row; r < layout.braking_row; ++r) {
       const int k = 1 + (r - layout.state_row) / layout.state_rows_per_stage;
       const int s = (r - layout.state_row) % layout.state_rows_per_stage;
-      if (qp.l(r) > 0.0) {
-        problem_io->state_min[k][s] -= qp.l(r);
-        qp.l(r) = 0.0;
+      const int cols = kInputDim * k;
+      const double at_ref =
+          use_recovery ? qp.C.row(r).head(cols).dot(du_ref.head(cols)) : 0.0;
+      if (qp.l(r) > at_ref) {
+        problem_io->state_min[k][s] -= qp.l(r) - at_ref;
+        qp.l(r) = at_ref;
         ++relaxed;
       }
-      if (qp.u(r) < 0.0) {
-        problem_io->state_max[k][s] -= qp.u(r);
-        qp.u(r) = 0.0;
+      if (qp.u(r) < at_ref) {
+        problem_io->state_max[k][s] -= qp.u(r) - at_ref;
+        qp.u(r) = at_ref;
         ++relaxed;
       }
     }

@@ -5,10 +5,12 @@
 // state (preparation); embed_initial_state() adds the state's deviation dx0 from the
 // linearisation point and builds the FOV rows from the pose (feedback).
 //
-// Variables z = [du_0 .. du_{N-1} | s_1 .. s_K | s_fov]: one slack per obstacle and one for the
-// FOV, each shared by all stages (erratum 7: L1 + small quadratic penalty).
+// Variables z = [du_0 .. du_{N-1} | s_1 .. s_K | s_fov | b_1 .. b_K]: one chance slack per
+// obstacle, one for the FOV and one braking slack per obstacle, each shared by all stages
+// (erratum 7: L1 + small quadratic penalty).
 // Rows, grouped: chance (stage-major, K per stage), state (horizontal speed polygon, vertical
-// speed, then the finite sides of the workspace box, per stage), FOV (5 per stage).
+// speed, then the finite sides of the workspace box, per stage), braking (stage-major, K per
+// stage; free rows where braking_constraint.hpp's gate is 0), FOV (5 per stage).
 #include <Eigen/Core>
 
 #include "dodge/plan/linearization.hpp"
@@ -24,10 +26,11 @@ struct QpLayout {
   int num_stages = 0;
   int num_obstacles = 0;
   int num_inputs = 0;      // 4N
-  int num_vars = 0;        // 4N + K + 1
+  int num_vars = 0;        // 4N + 2K + 1
   int slack_obstacle = 0;  // index of s_1
   int slack_fov = 0;
-  int chance_row = 0, state_row = 0, fov_row = 0, num_rows = 0;
+  int slack_braking = 0;   // index of b_1
+  int chance_row = 0, state_row = 0, braking_row = 0, fov_row = 0, num_rows = 0;
   int state_rows_per_stage = 0;
   // State row s bounds state_weight[s] · x[state_index[s]] + state_weight_b[s] · x[state_index_b[s]]
   // (the second term only in the horizontal speed rows; weight 0 elsewhere).
@@ -38,6 +41,9 @@ struct QpLayout {
   double state_min[kStateRowsPerStage] = {};
   double state_max[kStateRowsPerStage] = {};
 };
+
+// The QP's slack variables, from slack_obstacle on: K chance, 1 FOV, K braking.
+inline int num_slacks(const QpLayout& layout) { return layout.num_vars - layout.slack_obstacle; }
 
 // The quantity state row s of layout bounds, at state x.
 inline double state_row_value(const QpLayout& layout, int s, const StateVector& x) {
@@ -66,9 +72,12 @@ void condense(const MpcProblem& problem, const MpcParams& params, const Lineariz
 
 // Feedback: dx0 = x0 - lin.x[0] (yaw wrapped); the FOV rows from the half-spaces in problem.
 // With relax_state_bounds, state rows that the free response (dU = 0) already violates are
-// widened to it in problem->state_min / state_max, so the QP is always feasible (the chance
-// and FOV rows have slacks); later SQP iterations of the step keep those bounds.
+// widened in problem->state_min / state_max, so the QP is always feasible (the chance and FOV
+// rows have slacks); later SQP iterations of the step keep those bounds. Widened to the free
+// response, or, given recovery_inputs (N inputs within bounds, e.g. a braking command), to
+// that sequence's linearised response: then the plan must shed a violation at least as fast.
 void embed_initial_state(MpcProblem* problem, const Linearization& lin, const StateVector& dx0,
-                         bool relax_state_bounds, CondensedQp* out);
+                         bool relax_state_bounds, CondensedQp* out,
+                         const InputVector* recovery_inputs = nullptr);
 
 }  // namespace dodge::plan

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "dodge/plan/braking_constraint.hpp"
 #include "dodge/plan/chance_constraint.hpp"
 #include "dodge/plan/fov.hpp"
 #include "dodge/plan/stage_cost.hpp"
@@ -13,8 +14,9 @@ MeritValue evaluate_merit(const MpcProblem& problem, const MpcParams& params,
                           double state_penalty) {
   MeritValue out;
   const int n = layout.num_stages;
-  const int num_slacks = layout.num_obstacles + 1;
-  for (int s = 0; s < num_slacks; ++s) out.slacks[s] = 0.0;
+  const int slack_count = num_slacks(layout);
+  const double decel = braking_deceleration(params);
+  for (int s = 0; s < slack_count; ++s) out.slacks[s] = 0.0;
   for (int k = 1; k <= n; ++k) {
     const Vec3 p = x[k].segment<3>(kPx);
     // Shared slacks (erratum 7): each must cover its rows' worst stage.
@@ -25,6 +27,13 @@ MeritValue evaluate_merit(const MpcProblem& problem, const MpcParams& params,
                                                   problem.chance_c)
                            .g;
       out.slacks[o] = std::fmax(out.slacks[o], -g);
+      if (!ob.braking) continue;
+      const BrakingConstraintValue bc = evaluate_braking_constraint(
+          p, x[k].segment<3>(kVx), ob.p_w[k], ob.v_w, ob.sqrt_shape[k], params.braking, decel);
+      if (bc.gate > 0.0) {
+        double& b = out.slacks[layout.num_obstacles + 1 + o];
+        b = std::fmax(b, -bc.h);
+      }
     }
     if (problem.fov_enabled)
       out.slacks[layout.num_obstacles] =
@@ -35,7 +44,7 @@ MeritValue evaluate_merit(const MpcProblem& problem, const MpcParams& params,
                              std::fmax(0.0, v - problem.state_max[k][s]);
     }
   }
-  out.objective = mpc_objective(problem, params, x, u, out.slacks, num_slacks);
+  out.objective = mpc_objective(problem, params, x, u, out.slacks, slack_count);
   out.merit = out.objective + state_penalty * out.state_violation;
   return out;
 }

@@ -3,7 +3,8 @@
 // (converge-mode) SQP. At inputs U with roll-out x(U):
 //   M(U) = J(x, U, s*(U)) + nu · V(x)
 // J is the objective of stage_cost.hpp, s*(U) the smallest slacks that make the chance rows
-// (eq. 12, erratum 3) and the FOV rows (eq. 16) hold on x — the L1 slack penalty of erratum 7
+// (eq. 12, erratum 3), the FOV rows (eq. 16) and the braking rows (braking_constraint.hpp,
+// gate evaluated at x) hold on x — the L1 slack penalty of erratum 7
 // is then an exact penalty of those rows — and V the summed violation of the hard state rows
 // (speed polygon, vertical speed, workspace box) against the step's bounds. Input bounds are
 // not penalised: the iterates are clamped to them.
@@ -16,7 +17,7 @@ struct MeritValue {
   double merit = 0.0;            // J + nu V
   double objective = 0.0;        // J at the smallest slacks
   double state_violation = 0.0;  // V, summed over stages and state rows
-  double slacks[kMaxMpcObstacles + 1] = {};  // s*: one per obstacle, then the FOV slack
+  double slacks[kMaxSlacks] = {};  // s*: one per obstacle, the FOV slack, one braking per obstacle
 };
 
 // x[0..N], u[0..N-1] along the roll-out; state_penalty = nu.

@@ -10,15 +10,18 @@
 namespace dodge::plan {
 
 // Condensed QP sizes. Variables: N x 4 input corrections, one slack per obstacle (shared by the
-// stages), one FOV slack (shared). Rows per stage: 5 FOV planes, 1 chance row per obstacle,
-// 4 horizontal speed rows (speed_polygon.hpp), 1 vertical speed row and 3 position (altitude /
+// stages), one FOV slack (shared), one braking slack per obstacle (shared). Rows per stage:
+// 5 FOV planes, 1 chance row and 1 braking row (braking_constraint.hpp) per obstacle, 4
+// horizontal speed rows (speed_polygon.hpp), 1 vertical speed row and 3 position (altitude /
 // workspace box) rows.
 inline constexpr int kNumFovPlanes = 5;
 inline constexpr int kStateRowsPerStage = 8;
 inline constexpr int kMaxInputVars = kMaxHorizon * kInputDim;                  // 100
-inline constexpr int kMaxQpVars = kMaxInputVars + kMaxMpcObstacles + 1;        // 109
+inline constexpr int kMaxQpVars = kMaxInputVars + 2 * kMaxMpcObstacles + 1;    // 117
+// Slacks: K chance, 1 FOV, K braking.
+inline constexpr int kMaxSlacks = 2 * kMaxMpcObstacles + 1;
 inline constexpr int kMaxQpRows =
-    kMaxHorizon * (kNumFovPlanes + kMaxMpcObstacles + kStateRowsPerStage);     // 525
+    kMaxHorizon * (kNumFovPlanes + 2 * kMaxMpcObstacles + kStateRowsPerStage); // 725
 
 // Cost weights. Every cost term is a weighted square of a residual: J = w r^2.
 struct MpcWeights {
@@ -57,6 +60,23 @@ struct WorkspaceBox {
   Vec3 max_w = Vec3(1e9, 1e9, 3.0);     // ceiling 3 m
 };
 
+// Braking feasibility toward dynamic obstacles (braking_constraint.hpp): the closing speed is
+// bounded by what the MAV can still brake from before the inflated ellipsoid.
+struct BrakingParams {
+  bool enabled = true;
+  // a = this x g tan(max tilt): 12 deg gives 2.09 m/s^2 at steady tilt; the fraction leaves
+  // room for the disturbance and for the attitude's first-order lag.
+  double deceleration_fraction = 0.7;
+  // t_r: the attitude's time constant (~0.23 s) plus half a control period, rounded up.
+  double reaction_time_s = 0.3;
+  double margin_m = 0.0;    // m: the chance row carries the uncertainty margin
+  double gate_miss_q = 1.5; // relative lines missing by more (q units: inflated radii) are free
+  // Static tracks' predictions do not move: the chance row is enough for them.
+  bool dynamic_only = true;
+  // A coasting track's velocity is a stale estimate (and false tracks coast): no braking rows.
+  bool skip_coasting = true;
+};
+
 struct MpcParams {
   int num_stages = kMaxHorizon;   // N <= kMaxHorizon
   double dt_s = 0.06;             // stage spacing
@@ -68,6 +88,7 @@ struct MpcParams {
   WorkspaceBox workspace{};
   FovParams fov{};
   MpcWeights weights{};
+  BrakingParams braking{};
   // Process noise W per stage (eq. 18), as standard deviations.
   double process_noise_p_m = 0.005;
   double process_noise_v_mps = 0.03;
@@ -76,6 +97,10 @@ struct MpcParams {
   // (DESIGN.md), else it keeps its previous value (erratum 4).
   double yaw_reference_min_speed_mps = 0.2;
   double yaw_reference_min_goal_distance_m = 0.5;
+  // State rows the measured state's free response already violates are widened (the QP stays
+  // feasible): to a braking sequence's response when true, so a speed above the limit is shed
+  // as fast as braking allows; to the free response when false, which holds such a speed.
+  bool relax_state_rows_to_braking = true;
   // SQP: iterations per step (1 = RTI). Stops earlier when the step is below the tolerance.
   int max_sqp_iterations = 1;
   double sqp_step_tolerance = 1e-8;  // inf-norm of the input correction

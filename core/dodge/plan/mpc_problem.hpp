@@ -15,6 +15,8 @@ struct MpcObstacleStages {
   Vec3 p_w[kMaxHorizon + 1];         // predicted centre per stage
   Mat3 sigma_p_w[kMaxHorizon + 1];   // predicted position covariance per stage
   double logistic_radius_m = 0.0;    // r_o of eq. 15
+  Vec3 v_w = Vec3::Zero();           // the track's velocity (the prediction's, constant)
+  bool braking = false;              // braking rows apply (braking_constraint.hpp)
 };
 
 struct MpcProblem {

@@ -138,6 +138,16 @@ template <class V> void visit(V& v, plan::WorkspaceBox& w) {
   v("max_w", w.max_w);
 }
 
+template <class V> void visit(V& v, plan::BrakingParams& b) {
+  v("enabled", b.enabled);
+  v("deceleration_fraction", b.deceleration_fraction);
+  v("reaction_time_s", b.reaction_time_s);
+  v("margin_m", b.margin_m);
+  v("gate_miss_q", b.gate_miss_q);
+  v("dynamic_only", b.dynamic_only);
+  v("skip_coasting", b.skip_coasting);
+}
+
 template <class V> void visit(V& v, plan::MpcParams& p) {
   v("num_stages", p.num_stages);
   v("dt_s", p.dt_s);
@@ -149,12 +159,14 @@ template <class V> void visit(V& v, plan::MpcParams& p) {
   v("process_noise_att_rad", p.process_noise_att_rad);
   v("yaw_reference_min_speed_mps", p.yaw_reference_min_speed_mps);
   v("yaw_reference_min_goal_distance_m", p.yaw_reference_min_goal_distance_m);
+  v("relax_state_rows_to_braking", p.relax_state_rows_to_braking);
   v("max_sqp_iterations", p.max_sqp_iterations);
   v("sqp_step_tolerance", p.sqp_step_tolerance);
   v("sqp_line_search", p.sqp_line_search);
   v("qp_max_iterations", p.qp_max_iterations);
   v.section("weights", p.weights);
   v.section("fov", p.fov);
+  v.section("braking", p.braking);
   v.section("limits", p.limits);
   v.section("model", p.model);
   v.section("workspace", p.workspace);

@@ -100,20 +100,24 @@ TEST_CASE("the Bebop model stops within the row's stopping distance from any spe
   }
 }
 
-TEST_CASE("the MPC does not fly a full-speed pass into a gap a walker is closing", "[plan]") {
-  // Corridor-like: the MAV cruises at 2.2 m/s; a walker 4 m ahead and 1.5 m to the right walks
-  // across at 1.2 m/s, so the relative line runs into the walker. The chance rows alone take
-  // the prediction as exact: the MAV keeps cruising and dodges late, through states from which
-  // it could not brake if the walker turned. With the braking rows it stays braking-feasible
-  // (up to the RTI's one-step lag), slower while closing in. Closed loop on the model.
+TEST_CASE("the MPC closes in on a walker no faster than it can brake", "[plan]") {
+  // A corridor too narrow to pass (workspace |y| <= 0.8 m): the MAV cruises at 2.2 m/s toward a
+  // walker 7 m ahead who walks toward it at 1 m/s. The chance rows alone take the prediction as
+  // exact and keep it apart only at the predicted positions: the MAV closes in at speed and
+  // brakes late, through states from which it could not stop if the walker did something
+  // else. With the braking rows every flown state stays braking-feasible (up to the RTI's
+  // one-step lag and the linearisation). Closed loop on the model, 2.4 s.
   MpcParams params;
   params.limits.max_vxy_mps = 2.4;
-  const Mat3 shape = ellipsoid_sqrt_shape(Vec3(0.35, 0.35, 0.9), 0.0, params.mav_radius_m);
-  const Vec3 walker0(4.0, -1.5, 0.9), walker_v(0.0, 1.2, 0.0);
+  params.workspace.min_w.y() = -0.8;
+  params.workspace.max_w.y() = 0.8;
+  const Vec3 axes(0.35, 0.35, 0.9);
+  const Mat3 shape = ellipsoid_sqrt_shape(axes, 0.0, params.mav_radius_m);
+  const Vec3 walker0(7.0, 0.0, 0.9), walker_v(-1.0, 0.0, 0.0);
   Goal goal;
   goal.p_w = Vec3(20.0, 0.0, 1.2);
   struct Flight {
-    double min_h = INFINITY;     // the braking row at the flown state (stage 0), gate included
+    double min_h = INFINITY;  // the braking row at the flown state (stage 0), gate included
     double closing_at_min = 0.0;
     double min_distance = INFINITY;
   };
@@ -125,21 +129,21 @@ TEST_CASE("the MPC does not fly a full-speed pass into a gap a walker is closing
     s.x[kVx] = 2.2;
     s.x[kTheta] = std::atan(p.model.k_drag_x * 2.2 / p.model.gravity);  // cruise pitch
     Flight f;
-    for (int i = 0; i < 30; ++i) {
+    for (int i = 0; i < 40; ++i) {
       s.t_s = i * p.dt_s;
       const Vec3 po = walker0 + walker_v * s.t_s;
       PredictedObstacleList obs;
-      obs.push_back(test::constant_velocity_obstacle(3, po, walker_v, Vec3(0.35, 0.35, 0.9), 0.0,
-                                                     p.num_stages, p.dt_s));
+      obs.push_back(
+          test::constant_velocity_obstacle(3, po, walker_v, axes, 0.0, p.num_stages, p.dt_s));
       InputVector u;
       REQUIRE(mpc->step(s, goal, obs, &u) == Status::Ok);
       const BrakingConstraintValue b =
           evaluate_braking_constraint(s.x.segment<3>(kPx), s.x.segment<3>(kVx), po, walker_v,
                                       shape, p.braking, braking_deceleration(p));
       if (std::getenv("BRAKE_DEBUG"))
-        std::printf("%d t %.2f p %.2f %.2f v %.2f %.2f d %.2f c %.2f gate %.2f h %.3f\n", braking,
-                    s.t_s, s.x[kPx], s.x[kPy], s.x[kVx], s.x[kVy], b.distance_m, b.closing_mps,
-                    b.gate, b.h);
+        std::printf("%d t %.2f p %.2f %.2f %.2f v %.2f %.2f d %.2f c %.2f gate %.2f h %.3f\n",
+                    braking, s.t_s, s.x[kPx], s.x[kPy], s.x[kPz], s.x[kVx], s.x[kVy],
+                    b.distance_m, b.closing_mps, b.gate, b.h);
       if (b.h < f.min_h) {
         f.min_h = b.h;
         f.closing_at_min = b.closing_mps;
@@ -153,7 +157,7 @@ TEST_CASE("the MPC does not fly a full-speed pass into a gap a walker is closing
   const Flight with = fly(true);
   CAPTURE(without.min_h, without.closing_at_min, with.min_h, with.closing_at_min,
           without.min_distance, with.min_distance);
-  REQUIRE(without.min_h < -0.5);
+  REQUIRE(without.min_h < -0.3);
   REQUIRE(with.min_h > -0.1);
   REQUIRE(with.min_distance > 0.0);
 }

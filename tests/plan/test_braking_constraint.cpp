@@ -10,6 +10,7 @@
 #include "dodge/plan/braking_constraint.hpp"
 #include "dodge/plan/cc_mpc.hpp"
 #include "dodge/plan/chance_constraint.hpp"
+#include "dodge/plan/condensing.hpp"
 #include "dodge/plan/discretization.hpp"
 #include "plan_test_support.hpp"
 
@@ -160,4 +161,19 @@ TEST_CASE("the MPC closes in on a walker no faster than it can brake", "[plan]")
   REQUIRE(without.min_h < -0.3);
   REQUIRE(with.min_h > -0.1);
   REQUIRE(with.min_distance > 0.0);
+}
+
+TEST_CASE("the braking rows cost one slack per obstacle and one row per obstacle and stage",
+          "[plan]") {
+  MpcParams p;
+  const int n = p.num_stages;
+  const QpLayout off = make_layout(p, n, 2);
+  p.braking.enabled = true;
+  const QpLayout on = make_layout(p, n, 2);
+  REQUIRE(off.num_braking == 0);
+  REQUIRE(on.num_braking == 2);
+  REQUIRE(on.num_vars == off.num_vars + 2);
+  REQUIRE(on.num_rows == off.num_rows + 2 * n);
+  REQUIRE(on.fov_row == on.braking_row + 2 * n);
+  REQUIRE(num_slacks(on) == 2 + 1 + 2);
 }

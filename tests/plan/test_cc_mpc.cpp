@@ -59,9 +59,9 @@ TEST_CASE("a nominal step reports its QP, slacks and margins", "[plan]") {
     REQUIRE_FALSE(info.fallback);
     REQUIRE(info.qp_status == qp::QpStatus::Solved);
     REQUIRE(info.sqp_iterations == 1);
-    REQUIRE(info.qp_variables == 4 * 25 + 1 + 1 + 1);  // chance, FOV and braking slacks
-    REQUIRE(info.qp_rows == 25 * (1 + 6 + 1 + 5));  // chance, 4 speed facets vz pz, braking, FOV
-    REQUIRE(info.max_braking_slack >= 0.0);
+    REQUIRE(info.qp_variables == 4 * 25 + 1 + 1);
+    REQUIRE(info.qp_rows == 25 * (1 + 6 + 5));  // chance, 4 speed facets vz pz, FOV
+    REQUIRE(info.max_braking_slack == 0.0);  // no braking rows by default
     REQUIRE(info.max_obstacle_slack >= 0.0);
     REQUIRE(info.fov_slack >= 0.0);
     REQUIRE(std::isfinite(info.min_chance_margin));

@@ -246,13 +246,14 @@ void CcMpc::shift_warm_start() {
       if (last_obstacle_ids_[p] == obstacle_ids_[o]) match = p;
     if (match < 0) continue;
     warm_.bounds[now.slack_obstacle + o] = last_active_.bounds[old.slack_obstacle + match];
-    warm_.bounds[now.slack_braking + o] = last_active_.bounds[old.slack_braking + match];
-    for (int k = 0; k < n; ++k) {
+    for (int k = 0; k < n; ++k)
       warm_.rows[now.chance_row + k * now.num_obstacles + o] =
           last_active_.rows[old.chance_row + from_stage(k) * old.num_obstacles + match];
-      warm_.rows[now.braking_row + k * now.num_obstacles + o] =
-          last_active_.rows[old.braking_row + from_stage(k) * old.num_obstacles + match];
-    }
+    if (now.num_braking == 0 || old.num_braking == 0) continue;
+    warm_.bounds[now.slack_braking + o] = last_active_.bounds[old.slack_braking + match];
+    for (int k = 0; k < n; ++k)
+      warm_.rows[now.braking_row + k * now.num_braking + o] =
+          last_active_.rows[old.braking_row + from_stage(k) * old.num_braking + match];
   }
   warm_.bounds[now.slack_fov] = last_active_.bounds[old.slack_fov];
   for (int k = 0; k < n; ++k)
@@ -397,7 +398,7 @@ void CcMpc::finish_success(const MavState& state) {
     info_.max_obstacle_slack = std::fmax(info_.max_obstacle_slack, candidate_slack_[o]);
   info_.fov_slack = candidate_slack_[layout.num_obstacles];
   info_.max_braking_slack = 0.0;
-  for (int o = 0; o < layout.num_obstacles; ++o)
+  for (int o = 0; o < layout.num_braking; ++o)
     info_.max_braking_slack =
         std::fmax(info_.max_braking_slack, candidate_slack_[layout.num_obstacles + 1 + o]);
   // Margins of the nonlinear constraints along the plan actually returned.

@@ -23,7 +23,8 @@ QpLayout make_layout(const MpcParams& params, int num_stages, int num_obstacles)
   l.slack_obstacle = l.num_inputs;
   l.slack_fov = l.num_inputs + num_obstacles;
   l.slack_braking = l.slack_fov + 1;
-  l.num_vars = l.slack_braking + num_obstacles;
+  l.num_braking = params.braking.enabled ? num_obstacles : 0;
+  l.num_vars = l.slack_braking + l.num_braking;
   int s = 0;
   auto single = [&l](int row, int index, double lo, double hi) {
     l.state_index[row] = index;
@@ -55,7 +56,7 @@ QpLayout make_layout(const MpcParams& params, int num_stages, int num_obstacles)
   l.chance_row = 0;
   l.state_row = num_obstacles * num_stages;
   l.braking_row = l.state_row + s * num_stages;
-  l.fov_row = l.braking_row + num_obstacles * num_stages;
+  l.fov_row = l.braking_row + l.num_braking * num_stages;
   l.num_rows = l.fov_row + (params.fov.enabled ? kNumFovPlanes * num_stages : 0);
   return l;
 }
@@ -174,9 +175,9 @@ void condense(const MpcProblem& problem, const MpcParams& params, const Lineariz
     const int cols = kInputDim * k;
     const Vec3 p = lin.x[k].segment<3>(kPx);
     const Vec3 v = lin.x[k].segment<3>(kVx);
-    for (int o = 0; o < layout.num_obstacles; ++o) {
+    for (int o = 0; o < layout.num_braking; ++o) {
       const MpcObstacleStages& ob = problem.obstacles[o];
-      const int r = layout.braking_row + (k - 1) * layout.num_obstacles + o;
+      const int r = layout.braking_row + (k - 1) * layout.num_braking + o;
       auto row = qp.C.row(r);
       row.head(nv).setZero();
       out->row_dx0.row(r).setZero();

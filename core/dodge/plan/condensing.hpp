@@ -26,10 +26,11 @@ struct QpLayout {
   int num_stages = 0;
   int num_obstacles = 0;
   int num_inputs = 0;      // 4N
-  int num_vars = 0;        // 4N + 2K + 1
+  int num_vars = 0;        // 4N + K + 1 + num_braking
   int slack_obstacle = 0;  // index of s_1
   int slack_fov = 0;
   int slack_braking = 0;   // index of b_1
+  int num_braking = 0;     // K with the braking rows enabled, else 0 (no variables, no rows)
   int chance_row = 0, state_row = 0, braking_row = 0, fov_row = 0, num_rows = 0;
   int state_rows_per_stage = 0;
   // State row s bounds state_weight[s] · x[state_index[s]] + state_weight_b[s] · x[state_index_b[s]]

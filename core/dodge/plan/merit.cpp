@@ -27,7 +27,7 @@ MeritValue evaluate_merit(const MpcProblem& problem, const MpcParams& params,
                                                   problem.chance_c)
                            .g;
       out.slacks[o] = std::fmax(out.slacks[o], -g);
-      if (!ob.braking) continue;
+      if (layout.num_braking == 0 || !ob.braking) continue;
       const BrakingConstraintValue bc = evaluate_braking_constraint(
           p, x[k].segment<3>(kVx), ob.p_w[k], ob.v_w, ob.sqrt_shape[k], params.braking, decel);
       if (bc.gate > 0.0) {

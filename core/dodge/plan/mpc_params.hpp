@@ -62,8 +62,14 @@ struct WorkspaceBox {
 
 // Braking feasibility toward dynamic obstacles (braking_constraint.hpp): the closing speed is
 // bounded by what the MAV can still brake from before the inflated ellipsoid.
+//
+// Off by default: in the closed loop (dodge-sim, merged main 5a8981f) they made the corridor
+// worse, not better: the MAV answers a braking row it cannot meet by a hard swerve, at corridor
+// speed into a wall (workspace rows are hard but relaxed: left the workspace in 2-4 of 50 runs),
+// and the remaining collisions are a walker the MPC was not given (K = 2 relevant tracks) or
+// never saw (out of the FOV). Kept, tested, for the next try (harness/README.md numbers).
 struct BrakingParams {
-  bool enabled = true;
+  bool enabled = false;
   // a = this x g tan(max tilt): 12 deg gives 2.09 m/s^2 at steady tilt; the fraction leaves
   // room for the disturbance and for the attitude's first-order lag.
   double deceleration_fraction = 0.7;
@@ -100,7 +106,9 @@ struct MpcParams {
   // State rows the measured state's free response already violates are widened (the QP stays
   // feasible): to a braking sequence's response when true, so a speed above the limit is shed
   // as fast as braking allows; to the free response when false, which holds such a speed.
-  bool relax_state_rows_to_braking = true;
+  // Off by default: with it the corridor lost 6 of 50 runs to the workspace (a swerve's overshoot
+  // beyond a wall is then widened to a braking sequence that keeps drifting out, step by step).
+  bool relax_state_rows_to_braking = false;
   // SQP: iterations per step (1 = RTI). Stops earlier when the step is below the tolerance.
   int max_sqp_iterations = 1;
   double sqp_step_tolerance = 1e-8;  // inf-norm of the input correction

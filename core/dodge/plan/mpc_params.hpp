@@ -67,7 +67,7 @@ struct WorkspaceBox {
 // worse, not better: the MAV answers a braking row it cannot meet by a hard swerve, at corridor
 // speed into a wall (workspace rows are hard but relaxed: left the workspace in 2-4 of 50 runs),
 // and the remaining collisions are a walker the MPC was not given (K = 2 relevant tracks) or
-// never saw (out of the FOV). Kept, tested, for the next try (harness/README.md numbers).
+// never saw (out of the FOV). Kept, tested, for the next try.
 struct BrakingParams {
   bool enabled = false;
   // a = this x g tan(max tilt): 12 deg gives 2.09 m/s^2 at steady tilt; the fraction leaves

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "dodge/world/plant.hpp"
+#include "dodge/world/random.hpp"
 
 namespace dodge::test {
 
@@ -19,11 +20,15 @@ ClosedLoopResult run_closed_loop(const plan::MpcParams& params, const StateVecto
   const int plant_steps_per_stage = static_cast<int>(std::lround(params.dt_s * pp.rate_hz));
   const int n_steps = static_cast<int>(options.duration_s / params.dt_s);
   const BebopLimits& lim = params.limits;
+  std::mt19937_64 estimate_rng(world::derive_seed(options.seed, 7));
   for (int i = 0; i < n_steps; ++i) {
     const double t = plant.time();
     MavState state;
     state.t_s = t;
     state.x = plant.state();
+    if (options.velocity_noise_mps > 0.0)
+      for (int a = 0; a < 3; ++a)
+        state.x[kVx + a] += options.velocity_noise_mps * world::standard_normal(estimate_rng);
     state.gamma = StateCovariance::Identity() * 1e-4;
     PredictedObstacleList obstacles;
     for (std::size_t w = 0; w < walkers.size(); ++w)
@@ -36,6 +41,7 @@ ClosedLoopResult run_closed_loop(const plan::MpcParams& params, const StateVecto
     const plan::MpcInfo& info = mpc->info();
     ++out.steps;
     if (info.fallback) ++out.fallbacks;
+    if (info.relaxed_to_free_response) ++out.relaxed_to_free_response;
     if (!command_within_bounds(u, lim)) ++out.commands_out_of_bounds;
     if (!info.fallback) {
       if (params.fov.enabled && info.min_fov_margin < -info.fov_slack - 1e-3)
@@ -50,6 +56,8 @@ ClosedLoopResult run_closed_loop(const plan::MpcParams& params, const StateVecto
     for (int s = 0; s < plant_steps_per_stage; ++s) {
       plant.step();
       const Vec3 p = plant.state().segment<3>(kPx);
+      out.max_horizontal_speed_mps = std::fmax(
+          out.max_horizontal_speed_mps, std::hypot(plant.state()[kVx], plant.state()[kVy]));
       for (const Walker& w : walkers) {
         const double d = distance_to_ellipsoid_surface(p, w.at(plant.time()), w.semi_axes, w.yaw);
         if (d < out.min_separation_m) {

@@ -1,7 +1,7 @@
 #pragma once
 // A closed loop for the MPC tests: the simulator's 1 kHz plant (dodge_world, bebop_dynamics
 // integrated by its own RK4) with zero-order-hold commands, the MPC every dt with the true state
-// and the true obstacle states predicted at constant velocity (no sensing), separations measured
+// (optionally with noise on its velocity) and the true obstacle states predicted at constant velocity (no sensing), separations measured
 // at every plant step.
 #include <memory>
 #include <vector>
@@ -22,6 +22,7 @@ struct Walker {
 struct ClosedLoopOptions {
   double duration_s = 14.0;
   double gust_sigma_mps2 = 0.0;
+  double velocity_noise_mps = 0.0;  // white noise on the velocity the MPC gets (a VIO's error)
   std::uint64_t seed = 1;
 };
 
@@ -37,6 +38,8 @@ struct ClosedLoopResult {
   double max_fov_slack = 0.0;
   double max_obstacle_slack = 0.0;
   int max_qp_iterations = 0;
+  double max_horizontal_speed_mps = 0.0;  // true |(vx, vy)|, at 1 kHz
+  int relaxed_to_free_response = 0;       // steps whose state rows fell back to the free response
   Vec3 final_position = Vec3::Zero();
 };
 

@@ -52,6 +52,33 @@ TEST_CASE("closed loop: a goal 8 m ahead is reached and held within 0.2 m", "[pl
   REQUIRE(worst <= 0.2);
 }
 
+// A long cruise at the speed limit with gusts and a noisy velocity estimate: x0 is over the
+// limit about half the time. The state rows x0 makes infeasible are widened only as far as a
+// braking flight exceeds them (condensing.hpp); widened to the free response instead, each
+// plan rode its widened bound, the next step widened further, and the speed ratcheted to
+// ~15-35 % over the limit (issue 7: the simulator's flights at up to 2.4 m/s with a 1.5 m/s
+// limit).
+TEST_CASE("closed loop: gusts and velocity-estimate noise do not ratchet the speed past its limit",
+          "[plan][closed_loop]") {
+  MpcParams params;
+  params.limits.max_vxy_mps = 1.5;
+  test::ClosedLoopOptions options;
+  options.duration_s = 12.0;
+  options.gust_sigma_mps2 = 0.3;
+  options.velocity_noise_mps = 0.05;
+  Goal far_goal;
+  far_goal.p_w = Vec3(40.0, 0.0, 1.5);  // never reached: the whole run cruises
+  for (const std::uint64_t seed : {1u, 2u}) {
+    options.seed = seed;
+    const auto r = test::run_closed_loop(params, start_state(), far_goal, {}, options);
+    INFO("seed " << seed << ": max speed " << r.max_horizontal_speed_mps << " m/s, "
+                 << r.relaxed_to_free_response << " steps relaxed to the free response");
+    CHECK(r.fallbacks == 0);
+    CHECK(r.commands_out_of_bounds == 0);
+    CHECK(r.max_horizontal_speed_mps <= 1.5 * 1.06);
+  }
+}
+
 TEST_CASE("closed loop: a static obstacle on the straight line is avoided by >= 0.4 m at 1 kHz",
           "[plan][closed_loop]") {
   const MpcParams params;

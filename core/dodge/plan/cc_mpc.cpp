@@ -7,6 +7,7 @@
 #include "dodge/math/rotation.hpp"
 #include "dodge/math/symmetric.hpp"
 #include "dodge/plan/chance_constraint.hpp"
+#include "dodge/plan/discretization.hpp"
 #include "dodge/plan/fallback.hpp"
 #include "dodge/plan/fov.hpp"
 #include "dodge/plan/merit.hpp"
@@ -258,10 +259,28 @@ void CcMpc::shift_warm_start() {
 bool CcMpc::solve_iteration(const MavState& state, bool first, bool globalise) {
   StateVector dx0 = state.x - lin_.x[0];
   dx0[kPsi] = angle_difference(state.x[kPsi], lin_.x[0][kPsi]);
-  embed_initial_state(&problem_, lin_, dx0, first, &cqp_);
-  const qp::QpStatus qs = solver_.solve(cqp_.qp, &warm_);
+  if (first) {
+    // The first QP of a step may widen the state rows that x0 makes infeasible
+    // (condensing.hpp): no further than braking from x0 also exceeds them.
+    braking_[0] = state.x;
+    for (int k = 0; k < lin_.num_stages; ++k)
+      braking_[k + 1] = rk4_step(braking_[k], braking_command(braking_[k], params_.limits),
+                                 params_.dt_s, params_.rk4_substeps, params_.model);
+  }
+  embed_initial_state(&problem_, lin_, dx0,
+                      first ? StateBoundRelaxation::BrakingEnvelope : StateBoundRelaxation::Keep,
+                      braking_, &cqp_);
+  qp::QpStatus qs = solver_.solve(cqp_.qp, &warm_);
   ++info_.sqp_iterations;
   info_.qp_iterations += solver_.info().iterations;
+  if (first && qs == qp::QpStatus::PrimalInfeasible) {
+    // The linearisation about the shifted plan is not the braking flight: widen to the free
+    // response, which is always feasible, and solve again.
+    embed_initial_state(&problem_, lin_, dx0, StateBoundRelaxation::FreeResponse, nullptr, &cqp_);
+    qs = solver_.solve(cqp_.qp, &warm_);
+    info_.qp_iterations += solver_.info().iterations;
+    info_.relaxed_to_free_response = true;
+  }
   info_.qp_status = qs;
   if (qs != qp::QpStatus::Solved) return false;
   const QpLayout& layout = cqp_.layout;

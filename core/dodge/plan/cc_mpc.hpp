@@ -60,7 +60,10 @@ struct MpcInfo {
   double min_chance_margin = 0.0;   // min over obstacles and stages of g (erratum 3) on the plan
   double min_fov_margin = 0.0;      // min over stages of the FOV margin on the plan, metres
   double max_state_violation = 0.0; // of the velocity / workspace bounds on the plan
-  int relaxed_state_rows = 0;       // state rows widened to the free response (disturbance)
+  int relaxed_state_rows = 0;       // state rows widened for x0 (condensing.hpp, relaxation)
+  // The braking envelope's widening left the QP infeasible and the step widened the state
+  // rows to the free response instead (StateBoundRelaxation::FreeResponse).
+  bool relaxed_to_free_response = false;
   bool inside_obstacle = false;     // x0 is inside an obstacle's inflated ellipsoid
 };
 
@@ -137,6 +140,7 @@ class CcMpc {
   MpcPlan plan_;
   MpcPlan candidate_;          // the SQP's iterate
   MpcPlan trial_;              // the line search's trial point
+  StateVector braking_[kMaxHorizon + 1];  // the braking flight from x0 (state-row widening)
   double merit_penalty_ = 0.0; // nu of merit.hpp, non-decreasing within a step
   double candidate_slack_[kMaxMpcObstacles + 1] = {};
   bool plan_valid_ = false;

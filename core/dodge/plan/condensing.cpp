@@ -187,7 +187,8 @@ void condense(const MpcProblem& problem, const MpcParams& params, const Lineariz
 }
 
 void embed_initial_state(MpcProblem* problem_io, const Linearization& lin,
-                         const StateVector& dx0, bool relax_state_bounds, CondensedQp* out) {
+                         const StateVector& dx0, StateBoundRelaxation relaxation,
+                         const StateVector* braking, CondensedQp* out) {
   const MpcProblem& problem = *problem_io;
   const QpLayout& layout = out->layout;
   const int nv = layout.num_vars;
@@ -203,21 +204,25 @@ void embed_initial_state(MpcProblem* problem_io, const Linearization& lin,
       u(r) = out->u_base(r) - shift;
     }
   }
-  if (relax_state_bounds) {
+  if (relaxation != StateBoundRelaxation::Keep) {
+    const bool envelope = relaxation == StateBoundRelaxation::BrakingEnvelope;
     int relaxed = 0;
     for (int r = layout.state_row; r < layout.fov_row; ++r) {
       const int k = 1 + (r - layout.state_row) / layout.state_rows_per_stage;
       const int s = (r - layout.state_row) % layout.state_rows_per_stage;
-      if (qp.l(r) > 0.0) {
-        problem_io->state_min[k][s] -= qp.l(r);
-        qp.l(r) = 0.0;
-        ++relaxed;
+      // l(r) > 0: the free response is below the lower bound by l(r); u(r) < 0: above the
+      // upper bound by -u(r). Widen by that, or by no more than the braking flight's excess.
+      double widen_lo = std::fmax(0.0, qp.l(r)), widen_hi = std::fmax(0.0, -qp.u(r));
+      if (envelope) {
+        const double v = state_row_value(layout, s, braking[k]);
+        widen_lo = std::fmin(widen_lo, std::fmax(0.0, layout.state_min[s] - v));
+        widen_hi = std::fmin(widen_hi, std::fmax(0.0, v - layout.state_max[s]));
       }
-      if (qp.u(r) < 0.0) {
-        problem_io->state_max[k][s] -= qp.u(r);
-        qp.u(r) = 0.0;
-        ++relaxed;
-      }
+      problem_io->state_min[k][s] = layout.state_min[s] - widen_lo;
+      problem_io->state_max[k][s] = layout.state_max[s] + widen_hi;
+      qp.l(r) -= widen_lo;
+      qp.u(r) += widen_hi;
+      relaxed += (widen_lo > 0.0) + (widen_hi > 0.0);
     }
     out->relaxed_state_rows = relaxed;
   }

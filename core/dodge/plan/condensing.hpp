@@ -55,7 +55,7 @@ struct CondensedQp {
   Eigen::Matrix<double, kMaxQpVars, kStateDim> g_dx0;
   Eigen::Matrix<double, kMaxQpRows, 1> l_base, u_base;
   Eigen::Matrix<double, kMaxQpRows, kStateDim> row_dx0;
-  int relaxed_state_rows = 0;  // state rows whose bound was widened to the free response
+  int relaxed_state_rows = 0;  // state rows whose bound embed_initial_state() widened
   // Scratch for the per-stage cost outputs (no allocation: fixed maximum sizes).
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kStateDim, kMaxInputVars> y, t;
 };
@@ -64,11 +64,30 @@ struct CondensedQp {
 void condense(const MpcProblem& problem, const MpcParams& params, const Linearization& lin,
               CondensedQp* out);
 
+// How embed_initial_state() treats state rows that the free response (dU = 0) violates: a
+// disturbance or the estimate's noise can put x0 where no input keeps the first stages within
+// the speed or workspace limits, and the QP would be infeasible.
+enum class StateBoundRelaxation : unsigned char {
+  // Keep problem->state_min / state_max as they are (later SQP iterations of a step).
+  Keep,
+  // Widen a violated row at stage k only as far as the braking flight from x0 (braking_command
+  // of fallback.hpp at every stage) violates it too. The widening shrinks as that flight brakes,
+  // so a plan must head back within the limits at least as fast as braking does; it cannot
+  // keep, or grow, an excess the estimate's noise started (the ratchet of widening to the free
+  // response, where each step's plan rode its widened bound and the next step widened further).
+  BrakingEnvelope,
+  // Widen a violated row to the free response: always feasible; the fallback when the
+  // braking envelope leaves the linearised QP infeasible.
+  FreeResponse,
+};
+
 // Feedback: dx0 = x0 - lin.x[0] (yaw wrapped); the FOV rows from the half-spaces in problem.
-// With relax_state_bounds, state rows that the free response (dU = 0) already violates are
-// widened to it in problem->state_min / state_max, so the QP is always feasible (the chance
-// and FOV rows have slacks); later SQP iterations of the step keep those bounds.
+// With a relaxation other than Keep, the state bounds start from the layout's true limits and
+// the widened ones are written to problem->state_min / state_max (the merit function and later
+// SQP iterations of the step use them). braking[0..N] is the braking flight from x0, needed for
+// BrakingEnvelope only (nullptr otherwise).
 void embed_initial_state(MpcProblem* problem, const Linearization& lin, const StateVector& dx0,
-                         bool relax_state_bounds, CondensedQp* out);
+                         StateBoundRelaxation relaxation, const StateVector* braking,
+                         CondensedQp* out);
 
 }  // namespace dodge::plan

@@ -220,8 +220,8 @@ void condense(const MpcProblem& problem, const MpcParams& params, const Lineariz
 }
 
 void embed_initial_state(MpcProblem* problem_io, const Linearization& lin,
-                         const StateVector& dx0, bool relax_state_bounds, CondensedQp* out,
-                         const InputVector* recovery_inputs) {
+                         const StateVector& dx0, StateBoundRelaxation relaxation,
+                         const StateVector* braking, CondensedQp* out) {
   const MpcProblem& problem = *problem_io;
   const QpLayout& layout = out->layout;
   const int nv = layout.num_vars;
@@ -237,39 +237,25 @@ void embed_initial_state(MpcProblem* problem_io, const Linearization& lin,
       u(r) = out->u_base(r) - shift;
     }
   }
-  if (relax_state_bounds) {
-    // The reference point the widened rows must admit: dU = 0 (the free response), or, when a
-    // recovery sequence is given and the free response violates a row, that sequence's dU.
-    // Why not always the free response: it repeats the last plan's inputs, so a speed above
-    // the limit (a disturbance, an estimate jump) is held, the rows are widened to it and the
-    // next plan keeps it, step after step (the MAV cruised at 3 m/s under a 2.4 m/s limit).
-    // Widened to a braking sequence's response instead, the rows are still feasible (at its
-    // dU) but make every plan shed the excess as fast as braking does.
-    bool free_violates = false;
-    for (int r = layout.state_row; r < layout.braking_row; ++r)
-      if (qp.l(r) > 0.0 || qp.u(r) < 0.0) free_violates = true;
-    const bool use_recovery = free_violates && recovery_inputs != nullptr;
-    Eigen::Matrix<double, kMaxInputVars, 1> du_ref = Eigen::Matrix<double, kMaxInputVars, 1>::Zero();
-    if (use_recovery)
-      for (int k = 0; k < layout.num_stages; ++k)
-        du_ref.segment<kInputDim>(kInputDim * k) = recovery_inputs[k] - lin.u[k];
+  if (relaxation != StateBoundRelaxation::Keep) {
+    const bool envelope = relaxation == StateBoundRelaxation::BrakingEnvelope;
     int relaxed = 0;
     for (int r = layout.state_row; r < layout.braking_row; ++r) {
       const int k = 1 + (r - layout.state_row) / layout.state_rows_per_stage;
       const int s = (r - layout.state_row) % layout.state_rows_per_stage;
-      const int cols = kInputDim * k;
-      const double at_ref =
-          use_recovery ? qp.C.row(r).head(cols).dot(du_ref.head(cols)) : 0.0;
-      if (qp.l(r) > at_ref) {
-        problem_io->state_min[k][s] -= qp.l(r) - at_ref;
-        qp.l(r) = at_ref;
-        ++relaxed;
+      // l(r) > 0: the free response is below the lower bound by l(r); u(r) < 0: above the
+      // upper bound by -u(r). Widen by that, or by no more than the braking flight's excess.
+      double widen_lo = std::fmax(0.0, qp.l(r)), widen_hi = std::fmax(0.0, -qp.u(r));
+      if (envelope) {
+        const double v = state_row_value(layout, s, braking[k]);
+        widen_lo = std::fmin(widen_lo, std::fmax(0.0, layout.state_min[s] - v));
+        widen_hi = std::fmin(widen_hi, std::fmax(0.0, v - layout.state_max[s]));
       }
-      if (qp.u(r) < at_ref) {
-        problem_io->state_max[k][s] -= qp.u(r) - at_ref;
-        qp.u(r) = at_ref;
-        ++relaxed;
-      }
+      problem_io->state_min[k][s] = layout.state_min[s] - widen_lo;
+      problem_io->state_max[k][s] = layout.state_max[s] + widen_hi;
+      qp.l(r) -= widen_lo;
+      qp.u(r) += widen_hi;
+      relaxed += (widen_lo > 0.0) + (widen_hi > 0.0);
     }
     out->relaxed_state_rows = relaxed;
   }

@@ -103,12 +103,6 @@ struct MpcParams {
   // (DESIGN.md), else it keeps its previous value (erratum 4).
   double yaw_reference_min_speed_mps = 0.2;
   double yaw_reference_min_goal_distance_m = 0.5;
-  // State rows the measured state's free response already violates are widened (the QP stays
-  // feasible): to a braking sequence's response when true, so a speed above the limit is shed
-  // as fast as braking allows; to the free response when false, which holds such a speed.
-  // Off by default: with it the corridor lost 6 of 50 runs to the workspace (a swerve's overshoot
-  // beyond a wall is then widened to a braking sequence that keeps drifting out, step by step).
-  bool relax_state_rows_to_braking = false;
   // SQP: iterations per step (1 = RTI). Stops earlier when the step is below the tolerance.
   int max_sqp_iterations = 1;
   double sqp_step_tolerance = 1e-8;  // inf-norm of the input correction

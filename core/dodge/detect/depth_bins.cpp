@@ -49,6 +49,8 @@ Status DepthBins::configure(const DetectorParams& params) {
     lut_[mm] = static_cast<std::uint8_t>(bin);
     last_mm_ = mm;
   }
+  const auto no_bin = static_cast<std::uint8_t>(n);
+  for (int mm = 0; mm < 65536; ++mm) cell_lut_[mm] = lut_[mm] == kOutside ? no_bin : lut_[mm];
   return Status::Ok;
 }
 

@@ -26,6 +26,9 @@ class DepthBins {
   double center_m(int bin) const { return 0.5 * (edges_m_[bin] + edges_m_[bin + 1]); }
   std::uint8_t bin_of_mm(std::uint16_t depth_mm) const { return lut_[depth_mm]; }
   const std::uint8_t* table() const { return lut_; }
+  // The same table with count() in place of kOutside: the U-map's cell of a depth, its spare
+  // cell for no bin, in one load (UDepthMap::build).
+  const std::uint8_t* cell_table() const { return cell_lut_; }
   // The deepest depth in a bin, in millimetres (every in-range uint16 depth is <= it).
   int last_mm() const { return last_mm_; }
 
@@ -34,6 +37,7 @@ class DepthBins {
   int last_mm_ = 0;
   double edges_m_[kMaxDepthBins + 1]{};
   std::uint8_t lut_[65536]{};
+  std::uint8_t cell_lut_[65536]{};
 };
 
 }  // namespace dodge

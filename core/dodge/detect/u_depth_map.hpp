@@ -56,6 +56,9 @@ class UDepthMap {
   std::uint8_t poi_[kMaxUMapCells]{};  // kNone, kCandidate or kPoi
   std::uint8_t pixel_bin_[kMaxImagePixels]{};
   double candidate_threshold_[kMaxDepthBins]{};
+  // The thresholds for integer counts: n > x exactly when n > floor(x).
+  std::int32_t poi_count_[kMaxDepthBins]{};
+  std::int32_t candidate_count_[kMaxDepthBins]{};
 };
 
 }  // namespace dodge

@@ -88,7 +88,7 @@ Status render(const Scene& scene, const CameraIntrinsics& k, const PoseEstimate&
     target.row_begin = v0;
     target.row_end = std::min(h, v0 + kBandRows);
     raster_planes(scene, target, kernel);
-    for (int id = 0; id < scene.size(); ++id) raster_object(scene, id, target);
+    for (int id = 0; id < scene.size(); ++id) raster_object(scene, id, target, kernel);
     measurer.rows_ready(target.row_end);
   }
   info.pixels_dropped = measurer.dropped();

@@ -5,6 +5,13 @@
 
 #include "sim/ray_intersect.hpp"
 
+// An AVX2 copy of the ellipsoid rows, chosen at run time, on x86-64 with GCC.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define DODGE_SIM_OBJECTS_AVX2 1
+#else
+#define DODGE_SIM_OBJECTS_AVX2 0
+#endif
+
 namespace dodge::sim {
 namespace {
 
@@ -102,51 +109,30 @@ bool ellipsoid_row_span(const Vec3& o, double c, const Vec3& s_row, const Vec3& 
   return true;
 }
 
-// Columns [u_lo, u_hi] of one row of an ellipsoid, branch-free (the loop vectorises): as
-// intersect_ellipsoid, the smaller root above t_min, else the larger one, else no hit (+inf,
-// which no z-test passes: a pixel at +inf is labelled -1). The products and sums in Eigen's
-// order for Vec3 (squaredNorm and dot from the left), so the depths are those of the
-// per-pixel reference, bit for bit, before z_test()'s rounding to float.
-void ellipsoid_row(const Vec3& s_row, const Vec3& s1, const Vec3& o, double c, std::int16_t id,
-                   const double* ray_a, int u_lo, int u_hi, float* __restrict depth,
-                   std::int16_t* __restrict label) {
-  const double sx = s_row.x(), sy = s_row.y(), sz = s_row.z();
-  const double ax = s1.x(), ay = s1.y(), az = s1.z();
-  const double ox = o.x(), oy = o.y(), oz = o.z();
-  // In pieces: the roots in double into a buffer, then the float z-test (each loop in one
-  // element width vectorises; mixed in one loop it does not).
-  constexpr int kPiece = 64;
-  double roots[kPiece];
-  for (int u0 = u_lo; u0 <= u_hi; u0 += kPiece) {
-    const int n = std::min(kPiece, u_hi - u0 + 1);
-    const double* __restrict a_row = ray_a + u0;
-    for (int k = 0; k < n; ++k) {
-      const double a = a_row[k];
-      const double dx = sx + a * ax, dy = sy + a * ay, dz = sz + a * az;
-      const double qa = dx * dx + dy * dy + dz * dz;
-      const double qb = 2.0 * (ox * dx + oy * dy + oz * dz);
-      const double disc = qb * qb - 4.0 * qa * c;
-      const double sq = std::sqrt(disc >= 0.0 ? disc : 0.0);
-      const double t1 = (-qb - sq) / (2.0 * qa), t2 = (-qb + sq) / (2.0 * qa);
-      const double t2_hit = t2 > kNearestHitM ? t2 : kNoHit;
-      const double t_root = t1 > kNearestHitM ? t1 : t2_hit;
-      roots[k] = disc < 0.0 ? kNoHit : t_root;
-    }
-    float* __restrict d_row = depth + u0;
-    std::int16_t* __restrict l_row = label + u0;
-    for (int k = 0; k < n; ++k) {
-      const float t = static_cast<float>(roots[k]);  // z_test()'s rounding and comparison
-      const float d = d_row[k];
-      const std::int16_t l = l_row[k];
-      const bool nearer = (t < d) | ((t == d) & (id < l));  // no short circuit: no branch
-      d_row[k] = nearer ? t : d;
-      l_row[k] = nearer ? id : l;
-    }
-  }
-}
+}  // namespace
+
+// The row code, once per instruction set (ellipsoid_rows.inc).
+namespace portable {
+namespace {
+#include "sim/ellipsoid_rows.inc"
+}  // namespace
+}  // namespace portable
+
+#if DODGE_SIM_OBJECTS_AVX2
+#pragma GCC push_options
+#pragma GCC target("avx2")
+namespace avx2 {
+namespace {
+#include "sim/ellipsoid_rows.inc"
+}  // namespace
+}  // namespace avx2
+#pragma GCC pop_options
+#endif
+
+namespace {
 
 void raster_ellipsoid(const PreparedPrimitive& p, const Mat3& m, int id, const PixelRect& rect,
-                      const RasterTarget& target) {
+                      const RasterTarget& target, [[maybe_unused]] bool wide) {
   // Unit-sphere frame: ds = diag(1 / semi-axes) M (1, a, b), o scaled likewise.
   const Mat3 s = p.inv_extents.asDiagonal() * m;
   const Vec3 o = p.origin_local.cwiseProduct(p.inv_extents);
@@ -157,8 +143,15 @@ void raster_ellipsoid(const PreparedPrimitive& p, const Mat3& m, int id, const P
     int u_lo = rect.u0, u_hi = rect.u1;
     if (!ellipsoid_row_span(o, c, s_row, s1, target.k, u_lo, u_hi)) continue;
     const std::size_t row = static_cast<std::size_t>(v) * target.width;
-    ellipsoid_row(s_row, s1, o, c, static_cast<std::int16_t>(id), target.ray_a, u_lo, u_hi,
-                  target.depth_m + row, target.label + row);
+#if DODGE_SIM_OBJECTS_AVX2
+    if (wide) {
+      avx2::ellipsoid_row(s_row, s1, o, c, static_cast<std::int16_t>(id), target.ray_a, u_lo,
+                          u_hi, target.depth_m + row, target.label + row);
+      continue;
+    }
+#endif
+    portable::ellipsoid_row(s_row, s1, o, c, static_cast<std::int16_t>(id), target.ray_a, u_lo,
+                            u_hi, target.depth_m + row, target.label + row);
   }
 }
 
@@ -177,7 +170,7 @@ void raster_generic(const PreparedPrimitive& p, const Mat3& m, int id, const Pix
 
 }  // namespace
 
-void raster_object(const Scene& scene, int id, const RasterTarget& target) {
+void raster_object(const Scene& scene, int id, const RasterTarget& target, SimdKernel kernel) {
   const Primitive& prim = scene.primitive(id);
   if (prim.kind == PrimitiveKind::Plane) return;
   const PreparedPrimitive p = prepare(prim, target.p_w);
@@ -187,7 +180,7 @@ void raster_object(const Scene& scene, int id, const RasterTarget& target) {
   if (rect.u0 > rect.u1 || rect.v0 > rect.v1) return;
   const Mat3 m = p.to_local * target.r_wb;
   if (prim.kind == PrimitiveKind::Ellipsoid)
-    raster_ellipsoid(p, m, id, rect, target);
+    raster_ellipsoid(p, m, id, rect, target, use_avx2(kernel));
   else
     raster_generic(p, m, id, rect, target);
 }

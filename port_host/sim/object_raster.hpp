@@ -9,10 +9,13 @@
 // discriminant is a quadratic in a, solved once per row.
 #include "sim/raster_target.hpp"
 #include "sim/scene.hpp"
+#include "sim/simd_kernel.hpp"
 
 namespace dodge::sim {
 
-// Draws primitive `id` (not a plane).
-void raster_object(const Scene& scene, int id, const RasterTarget& target);
+// Draws primitive `id` (not a plane). `kernel`: simd_kernel.hpp (the ellipsoid rows built for
+// AVX2 too: the same image).
+void raster_object(const Scene& scene, int id, const RasterTarget& target,
+                   SimdKernel kernel = SimdKernel::Auto);
 
 }  // namespace dodge::sim

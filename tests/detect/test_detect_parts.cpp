@@ -1,11 +1,15 @@
 // The detector's parts: depth bins, the perspective-corrected eq. 2, eq. 4 with erratum 1,
 // the uncertainty model.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <vector>
 
 #include "dodge/detect/depth_bins.hpp"
 #include "dodge/detect/detection_uncertainty.hpp"
+#include "dodge/detect/ground_filter.hpp"
 #include "dodge/detect/obstacle_box.hpp"
+#include "dodge/detect/u_depth_map.hpp"
 #include "dodge/detect/world_transform.hpp"
 #include "scenario.hpp"
 #include "support/symmetric_eigenvalues.hpp"
@@ -35,6 +39,85 @@ TEST_CASE("depth bins: uniform 0.1 m from 0.3 to 5 m, and d^2-growing bins on re
   p.bin_growth_per_m = 0.0;
   CHECK(bins->configure(p) == Status::InvalidInput);  // 470 bins > kMaxDepthBins
   CHECK(bins->count() < 47);                         // unchanged
+}
+
+TEST_CASE("depth bins: the cell table is the bin table with the spare cell (count()) for no bin") {
+  auto bins = std::make_unique<DepthBins>();
+  REQUIRE(bins->configure(DetectorParams{}) == Status::Ok);
+  for (int mm = 0; mm < 65536; ++mm) {
+    const std::uint8_t b = bins->bin_of_mm(static_cast<std::uint16_t>(mm));
+    const int expected = b == DepthBins::kOutside ? bins->count() : b;
+    if (bins->cell_table()[mm] != expected) FAIL("depth " << mm << " mm");
+  }
+}
+
+// UDepthMap::build against a per-pixel reference of eq. 1: each pixel's bin (none when out of
+// range or, in the rows where the ground filter applies, ground), counted per column group,
+// and the POI and candidate cells from the thresholds as doubles.
+TEST_CASE("U-map: every column group, a partial last group, level and rolled, as the reference") {
+  const int group = GENERATE(1, 2, 4, 8);
+  const double roll = deg_to_rad(GENERATE(0.0, 6.0));
+  const int width = GENERATE(848, 845);  // 845: a partial last group for 2, 4 and 8
+  sim::Scene scene;
+  scene.add_room(-2.0, 6.5, -3.5, 3.5, 3.0);
+  add_person(scene, Placement{2.0, 0.2});
+  add_person(scene, Placement{3.5, -0.3});
+  const PoseEstimate pose = camera_pose(roll, 0.05);
+  const auto frame = render_frame(scene, d435_848x480(), 848, 480, pose, true);
+  DepthImageView view = frame->image.view();
+  view.width = width;  // a crop: stride 848
+  DetectorParams params;
+  params.column_group = group;
+  auto bins = std::make_unique<DepthBins>();
+  REQUIRE(bins->configure(params) == Status::Ok);
+  auto ground = std::make_unique<GroundFilter>();
+  ground->configure(pose, frame->intrinsics, width, 480, params);
+  auto map = std::make_unique<UDepthMap>();
+  map->build(view, *bins, *ground, params, frame->intrinsics.fx);
+
+  const int nb = bins->count(), columns = (width + group - 1) / group;
+  REQUIRE(map->columns() == columns);
+  std::vector<int> counts(static_cast<std::size_t>(columns * nb), 0);
+  double max_t = 0.0, min_t = 0.0;
+  for (int u = 0; u < width; ++u) {
+    max_t = std::max(max_t, ground->column_terms()[u]);
+    min_t = std::min(min_t, ground->column_terms()[u]);
+  }
+  long mismatched_bins = 0, in_range = 0, ground_pixels = 0;
+  for (int v = 0; v < 480; ++v) {
+    const double row = ground->row_term(v);
+    const bool test = row + max_t < 0.0 && bins->last_mm() * (row + min_t) < ground->threshold_mm();
+    for (int u = 0; u < width; ++u) {
+      const std::uint16_t mm = view.at(u, v);
+      int b = bins->bin_of_mm(mm) == DepthBins::kOutside ? nb : bins->bin_of_mm(mm);
+      if (test && b < nb && mm * (row + ground->column_terms()[u]) < ground->threshold_mm()) {
+        b = nb;
+        ++ground_pixels;
+      }
+      mismatched_bins += map->pixel_bins_row(v)[u] != b;
+      if (b < nb) {
+        ++counts[static_cast<std::size_t>((u / group) * nb + b)];
+        ++in_range;
+      }
+    }
+  }
+  CHECK(ground_pixels > 10000);  // the floor is in view
+  CHECK(mismatched_bins == 0);
+  CHECK(map->pixels_in_range() == in_range);
+  long mismatched_cells = 0;
+  int poi = 0;
+  for (int c = 0; c < columns; ++c)
+    for (int b = 0; b < nb; ++b) {
+      const int n = counts[static_cast<std::size_t>(c * nb + b)];
+      const double t = map->poi_threshold(b);
+      mismatched_cells += map->count(c, b) != n;
+      mismatched_cells += map->is_poi(c, b) != (n > t);
+      mismatched_cells += map->is_candidate(c, b) != (n > params.candidate_fraction * t);
+      poi += n > t;
+    }
+  CHECK(mismatched_cells == 0);
+  CHECK(map->poi_cells() == poi);
+  CHECK(poi > 0);
 }
 
 TEST_CASE("eq. 2, perspective-corrected: a round obstacle's centre from its front and silhouette") {

@@ -35,11 +35,13 @@ void count_row(const std::uint16_t* row, int width, const std::uint8_t* cell_of,
     ++column[b];
   };
   int u = 0;
-  std::uint16_t* column = counts;
-  // Two column groups an iteration: the loop's own instructions are a fifth of a pixel's.
-  for (; u + 2 * G <= width; u += 2 * G, column += 2 * stride) {
-    for (int k = 0; k < G; ++k) pixel(u + k, column);
-    for (int k = 0; k < G; ++k) pixel(u + G + k, column + stride);
+  // Two column groups an iteration, each with its own cell pointer (no per-pixel offset add):
+  // the loop's own instructions are a sixth of a pixel's.
+  std::uint16_t* even = counts;
+  std::uint16_t* odd = counts + stride;
+  for (; u + 2 * G <= width; u += 2 * G, even += 2 * stride, odd += 2 * stride) {
+    for (int k = 0; k < G; ++k) pixel(u + k, even);
+    for (int k = 0; k < G; ++k) pixel(u + G + k, odd);
   }
   for (; u < width; ++u) pixel(u, counts + (u / G) * stride);  // the last one or two groups
 }

@@ -46,6 +46,7 @@ ClosedLoopResult run_closed_loop(const plan::MpcParams& params, const StateVecto
     }
     out.positions.push_back(state.x.segment<3>(kPx));
     out.times.push_back(t);
+    out.yaws.push_back(state.x[kPsi]);
     plant.set_command(u);
     for (int s = 0; s < plant_steps_per_stage; ++s) {
       plant.step();

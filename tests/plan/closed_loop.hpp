@@ -28,6 +28,7 @@ struct ClosedLoopOptions {
 struct ClosedLoopResult {
   std::vector<Vec3> positions;   // at every MPC step
   std::vector<double> times;
+  std::vector<double> yaws;      // at every MPC step
   double min_separation_m = 1e9;  // MAV centre to the walker ellipsoid surfaces, at 1 kHz
   double min_separation_t_s = 0.0;
   int steps = 0;

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "closed_loop.hpp"
+#include "dodge/math/angles.hpp"
 
 using namespace dodge;
 using namespace dodge::plan;
@@ -86,4 +87,39 @@ TEST_CASE("closed loop: a walker head-on is avoided", "[plan][closed_loop]") {
   require_clean(r);
   INFO("min separation " << r.min_separation_m << " m at " << r.min_separation_t_s << " s");
   REQUIRE(r.min_separation_m >= 0.4);
+}
+
+// Lab seeds 58 and 67 (issue 7): the MAV came in high, passed above the goal at 1.8 m, and the
+// plan's small reverse velocity turned the yaw reference 180 deg; spinning beside the end wall,
+// its FOV rows (eq. 16) turned away from the goal, it drifted out of the room. The same state as
+// seed 58 at 6.4 s (0.1 m past the goal, 0.6 m above it, 0.5 m from the wall row), no sensing.
+TEST_CASE("closed loop: just past a goal and above it, the MAV settles without turning around",
+          "[plan][closed_loop]") {
+  MpcParams params;
+  params.workspace.min_w = Vec3(-0.6, -3.6, 0.3);  // the lab, shrunk by the MAV's radius
+  params.workspace.max_w = Vec3(8.6, 3.6, 2.6);
+  StateVector x0 = StateVector::Zero();
+  x0.segment<3>(kPx) = Vec3(8.095, 0.127, 1.830);
+  x0.segment<3>(kVx) = Vec3(0.374, 0.026, -0.286);
+  x0[kPhi] = 0.015;
+  x0[kTheta] = -0.090;
+  x0[kPsi] = -0.181;
+  Goal goal;
+  goal.p_w = Vec3(8.0, 0.0, 1.2);
+  test::ClosedLoopOptions options;
+  options.duration_s = 6.0;
+  const auto r = test::run_closed_loop(params, x0, goal, {}, options);
+  require_clean(r);
+  double max_x = -1e9, first_reach = -1.0, max_turn = 0.0;
+  for (std::size_t i = 0; i < r.positions.size(); ++i) {
+    max_x = std::max(max_x, r.positions[i].x());
+    if (first_reach < 0.0 && (r.positions[i] - goal.p_w).norm() <= 0.3) first_reach = r.times[i];
+    max_turn = std::max(max_turn, std::fabs(angle_difference(r.yaws[i], x0[kPsi])));
+  }
+  INFO("reached at " << first_reach << " s, max x " << max_x << " m, max turn " << max_turn
+                     << " rad, final " << r.final_position.transpose());
+  CHECK(max_turn < 0.5);  // 2.5 rad (a half turn and back) when psi_bar follows the velocity
+  CHECK(max_x <= 8.6);
+  REQUIRE(first_reach > 0.0);
+  REQUIRE((r.final_position - goal.p_w).norm() < 0.3);
 }

@@ -12,6 +12,7 @@
 #include "dodge/plan/merit.hpp"
 #include "dodge/plan/stage_cost.hpp"
 #include "dodge/plan/uncertainty.hpp"
+#include "dodge/plan/yaw_reference.hpp"
 #include "dodge/validate.hpp"
 
 namespace dodge::plan {
@@ -82,7 +83,8 @@ Status validate(const MpcParams& p) {
       !nonnegative_finite(p.process_noise_att_rad))
     return Status::InvalidInput;
   if (!nonnegative_finite(p.yaw_reference_min_speed_mps) ||
-      !nonnegative_finite(p.yaw_reference_min_goal_distance_m))
+      !nonnegative_finite(p.yaw_reference_min_goal_distance_m) ||
+      !nonnegative_finite(p.yaw_reference_hold_goal_distance_m))
     return Status::InvalidInput;
   if (p.max_sqp_iterations < 1 || !nonnegative_finite(p.sqp_step_tolerance) ||
       p.qp_max_iterations < 1)
@@ -168,26 +170,13 @@ void CcMpc::setup_problem(const MavState& latest, const Goal& goal,
     gamma = propagate_covariance(lin_.a[k], gamma, process_noise_);
     pb.sigma_mav[k + 1] = gamma.block<3, 3>(kPx, kPx);
   }
-  // psi_bar (eq. 17, erratum 4, DESIGN.md): the plan's direction of motion when it moves, else
-  // the bearing to the goal when it is far, else the goal's yaw or the previous reference.
+  // psi_bar (eq. 17, erratum 4) along the shifted last plan (yaw_reference.hpp).
   for (int k = 0; k <= n; ++k) {
-    const StateVector& x = lin_.x[k];
-    const double vx = x[kVx], vy = x[kVy];
-    const Vec3 to_goal = goal.p_w - x.segment<3>(kPx);
-    const double d_goal = std::hypot(to_goal.x(), to_goal.y());
-    double ref;
-    if (std::hypot(vx, vy) > params_.yaw_reference_min_speed_mps) {
-      ref = std::atan2(vy, vx);
-    } else if (d_goal > params_.yaw_reference_min_goal_distance_m) {
-      ref = std::atan2(to_goal.y(), to_goal.x());
-    } else if (goal.has_yaw) {
-      ref = goal.yaw;
-    } else if (psi_bar_valid_) {
-      ref = psi_bar_prev_[k < n ? k + 1 : n];
-    } else {
-      ref = latest.x[kPsi];
-    }
-    pb.psi_bar[k] = wrap_to_pi(ref);
+    YawReferenceHistory history;
+    history.valid = psi_bar_valid_;
+    history.previous = psi_bar_prev_[k < n ? k + 1 : n];
+    history.current_yaw = latest.x[kPsi];
+    pb.psi_bar[k] = yaw_reference(params_, lin_.x[k], goal, history);
   }
 }
 

@@ -76,6 +76,9 @@ struct MpcParams {
   // (DESIGN.md), else it keeps its previous value (erratum 4).
   double yaw_reference_min_speed_mps = 0.2;
   double yaw_reference_min_goal_distance_m = 0.5;
+  // Within this horizontal distance of the goal psi_bar holds (the goal's yaw or the previous
+  // reference) instead of following the arrival's velocity (yaw_reference.hpp). 0: off.
+  double yaw_reference_hold_goal_distance_m = 1.0;
   // SQP: iterations per step (1 = RTI). Stops earlier when the step is below the tolerance.
   int max_sqp_iterations = 1;
   double sqp_step_tolerance = 1e-8;  // inf-norm of the input correction

@@ -149,6 +149,7 @@ template <class V> void visit(V& v, plan::MpcParams& p) {
   v("process_noise_att_rad", p.process_noise_att_rad);
   v("yaw_reference_min_speed_mps", p.yaw_reference_min_speed_mps);
   v("yaw_reference_min_goal_distance_m", p.yaw_reference_min_goal_distance_m);
+  v("yaw_reference_hold_goal_distance_m", p.yaw_reference_hold_goal_distance_m);
   v("max_sqp_iterations", p.max_sqp_iterations);
   v("sqp_step_tolerance", p.sqp_step_tolerance);
   v("sqp_line_search", p.sqp_line_search);

@@ -5,6 +5,7 @@ dodge_add_catch_test(NAME test_plan
     test_chance_constraint.cpp
     test_condensing.cpp
     test_cc_mpc.cpp
+    test_yaw_reference.cpp
   LABELS unit property)
 
 # Closed loops on the simulator's plant (dodge_world, pure C++).

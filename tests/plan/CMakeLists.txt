@@ -6,6 +6,7 @@ dodge_add_catch_test(NAME test_plan
     test_condensing.cpp
     test_cc_mpc.cpp
     test_yaw_reference.cpp
+    test_stage_cost.cpp
   LABELS unit property)
 
 # Closed loops on the simulator's plant (dodge_world, pure C++).

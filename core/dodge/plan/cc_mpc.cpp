@@ -161,8 +161,17 @@ void CcMpc::setup_problem(const MavState& latest, const Goal& goal,
       dst.p_w[k] = src.p_w[k];
       dst.sigma_p_w[k] = src.sigma_p_w[k];
     }
-    dst.logistic_radius_m =
-        src.semi_axes.maxCoeff() + params_.mav_radius_m + params_.weights.collision_margin_m;
+    const double r = params_.mav_radius_m, margin = params_.weights.collision_margin_m;
+    if (params_.weights.collision_potential_ellipsoid) {
+      // The potential's level set at r_o is the inflated ellipsoid grown by the margin, with
+      // the horizontal semi-axis as the radius (collision_potential_ellipsoid in mpc_params).
+      const double horizontal = src.semi_axes.head<2>().maxCoeff() + r;
+      dst.logistic_radius_m = horizontal + margin;
+      dst.logistic_vertical_scale = horizontal / (src.semi_axes.z() + r);
+    } else {
+      dst.logistic_radius_m = src.semi_axes.maxCoeff() + r + margin;
+      dst.logistic_vertical_scale = 1.0;
+    }
   }
   // Eq. 18 along the shifted last plan, from the estimator's Gamma0.
   StateCovariance gamma = latest.gamma;

@@ -15,6 +15,9 @@ struct MpcObstacleStages {
   Vec3 p_w[kMaxHorizon + 1];         // predicted centre per stage
   Mat3 sigma_p_w[kMaxHorizon + 1];   // predicted position covariance per stage
   double logistic_radius_m = 0.0;    // r_o of eq. 15
+  // d of eq. 15 measures the vertical offset times this (1: the paper's sphere; see
+  // MpcWeights::collision_potential_ellipsoid).
+  double logistic_vertical_scale = 1.0;
 };
 
 struct MpcProblem {

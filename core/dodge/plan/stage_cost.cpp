@@ -7,9 +7,10 @@
 namespace dodge::plan {
 
 LogisticCost logistic_collision_cost(const Vec3& p, const Vec3& p_obstacle, double weight,
-                                     double lambda, double radius) {
+                                     double lambda, double radius, double vertical_scale) {
   LogisticCost out;
-  const Vec3 diff = p - p_obstacle;
+  Vec3 diff = p - p_obstacle;
+  diff.z() *= vertical_scale;  // S (p - p_o)
   const double d = diff.norm();
   const double e = std::exp(lambda * (d - radius));
   if (!std::isfinite(e)) return out;  // far away: J underflows to 0 with zero gradient
@@ -18,7 +19,8 @@ LogisticCost logistic_collision_cost(const Vec3& p, const Vec3& p_obstacle, doub
   if (d < 1e-9 || j <= 0.0) return out;
   // dJ/dd = -lambda J (1 - J/Q) (eq. 15 differentiated).
   const double dj_dd = -lambda * j * (1.0 - j / weight);
-  out.gradient = (dj_dd / d) * diff;
+  out.gradient = (dj_dd / d) * diff;  // d(d)/dp = S^T S (p - p_o) / d
+  out.gradient.z() *= vertical_scale;
   out.gauss_newton_hessian = (out.gradient * out.gradient.transpose()) / (2.0 * j);
   return out;
 }
@@ -52,7 +54,8 @@ double stage_state_cost(const MpcProblem& problem, const MpcParams& params, int 
   for (int o = 0; o < problem.num_obstacles; ++o) {
     const MpcObstacleStages& ob = problem.obstacles[o];
     const LogisticCost c = logistic_collision_cost(p, ob.p_w[k], w.collision, w.collision_lambda,
-                                                   ob.logistic_radius_m);
+                                                   ob.logistic_radius_m,
+                                                   ob.logistic_vertical_scale);
     cost += c.value;
     if (gradient) gradient->segment<3>(kPx) += c.gradient;
     if (hessian) hessian->block<3, 3>(kPx, kPx) += c.gauss_newton_hessian;

@@ -11,15 +11,16 @@ namespace dodge::plan {
 using StateGradient = Eigen::Matrix<double, kStateDim, 1>;
 using StateHessian = Eigen::Matrix<double, kStateDim, kStateDim>;
 
-// Logistic potential of eq. 15, J = Q / (1 + exp(lambda (d - r_o))), d = |p - p_o|, with its
-// gradient in p and the Gauss-Newton Hessian of J = rho^2: grad grad^T / (2 J).
+// Logistic potential of eq. 15, J = Q / (1 + exp(lambda (d - r_o))), d = |S (p - p_o)| with
+// S = diag(1, 1, vertical_scale) (1: the paper's Euclidean distance), with its gradient in p
+// and the Gauss-Newton Hessian of J = rho^2: grad grad^T / (2 J).
 struct LogisticCost {
   double value = 0.0;
   Vec3 gradient = Vec3::Zero();
   Mat3 gauss_newton_hessian = Mat3::Zero();
 };
 LogisticCost logistic_collision_cost(const Vec3& p, const Vec3& p_obstacle, double weight,
-                                     double lambda, double radius);
+                                     double lambda, double radius, double vertical_scale = 1.0);
 
 // State cost at stage k (1..N) of state x: value, exact gradient, Gauss-Newton Hessian
 // (positive semi-definite). gradient / hessian may be null.

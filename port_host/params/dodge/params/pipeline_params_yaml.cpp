@@ -101,6 +101,7 @@ template <class V> void visit(V& v, plan::MpcWeights& w) {
   v("collision", w.collision);
   v("collision_lambda", w.collision_lambda);
   v("collision_margin_m", w.collision_margin_m);
+  v("collision_potential_ellipsoid", w.collision_potential_ellipsoid);
   v("slack_l1", w.slack_l1);
   v("slack_quadratic", w.slack_quadratic);
 }

@@ -13,6 +13,7 @@
 #include "dodge/plan/merit.hpp"
 #include "dodge/plan/stage_cost.hpp"
 #include "dodge/plan/uncertainty.hpp"
+#include "dodge/plan/yaw_reference.hpp"
 #include "dodge/validate.hpp"
 
 namespace dodge::plan {
@@ -83,7 +84,8 @@ Status validate(const MpcParams& p) {
       !nonnegative_finite(p.process_noise_att_rad))
     return Status::InvalidInput;
   if (!nonnegative_finite(p.yaw_reference_min_speed_mps) ||
-      !nonnegative_finite(p.yaw_reference_min_goal_distance_m))
+      !nonnegative_finite(p.yaw_reference_min_goal_distance_m) ||
+      !nonnegative_finite(p.yaw_reference_hold_goal_distance_m))
     return Status::InvalidInput;
   const BrakingParams& b = p.braking;
   if (!positive_finite(b.deceleration_fraction) || !nonnegative_finite(b.reaction_time_s) ||
@@ -163,8 +165,17 @@ void CcMpc::setup_problem(const MavState& latest, const Goal& goal,
       dst.p_w[k] = src.p_w[k];
       dst.sigma_p_w[k] = src.sigma_p_w[k];
     }
-    dst.logistic_radius_m =
-        src.semi_axes.maxCoeff() + params_.mav_radius_m + params_.weights.collision_margin_m;
+    const double r = params_.mav_radius_m, margin = params_.weights.collision_margin_m;
+    if (params_.weights.collision_potential_ellipsoid) {
+      // The potential's level set at r_o is the inflated ellipsoid grown by the margin, with
+      // the horizontal semi-axis as the radius (collision_potential_ellipsoid in mpc_params).
+      const double horizontal = src.semi_axes.head<2>().maxCoeff() + r;
+      dst.logistic_radius_m = horizontal + margin;
+      dst.logistic_vertical_scale = horizontal / (src.semi_axes.z() + r);
+    } else {
+      dst.logistic_radius_m = src.semi_axes.maxCoeff() + r + margin;
+      dst.logistic_vertical_scale = 1.0;
+    }
     dst.v_w = src.v_w;
     dst.braking = params_.braking.enabled && (src.dynamic || !params_.braking.dynamic_only) &&
                   !(src.coasting && params_.braking.skip_coasting);
@@ -176,26 +187,13 @@ void CcMpc::setup_problem(const MavState& latest, const Goal& goal,
     gamma = propagate_covariance(lin_.a[k], gamma, process_noise_);
     pb.sigma_mav[k + 1] = gamma.block<3, 3>(kPx, kPx);
   }
-  // psi_bar (eq. 17, erratum 4, DESIGN.md): the plan's direction of motion when it moves, else
-  // the bearing to the goal when it is far, else the goal's yaw or the previous reference.
+  // psi_bar (eq. 17, erratum 4) along the shifted last plan (yaw_reference.hpp).
   for (int k = 0; k <= n; ++k) {
-    const StateVector& x = lin_.x[k];
-    const double vx = x[kVx], vy = x[kVy];
-    const Vec3 to_goal = goal.p_w - x.segment<3>(kPx);
-    const double d_goal = std::hypot(to_goal.x(), to_goal.y());
-    double ref;
-    if (std::hypot(vx, vy) > params_.yaw_reference_min_speed_mps) {
-      ref = std::atan2(vy, vx);
-    } else if (d_goal > params_.yaw_reference_min_goal_distance_m) {
-      ref = std::atan2(to_goal.y(), to_goal.x());
-    } else if (goal.has_yaw) {
-      ref = goal.yaw;
-    } else if (psi_bar_valid_) {
-      ref = psi_bar_prev_[k < n ? k + 1 : n];
-    } else {
-      ref = latest.x[kPsi];
-    }
-    pb.psi_bar[k] = wrap_to_pi(ref);
+    YawReferenceHistory history;
+    history.valid = psi_bar_valid_;
+    history.previous = psi_bar_prev_[k < n ? k + 1 : n];
+    history.current_yaw = latest.x[kPsi];
+    pb.psi_bar[k] = yaw_reference(params_, lin_.x[k], goal, history);
   }
 }
 

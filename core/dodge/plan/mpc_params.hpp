@@ -38,6 +38,14 @@ struct MpcWeights {
   double collision = 4.0;          // Q_o of the logistic potential (eq. 15)
   double collision_lambda = 4.0;   // lambda_o, 1/m
   double collision_margin_m = 0.3; // r_o = max semi-axis + MAV radius + this
+  // Eq. 15's d is the paper's Euclidean distance, so its level sets are spheres; r_o from a
+  // person's largest semi-axis (the vertical, ~1.5 m) makes a 2.2 m sphere whose cheapest exit
+  // is upward, and the MAV climbed to the ceiling row over every walker (lab: 2.6-2.76 m in
+  // 98 of 100 runs), lost them below the FOV and descended onto them. true: d scales the
+  // vertical offset by (a_xy + r) / (a_z + r) and r_o = a_xy + r + margin, so the potential's
+  // level sets are the inflated ellipsoid grown by the margin (a_xy the larger horizontal
+  // semi-axis).
+  bool collision_potential_ellipsoid = false;
   double slack_l1 = 2000.0;        // exact penalty on the chance / FOV slacks (erratum 7)
   double slack_quadratic = 200.0;  // small quadratic term keeps the QP strictly convex
 };
@@ -103,6 +111,9 @@ struct MpcParams {
   // (DESIGN.md), else it keeps its previous value (erratum 4).
   double yaw_reference_min_speed_mps = 0.2;
   double yaw_reference_min_goal_distance_m = 0.5;
+  // Within this horizontal distance of the goal psi_bar holds (the goal's yaw or the previous
+  // reference) instead of following the arrival's velocity (yaw_reference.hpp). 0: off.
+  double yaw_reference_hold_goal_distance_m = 1.0;
   // SQP: iterations per step (1 = RTI). Stops earlier when the step is below the tolerance.
   int max_sqp_iterations = 1;
   double sqp_step_tolerance = 1e-8;  // inf-norm of the input correction

@@ -17,6 +17,9 @@ struct MpcObstacleStages {
   double logistic_radius_m = 0.0;    // r_o of eq. 15
   Vec3 v_w = Vec3::Zero();           // the track's velocity (the prediction's, constant)
   bool braking = false;              // braking rows apply (braking_constraint.hpp)
+  // d of eq. 15 measures the vertical offset times this (1: the paper's sphere; see
+  // MpcWeights::collision_potential_ellipsoid).
+  double logistic_vertical_scale = 1.0;
 };
 
 struct MpcProblem {

@@ -122,7 +122,7 @@ TEST_CASE("uncertainty covers the measured error of noisy detections", "[propert
       REQUIRE(d != nullptr);
       Vec3 e = d->p_w - place.center_w();
       Mat3 s = d->sigma_p_w;
-      if (d->touches_image_border) {  // height cut by the image: compare x, y only
+      if (d->cut.image_border()) {  // height cut by the image: compare x, y only
         e.z() = 0.0;
         s(2, 2) = 1.0;
         s(0, 2) = s(2, 0) = s(1, 2) = s(2, 1) = 0.0;
@@ -166,7 +166,7 @@ TEST_CASE("a box cut at the top or bottom: its position covariance covers its he
   Vec3 e;
   for (double range : {1.0, 1.3}) {
     detect_person(range, 32, d, e);
-    REQUIRE(d.touches_image_border);
+    REQUIRE(d.cut.image_border());
     const double mahalanobis = std::sqrt(e.dot(d.sigma_p_w.ldlt().solve(e)));
     INFO("range " << range << " error " << e.transpose() << " mahalanobis " << mahalanobis);
     CHECK(std::abs(e.z()) > 0.05);  // the cut biases the height: the case this covers
@@ -176,6 +176,6 @@ TEST_CASE("a box cut at the top or bottom: its position covariance covers its he
   }
   // Fully in view: no inflation.
   detect_person(3.0, 33, d, e);
-  CHECK_FALSE(d.touches_image_border);
+  CHECK_FALSE(d.cut.image_border());
   CHECK(std::sqrt(d.sigma_p_w(2, 2)) < 0.1);
 }

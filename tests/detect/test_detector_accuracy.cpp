@@ -49,7 +49,7 @@ void run_cell(UDepthDetector& detector, const CameraIntrinsics& k, int w, int h,
   ++res.detected;
   const double tol = centre_tolerance(range);
   // Vertical position and height are measurable only when the person is wholly in the image.
-  const bool whole = !d->touches_image_border;
+  const bool whole = !d->cut.image_border();
   const double err_xy = (d->p_w - truth).head<2>().norm();
   const double err = whole ? (d->p_w - truth).norm() : err_xy;
   res.max_err[range_index] = std::max(res.max_err[range_index], err);

@@ -36,7 +36,7 @@ Score score(const DetectorParams& params, std::uint64_t seed = 77) {
       const Detection* d = nearest_obstacle(out, place.center_w());
       if (d && (d->p_w - place.center_w()).head<2>().norm() < centre_tolerance(range)) {
         ++s.found;
-        if (!d->touches_image_border)
+        if (!d->cut.image_border())
           s.worst_height_rel = std::max(s.worst_height_rel,
                                         std::abs(d->size_w.z() / kPersonHeight - 1.0));
         s.worst_thickness_rel = std::max(s.worst_thickness_rel,

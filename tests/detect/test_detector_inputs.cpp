@@ -38,8 +38,8 @@ void record(const DetectionList& list, ByteRecorder& rec) {
     rec.add(d.d_top_m);
     rec.add(d.d_bottom_m);
     rec.add(d.pixel_count);
-    rec.add(d.touches_image_border);
-    rec.add(d.touches_range_limit);
+    rec.add(d.cut.image_border());
+    rec.add(d.cut.range_limit());
     rec.add(d.structure);
   }
 }

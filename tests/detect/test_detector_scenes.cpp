@@ -121,7 +121,7 @@ TEST_CASE("a wall is a structure detection") {
   CHECK(r.list[0].p_w.x() > 2.9);
   CHECK(r.list[0].p_w.x() < 3.8);
   CHECK(r.list[0].size_w.y() > 1.5);
-  CHECK(r.list[0].touches_image_border);
+  CHECK(r.list[0].cut.image_border());
 }
 
 TEST_CASE("a pitched or rolled camera keeps world position and height (eq. 4)") {
@@ -139,7 +139,7 @@ TEST_CASE("a pitched or rolled camera keeps world position and height (eq. 4)") 
   CHECK(count_obstacles(r.list) == 1);
   const Detection* d = nearest_obstacle(r.list, place.center_w());
   REQUIRE(d != nullptr);
-  CHECK_FALSE(d->touches_image_border);
+  CHECK_FALSE(d->cut.image_border());
   CHECK((d->p_w - place.center_w()).norm() <= centre_tolerance(place.range_m));
   CHECK(std::abs(d->size_w.z() - kPersonHeight) <= 0.2 * kPersonHeight);
   CHECK(std::abs(d->size_w.y() - 2 * kPersonRadius) <= 0.2 * 2 * kPersonRadius);

@@ -137,8 +137,8 @@ void GoldenRun::frame(std::size_t i) {
   for (const Detection& d : pipeline_->detections()) {
     Row(tables_[kDetections]).i(frame).f(t).i(index++).vec(d.p_w).vec(d.size_w).upper(d.sigma_p_w)
         .upper(d.sigma_s).f(d.yaw_w).vec(d.p_b).vec(d.size_b).i(d.u_left).i(d.u_right).i(d.v_top)
-        .i(d.v_bottom).f(d.d_top_m).f(d.d_bottom_m).i(d.pixel_count).b(d.touches_image_border)
-        .b(d.touches_range_limit).b(d.structure);
+        .i(d.v_bottom).f(d.d_top_m).f(d.d_bottom_m).i(d.pixel_count).b(d.cut.image_border())
+        .b(d.cut.range_limit()).b(d.structure);
   }
   for (const Track& tr : pipeline_->tracks()) {
     Row row(tables_[kTracks]);

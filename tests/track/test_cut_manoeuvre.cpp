@@ -32,7 +32,6 @@ Detection far_person(double t, double x, const PoseEstimate& pose, bool flag_cut
   d.v_top = 100;
   d.v_bottom = 380;
   d.cut.range_far = cut && flag_cut;
-  d.touches_range_limit = d.cut.range_far;
   return d;
 }
 
@@ -54,12 +53,12 @@ TEST_CASE("a box cut by the far range limit: its thickness is a lower bound and 
   d.v_bottom = 400;
   const MeasurementVector visible = measurement_of(d);
   MeasurementVector z = visible;
-  bound_cut_sizes(d, 0, kHeight, params, x, z);
+  bound_cut_sizes(d, params, x, z);
   CHECK(z == visible);  // not flagged: measured as it is
 
   d.cut.range_far = true;
   z = visible;
-  bound_cut_sizes(d, 0, kHeight, params, x, z);
+  bound_cut_sizes(d, params, x, z);
   CHECK(z(3) == Approx(0.8));               // the track's thickness
   CHECK(z(0) == Approx(4.0 + 0.25 * 0.8));  // moved ½(0.8 − 0.3) = 0.25 m along (0.8, 0.6)
   CHECK(z(1) == Approx(3.0 + 0.25 * 0.6));
@@ -70,24 +69,24 @@ TEST_CASE("a box cut by the far range limit: its thickness is a lower bound and 
   SECTION("far_cut_model off: measured as it is") {
     params.far_cut_model = false;
     z = visible;
-    bound_cut_sizes(d, 0, kHeight, params, x, z);
+    bound_cut_sizes(d, params, x, z);
     CHECK(z == visible);
   }
   SECTION("a visible slab thicker than the track's is measured as it is") {
     x(kTrackS) = 0.2;
     z = visible;
-    bound_cut_sizes(d, 0, kHeight, params, x, z);
+    bound_cut_sizes(d, params, x, z);
     CHECK(z == visible);
   }
   SECTION("cut at both range limits: no own edge, nothing moves") {
     d.cut.range_near = true;
     z = visible;
-    bound_cut_sizes(d, 0, kHeight, params, x, z);
+    bound_cut_sizes(d, params, x, z);
     CHECK(z == visible);
   }
   SECTION("a birth from a far-cut box starts from cut_birth_thickness_m") {
     z = visible;
-    bound_cut_birth(d, 0, kHeight, params, z);
+    bound_cut_birth(d, params, z);
     CHECK(z(3) == Approx(params.cut_birth_thickness_m));
     CHECK(z(0) == Approx(4.0 + 0.5 * (params.cut_birth_thickness_m - 0.3) * 0.8));
   }

@@ -1,5 +1,6 @@
 // The track Kalman filter (kalman.hpp): motion model, innovation and update.
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <random>
 
 #include "dodge/track/kalman.hpp"
@@ -135,11 +136,35 @@ TEST_CASE("boxes cut by the image border or the range limit get an inflated size
   TrackerParams params;
   Detection d = detection_at(Vec3(1, 2, 3), Vec3(0.4, 0.5, 1.7), 0.2, 0.05);
   const MeasurementCovariance whole = measurement_covariance_of(d, params);
-  d.touches_image_border = true;
+  d.cut.left = true;
   const MeasurementCovariance cut = measurement_covariance_of(d, params);
   REQUIRE(cut.block<3, 3>(0, 0) == whole.block<3, 3>(0, 0));
   REQUIRE(cut(3, 3) == Approx(whole(3, 3) + params.cut_box_size_sigma_m * params.cut_box_size_sigma_m));
-  d.touches_image_border = false;
-  d.touches_range_limit = true;
+  d.cut.left = false;
+  d.cut.range_near = true;
   REQUIRE(measurement_covariance_of(d, params) == cut);
+}
+
+TEST_CASE("a box cut by the far range limit gets far_cut_range_sigma_m along its line of sight "
+          "only") {
+  TrackerParams params;
+  params.far_cut_range_sigma_m = 0.3;
+  Detection d = detection_at(Vec3(3, 4, 1), Vec3(0.4, 0.5, 1.7), 0.2, 0.05);
+  d.yaw_w = std::atan2(4.0, 3.0);  // line of sight along (0.6, 0.8)
+  const MeasurementCovariance whole = measurement_covariance_of(d, params);
+  d.cut.range_far = true;
+  const MeasurementCovariance far = measurement_covariance_of(d, params);
+  const Vec3 along(0.6, 0.8, 0.0), across(-0.8, 0.6, 0.0);
+  const Mat3 extra = far.block<3, 3>(0, 0) - whole.block<3, 3>(0, 0);
+  CHECK(along.dot(extra * along) == Approx(0.09));
+  CHECK(across.dot(extra * across) == Approx(0.0).margin(1e-12));
+  CHECK(extra.row(2).norm() == Approx(0.0).margin(1e-12));  // height untouched
+  SECTION("cut at both range limits: no own front, nothing added") {
+    d.cut.range_near = true;
+    CHECK(measurement_covariance_of(d, params).block<3, 3>(0, 0) == whole.block<3, 3>(0, 0));
+  }
+  SECTION("0 disables") {
+    params.far_cut_range_sigma_m = 0.0;
+    CHECK(measurement_covariance_of(d, params).block<3, 3>(0, 0) == whole.block<3, 3>(0, 0));
+  }
 }

@@ -305,7 +305,7 @@ CutStats walk_in_from_left(const TrackerParams& params) {
       d.u_right = static_cast<int>(std::ceil(u_of(inner)));
       d.v_top = 10;
       d.v_bottom = 400;
-      d.touches_image_border = cut;
+      d.cut.left = cut;
       dets.push_back(d);
       if (first_t < 0.0) first_t = t;
     }
@@ -352,20 +352,21 @@ TEST_CASE("side cut: which side, the shift along the camera's horizontal y, σ o
   d.size_w = Vec3(0.4, 0.3, 1.7);
   d.sigma_p_w = Mat3::Identity() * 0.01;
   d.sigma_s = Mat3::Identity() * 0.01;
-  d.u_left = 0;
+  d.u_left = 0;  // the pixels do not matter: the detector's BoxCut does
   d.u_right = 100;
-  d.touches_image_border = false;
-  CHECK(side_cut_of(d, kWidth, params) == 0);  // not flagged by the detector
-  d.touches_image_border = true;
-  CHECK(side_cut_of(d, kWidth, params) == 1);
-  d.u_left = 700;
-  d.u_right = kWidth - 1;
-  CHECK(side_cut_of(d, kWidth, params) == -1);
-  d.u_left = 0;
-  CHECK(side_cut_of(d, kWidth, params) == 0);  // wider than the image: no own edge
-  d.u_left = 300;
-  d.u_right = 400;
-  CHECK(side_cut_of(d, kWidth, params) == 0);  // cut at the top or bottom only
+  CHECK(side_cut_of(d.cut) == 0);  // not flagged by the detector
+  d.cut.left = true;
+  CHECK(side_cut_of(d.cut) == 1);
+  d.cut.left = false;
+  d.cut.right = true;
+  CHECK(side_cut_of(d.cut) == -1);
+  d.cut.left = true;
+  CHECK(side_cut_of(d.cut) == 0);  // wider than the image: no own edge
+  d.cut.left = d.cut.right = false;
+  d.cut.bottom = true;
+  CHECK(side_cut_of(d.cut) == 0);  // cut at the top or bottom only
+  d.cut.bottom = false;
+  d.cut.left = true;
 
   // Camera yawed 90°: its +y is W's −x. Left cut → shift of ½(0.8 − 0.3) = 0.25 m along −x.
   const Eigen::Quaterniond q = quaternion_from_euler(EulerZyx{0.0, 0.0, deg_to_rad(90.0)});
@@ -373,7 +374,7 @@ TEST_CASE("side cut: which side, the shift along the camera's horizontal y, σ o
   MeasurementCovariance r = measurement_covariance_of(d, params);
   const MeasurementVector z0 = z;
   const MeasurementCovariance r0 = r;
-  correct_side_cut(d, 1, q, params, z, r);
+  correct_side_cut(d, q, params, z, r);
   CHECK(z(0) == Approx(z0(0) - 0.25));
   CHECK(z(1) == Approx(z0(1)).margin(1e-12));
   CHECK(z(2) == z0(2));
@@ -382,13 +383,15 @@ TEST_CASE("side cut: which side, the shift along the camera's horizontal y, σ o
   CHECK(r(2, 2) == r0(2, 2));
   CHECK(r.block<3, 3>(3, 3) == r0.block<3, 3>(3, 3));
   z = z0;
-  correct_side_cut(d, -1, q, params, z, r);
+  d.cut.left = false;
+  d.cut.right = true;
+  correct_side_cut(d, q, params, z, r);
   CHECK(z(0) == Approx(z0(0) + 0.25));
   // Visible part already as wide as the nominal width: nothing to move.
   d.size_w(1) = 0.9;
   z = z0;
   r = r0;
-  correct_side_cut(d, 1, q, params, z, r);
+  correct_side_cut(d, q, params, z, r);
   CHECK(z == z0);
   CHECK(r == r0);
 }
@@ -413,7 +416,7 @@ TEST_CASE("a person whose feet drop out of the image keeps its height and centre
     d.u_right = 500;
     d.v_top = 20;
     d.v_bottom = cut ? kHeight - 1 : 400;
-    d.touches_image_border = cut;
+    d.cut.bottom = cut;
     if (cut) d.sigma_p_w(2, 2) += 0.5 * 0.5;  // the detector's cut_position_sigma_m
     dets.push_back(d);
     REQUIRE(tracker.update(dets, pose, d435_intrinsics(), kWidth, kHeight) == Status::Ok);
@@ -433,25 +436,28 @@ TEST_CASE("a person whose feet drop out of the image keeps its height and centre
     Detection c;
     c.size_w = Vec3(0.4, 0.3, 1.0);
     c.p_w = Vec3(2.0, 0.0, 1.2);
-    c.touches_image_border = true;
+    c.cut.left = true;
+    c.cut.bottom = true;
     c.u_left = 0;
     c.u_right = 100;
     c.v_top = 30;
     c.v_bottom = kHeight - 1;
     MeasurementVector z = measurement_of(c);
-    bound_cut_sizes(c, side_cut_of(c, kWidth, params), kHeight, params, x, z);
+    bound_cut_sizes(c, params, x, z);
     CHECK(z(4) == Approx(0.8));        // width: the track's
     CHECK(z(5) == Approx(1.7));        // height: the track's
     CHECK(z(2) == Approx(1.2 - 0.35)); // centre: top edge 1.7 − 1.7/2
-    c.v_top = 0;                       // cut at the top instead
+    c.v_top = 0;                       // cut at the top instead, not at a side
     c.v_bottom = 200;
+    c.cut.left = c.cut.bottom = false;
+    c.cut.top = true;
     z = measurement_of(c);
-    bound_cut_sizes(c, 0, kHeight, params, x, z);
-    CHECK(z(4) == Approx(0.3));  // side 0: the width is measured
+    bound_cut_sizes(c, params, x, z);
+    CHECK(z(4) == Approx(0.3));  // no side cut: the width is measured
     CHECK(z(2) == Approx(1.2 + 0.35));
-    c.touches_image_border = false;
+    c.cut.top = false;
     z = measurement_of(c);
-    bound_cut_sizes(c, 1, kHeight, params, x, z);
+    bound_cut_sizes(c, params, x, z);
     CHECK(z == measurement_of(c));
   }
 }
@@ -470,7 +476,8 @@ TEST_CASE("a track born from a cut box starts from a person's width and height, 
   d.u_right = kWidth - 1;
   d.v_top = 40;
   d.v_bottom = kHeight - 1;
-  d.touches_image_border = true;
+  d.cut.right = true;
+  d.cut.bottom = true;
   DetectionList dets;
   dets.push_back(d);
   REQUIRE(tracker.update(dets, pose, d435_intrinsics(), kWidth, kHeight) == Status::Ok);
@@ -483,7 +490,7 @@ TEST_CASE("a track born from a cut box starts from a person's width and height, 
 
   SECTION("an uncut box is born with its own size") {
     Tracker fresh;
-    d.touches_image_border = false;
+    d.cut = BoxCut{};
     d.u_right = 800;
     d.v_bottom = 400;
     dets.clear();

@@ -14,7 +14,9 @@ struct BoxCut {
   bool left = false, right = false;  // u_left / u_right within the border margin
   bool top = false, bottom = false;  // v_top / v_bottom within the border margin
   bool range_near = false, range_far = false;  // the region's first / last depth bin (near_m / far_m)
-  bool any() const { return left || right || top || bottom || range_near || range_far; }
+  bool image_border() const { return left || right || top || bottom; }  // size may be cut
+  bool range_limit() const { return range_near || range_far; }
+  bool any() const { return image_border() || range_limit(); }
 };
 
 struct Detection {
@@ -33,9 +35,7 @@ struct Detection {
   double d_top_m = 0.0, d_bottom_m = 0.0;
   int pixel_count = 0;
 
-  BoxCut cut;                         // which edges are cut (the two flags below summarise it)
-  bool touches_image_border = false;  // the box reaches the image's edge: size may be cut
-  bool touches_range_limit = false;   // the box reaches the near or far depth limit
+  BoxCut cut;              // which edges are cut
   bool structure = false;             // larger than a person-scale obstacle (a wall): not tracked
 };
 

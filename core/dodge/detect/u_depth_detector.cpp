@@ -215,8 +215,6 @@ bool UDepthDetector::measure(const DepthImageView& image, const CameraIntrinsics
   d.cut.range_near = region.bin_top == 0;
   d.cut.range_far = region.bin_bottom == map_.bins() - 1;
   const bool cut_vertical = d.cut.top || d.cut.bottom;
-  d.touches_image_border = d.cut.left || d.cut.right || cut_vertical;
-  d.touches_range_limit = d.cut.range_near || d.cut.range_far;
 
   const Mat3 sigma_p_b =
       position_covariance_b(d.p_b, k, params_) + cut_box_covariance_b(cut_vertical, params_);

@@ -14,22 +14,25 @@ MeasurementCovariance measurement_covariance_of(const Detection& d, const Tracke
   MeasurementCovariance r = MeasurementCovariance::Zero();
   r.block<3, 3>(0, 0) = d.sigma_p_w;
   r.block<3, 3>(3, 3) = d.sigma_s;
-  if (d.touches_image_border || d.touches_range_limit) {
+  if (d.cut.any()) {
     const double extra = params.cut_box_size_sigma_m * params.cut_box_size_sigma_m;
     for (int i = 3; i < 6; ++i) r(i, i) += extra;
+  }
+  if (d.cut.range_far && !d.cut.range_near && params.far_cut_range_sigma_m > 0.0) {
+    // The front of a box at the far limit wanders with the noise there (bound_cut_sizes):
+    // its range, along the horizontal line of sight (yaw_w), is a weak measurement.
+    const Vec3 n(std::cos(d.yaw_w), std::sin(d.yaw_w), 0.0);
+    const double s = params.far_cut_range_sigma_m;
+    r.block<3, 3>(0, 0) += (s * s) * (n * n.transpose());
   }
   return r;
 }
 
-int side_cut_of(const Detection& d, int image_width, const TrackerParams& params) {
-  if (!d.touches_image_border) return 0;
-  const bool left = d.u_left <= params.side_cut_margin_px;
-  const bool right = d.u_right >= image_width - 1 - params.side_cut_margin_px;
-  return left == right ? 0 : (left ? 1 : -1);
-}
+int side_cut_of(const BoxCut& cut) { return cut.left == cut.right ? 0 : (cut.left ? 1 : -1); }
 
-void correct_side_cut(const Detection& d, int side, const Eigen::Quaterniond& q_wb,
+void correct_side_cut(const Detection& d, const Eigen::Quaterniond& q_wb,
                       const TrackerParams& params, MeasurementVector& z, MeasurementCovariance& r) {
+  const int side = side_cut_of(d.cut);
   if (side == 0) return;
   const double delta = 0.5 * std::fmax(0.0, params.cut_box_nominal_width_m - d.size_w(1));
   if (!(delta > 0.0)) return;
@@ -44,8 +47,8 @@ void correct_side_cut(const Detection& d, int side, const Eigen::Quaterniond& q_
   r.block<3, 3>(0, 0) += (sigma * sigma) * (n * n.transpose());
 }
 
-void bound_cut_sizes(const Detection& d, int side, int image_height, const TrackerParams& params,
-                     const TrackVector& x, MeasurementVector& z) {
+void bound_cut_sizes(const Detection& d, const TrackerParams& params, const TrackVector& x,
+                     MeasurementVector& z) {
   if (params.far_cut_model && d.cut.range_far && !d.cut.range_near) {
     // rho_b (eq. 2) is the far limit, not the silhouette; rho_t is the obstacle's own front.
     const double visible_l = z(3);
@@ -57,10 +60,8 @@ void bound_cut_sizes(const Detection& d, int side, int image_height, const Track
     z(0) += shift * std::cos(d.yaw_w);
     z(1) += shift * std::sin(d.yaw_w);
   }
-  if (!d.touches_image_border) return;
-  if (side != 0) z(4) = std::fmax(z(4), x(kTrackS + 1));
-  const int m = params.side_cut_margin_px;
-  const bool top = d.v_top <= m, bottom = d.v_bottom >= image_height - 1 - m;
+  if (side_cut_of(d.cut) != 0) z(4) = std::fmax(z(4), x(kTrackS + 1));
+  const bool top = d.cut.top, bottom = d.cut.bottom;
   if (top == bottom) return;  // neither, or taller than the image: no own edge
   const double visible_h = z(5);
   const double h = std::fmax(visible_h, x(kTrackS + 2));
@@ -69,13 +70,12 @@ void bound_cut_sizes(const Detection& d, int side, int image_height, const Track
   z(2) += (bottom ? -0.5 : 0.5) * (h - visible_h);
 }
 
-void bound_cut_birth(const Detection& d, int side, int image_height, const TrackerParams& params,
-                     MeasurementVector& z) {
+void bound_cut_birth(const Detection& d, const TrackerParams& params, MeasurementVector& z) {
   TrackVector prior = TrackVector::Zero();
   prior(kTrackS + 0) = params.cut_birth_thickness_m;
   prior(kTrackS + 1) = params.cut_birth_width_m;
   prior(kTrackS + 2) = params.cut_birth_height_m;
-  bound_cut_sizes(d, side, image_height, params, prior, z);
+  bound_cut_sizes(d, params, prior, z);
 }
 
 TrackCovariance process_noise(double dt, const TrackerParams& params) {

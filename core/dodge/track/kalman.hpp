@@ -12,20 +12,22 @@ namespace dodge {
 
 // z = [p_W, (l, w, h)] of one detection.
 MeasurementVector measurement_of(const Detection& detection);
-// R = blockdiag(Σp_W, Σs); a box cut by the image border or the range limit gets
-// params.cut_box_size_sigma_m² added to its size variances.
+// R = blockdiag(Σp_W, Σs); a box cut by the image border or the range limit (Detection::cut)
+// gets params.cut_box_size_sigma_m² added to its size variances, and one cut by the far range
+// limit params.far_cut_range_sigma_m² along its horizontal line of sight (yaw_w).
 MeasurementCovariance measurement_covariance_of(const Detection& detection,
                                                 const TrackerParams& params);
 
-// Which image side cuts the box: +1 its left (u_left within side_cut_margin_px of column 0;
-// the hidden part lies towards the camera's +y), −1 its right, 0 neither or both (then no
-// side is the obstacle's own edge).
-int side_cut_of(const Detection& detection, int image_width, const TrackerParams& params);
+// Which image side cuts the box (the detector's BoxCut): +1 its left (the hidden part lies
+// towards the camera's +y), −1 its right, 0 neither or both (then no side is the obstacle's
+// own edge).
+int side_cut_of(const BoxCut& cut);
 // The side-cut correction of tracker_params.hpp (cut_box_nominal_width_m) applied to z and R:
 // with δ = ½ max(0, w_nominal − w_visible) and n = side · (the camera's +y axis in W, made
 // horizontal: the axis along which eqs. 2-3 measure the box's width and lateral position),
-// p ← p + δ n and Σp ← Σp + (δ/2)² n nᵀ. Nothing changes for side = 0 or a vertical +y axis.
-void correct_side_cut(const Detection& detection, int side, const Eigen::Quaterniond& q_wb,
+// p ← p + δ n and Σp ← Σp + (δ/2)² n nᵀ, side = side_cut_of(detection.cut). Nothing changes
+// for side = 0 or a vertical +y axis.
+void correct_side_cut(const Detection& detection, const Eigen::Quaterniond& q_wb,
                       const TrackerParams& params, MeasurementVector& z, MeasurementCovariance& r);
 
 // A cut box's extent along its cut axis is a lower bound, not a measurement: a person half in
@@ -34,21 +36,21 @@ void correct_side_cut(const Detection& detection, int side, const Eigen::Quatern
 // track it is matched to, a box cut at the left/right border measures its width as
 // max(visible, track's width), one cut at the top/bottom its height as max(visible, track's
 // height), and the latter's vertical centre is moved to the uncut edge ∓ half that height (the
-// top edge of a person whose feet are below the image is the person's own). `height` is the
-// image height; side_cut_of gives the side. A box cut by the far range limit (Detection::cut,
-// range_far: its depth bins reach the U-depth map's last one) measures its thickness as
+// top edge of a person whose feet are below the image is the person's own). Which edges are
+// cut is the detector's Detection::cut. A box cut by the far range limit (cut.range_far: its
+// depth bins reach the U-depth map's last one) measures its thickness as
 // max(visible, track's thickness) and its centre is moved along the line of sight (yaw_w) to
 // its front + half that thickness: the front is the obstacle's, the back is the limit's (lab:
 // the far walker at ~5 m, whose visible slab's middle wandered by ±0.2 m with the noise at the
 // limit: 29 % of the updated samples, 39 % of the squared velocity error at 0.74 m/s RMSE).
-void bound_cut_sizes(const Detection& detection, int side, int image_height,
-                     const TrackerParams& params, const TrackVector& x, MeasurementVector& z);
+void bound_cut_sizes(const Detection& detection, const TrackerParams& params, const TrackVector& x,
+                     MeasurementVector& z);
 
 // A birth's measurement from a cut box: bound_cut_sizes against a prior track of thickness
 // cut_birth_thickness_m, width cut_birth_width_m and height cut_birth_height_m
 // (tracker_params.hpp).
-void bound_cut_birth(const Detection& detection, int side, int image_height,
-                     const TrackerParams& params, MeasurementVector& z);
+void bound_cut_birth(const Detection& detection, const TrackerParams& params,
+                     MeasurementVector& z);
 
 // Q(Δt): per axis the continuous white-acceleration block σ_a² [Δt³/3 Δt²/2; Δt²/2 Δt] for
 // (p, v), and σ_s² Δt for the size. σ_a: sigma_accel_xy_mps2 (or the given horizontal one),

@@ -104,7 +104,7 @@ Status Tracker::update(const DetectionList& detections, const PoseEstimate& pose
   if (validate_frame(detections, pose, intrinsics, width, height) != Status::Ok)
     return Status::InvalidInput;
   MeasurementSet measurements;
-  if (!make_measurements(detections, params_, pose.q_wb, width, measurements))
+  if (!make_measurements(detections, params_, pose.q_wb, measurements))
     return Status::InvalidInput;
 
   const double t = pose.t_s;
@@ -153,8 +153,7 @@ Status Tracker::update(const DetectionList& detections, const PoseEstimate& pose
     if (j >= 0) {
       Innovation innovation;
       MeasurementVector z = measurements.z[j];
-      bound_cut_sizes(detections[j], side_cut_of(detections[j], width, params_), height, params_,
-                      track.x, z);
+      bound_cut_sizes(detections[j], params_, track.x, z);
       bool ok = compute_innovation(track.x, track.P, z, measurements.r[j], innovation);
       if (ok && track.status == TrackStatus::Coasting && !trial) {  // a re-acquisition attempt
         track.trial_x = track.x;
@@ -220,7 +219,7 @@ Status Tracker::update(const DetectionList& detections, const PoseEstimate& pose
     }
     Track track;
     MeasurementVector z = measurements.z[j];
-    bound_cut_birth(detections[j], side_cut_of(detections[j], width, params_), height, params_, z);
+    bound_cut_birth(detections[j], params_, z);
     kalman_initialise(z, measurements.r[j], params_, track.x, track.P);
     lifecycle_birth(take_next_id(), t, detections[j].yaw_w, track);
     tracks_.push_back(track);

@@ -18,6 +18,7 @@ Status validate(const TrackerParams& p) {
       positive(p.initial_sigma_v_z_mps) && positive(p.gate_chi2) &&
       non_negative(p.cut_box_size_sigma_m) &&
       non_negative(p.cut_box_nominal_width_m) && non_negative(p.cut_birth_width_m) && non_negative(p.cut_birth_thickness_m) &&
+      non_negative(p.far_cut_range_sigma_m) &&
       non_negative(p.cut_birth_height_m) && positive(p.max_coast_s) &&
       positive(p.max_coast_in_fov_s) && positive(p.fov_max_range_m) &&
       non_negative(p.fov_min_range_m) && p.fov_min_range_m < p.fov_max_range_m &&
@@ -28,7 +29,6 @@ Status validate(const TrackerParams& p) {
       non_negative(p.manoeuvre_nis_off) && p.manoeuvre_nis_off < p.manoeuvre_nis_on &&
       positive(p.manoeuvre_nis_time_s) && non_negative(p.manoeuvre_sigma_v_mps);
   if (!ok_values) return Status::InvalidInput;
-  if (p.side_cut_margin_px < 0) return Status::InvalidInput;
   if (p.confirm_window < 1 || p.confirm_window > 32) return Status::InvalidInput;
   if (p.confirm_hits < 1 || p.confirm_hits > p.confirm_window) return Status::InvalidInput;
   if (p.reacquire_hits < 1 || p.reacquire_hits > 32) return Status::InvalidInput;

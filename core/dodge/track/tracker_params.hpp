@@ -67,7 +67,6 @@ struct TrackerParams {
   // slice of nominal width at the box's depth), and the shift moved the obstacle away from the
   // MAV's path. Use 0.8 where obstacles stay beyond ~2 m, or make the shift range-aware.
   double cut_box_nominal_width_m = 0.0;
-  int side_cut_margin_px = 1;  // a box within this of the left/right edge is cut (detector: 1)
   // A track born from a cut box starts from at least this width (cut at the left or right
   // border) or height (cut at the top or bottom, its centre moved by bound_cut_sizes as for a
   // track of that height): the visible slice is not the obstacle (lab seed 31: a person re-born
@@ -85,6 +84,11 @@ struct TrackerParams {
   // 1.099 -> 0.237 / 0.999, collisions 4 -> 5 (two grazes of < 2 cm appeared, one went).
   bool far_cut_model = true;
   double cut_birth_thickness_m = 0.8;
+  // σ added along the horizontal line of sight (yaw_w) to the position of a box cut by the far
+  // range limit: its front, at the limit, wanders with the depth noise there (lab seed 1: a
+  // person standing at ~6 m read 5.27-5.57 m in x within 0.3 s, and its track was confirmed at
+  // 1.3 m/s). 0 disables.
+  double far_cut_range_sigma_m = 0.0;
 
   // --- Life cycle ---------------------------------------------------------------------------
   // Tentative -> confirmed after M matched frames of the last N. 8 of 10 at 60 Hz confirms a

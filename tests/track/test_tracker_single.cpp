@@ -283,24 +283,32 @@ CutStats walk_in_from_left(const TrackerParams& params) {
   const CameraIntrinsics k = d435_intrinsics();
   const double x = 3.0, half_w = 0.4;
   const double border_y = (k.cx + 0.5) * x / k.fx;  // the left image edge (u = −0.5) at depth x
+  const double border_bearing = std::atan2(border_y, x);
   const Walker w{Vec3(x, border_y + half_w + 0.05, 0.85), Vec3(0.0, -1.2, 0.0),
                  Vec3(0.4, 2 * half_w, 1.7)};
-  const auto u_of = [&](double y) { return k.cx - k.fx * y / x; };
+  const auto u_of = [&](double bearing) { return k.cx - k.fx * std::tan(bearing); };
   CutStats s;
   double sum_v2 = 0.0, sum_p2 = 0.0, first_t = -1.0;
   for (int f = 0; f <= 90; ++f) {
     const double t = f * kFrameDt;
     const PoseEstimate pose = camera_pose(t);
     const Vec3 c = w.at(t);
-    const double inner = c.y() - half_w;
+    // A round person (radius half_w) seen from the camera at the origin: the visible columns
+    // span the bearings from its inner edge to the border's, and eq. 2 puts the box at the
+    // person's range on their middle bearing, as wide as that span there.
+    const double range = std::hypot(c.x(), c.y());
+    const double bearing = std::atan2(c.y(), c.x());
+    const double inner = bearing - std::asin(half_w / range);
     DetectionList dets;
     bool cut = false;
-    if (inner < border_y - 0.05) {
-      const double outer = std::fmin(c.y() + half_w, border_y);
+    if (inner < border_bearing - 0.01) {
+      const double outer = std::fmin(bearing + std::asin(half_w / range), border_bearing);
+      const double mid = 0.5 * (inner + outer);
       const int u_left = std::max(0, static_cast<int>(std::floor(u_of(outer))));
       cut = u_left <= 1;
-      Detection d = make_detection(t, Vec3(x, 0.5 * (inner + outer), c.z()),
-                                   Vec3(0.4, outer - inner, 1.7), pose, 0.0, 0.0, rng);
+      Detection d = make_detection(
+          t, Vec3(range * std::cos(mid), range * std::sin(mid), c.z()),
+          Vec3(0.4, 2.0 * range * std::sin(0.5 * (outer - inner)), 1.7), pose, 0.0, 0.0, rng);
       d.u_left = u_left;
       d.u_right = static_cast<int>(std::ceil(u_of(inner)));
       d.v_top = 10;
@@ -368,13 +376,14 @@ TEST_CASE("side cut: which side, the shift along the camera's horizontal y, σ o
   d.cut.bottom = false;
   d.cut.left = true;
 
-  // Camera yawed 90°: its +y is W's −x. Left cut → shift of ½(0.8 − 0.3) = 0.25 m along −x.
-  const Eigen::Quaterniond q = quaternion_from_euler(EulerZyx{0.0, 0.0, deg_to_rad(90.0)});
+  // Box straight ahead of a camera yawed 90° (line of sight W's +y, its left W's −x). Left
+  // cut → shift of ½(0.8 − 0.3) = 0.25 m along −x.
+  d.yaw_w = deg_to_rad(90.0);
   MeasurementVector z = measurement_of(d);
   MeasurementCovariance r = measurement_covariance_of(d, params);
   const MeasurementVector z0 = z;
   const MeasurementCovariance r0 = r;
-  correct_side_cut(d, q, params, z, r);
+  correct_side_cut(d, params, z, r);
   CHECK(z(0) == Approx(z0(0) - 0.25));
   CHECK(z(1) == Approx(z0(1)).margin(1e-12));
   CHECK(z(2) == z0(2));
@@ -385,13 +394,30 @@ TEST_CASE("side cut: which side, the shift along the camera's horizontal y, σ o
   z = z0;
   d.cut.left = false;
   d.cut.right = true;
-  correct_side_cut(d, q, params, z, r);
+  correct_side_cut(d, params, z, r);
   CHECK(z(0) == Approx(z0(0) + 0.25));
+  SECTION("off axis, the shift is across the box's line of sight: its range is unchanged") {
+    d.yaw_w = deg_to_rad(90.0 + 40.0);  // at the image's left border
+    z = z0;
+    correct_side_cut(d, params, z, r);
+    const Vec3 los(std::cos(d.yaw_w), std::sin(d.yaw_w), 0.0);
+    CHECK(los.dot(z.head<3>() - z0.head<3>()) == Approx(0.0).margin(1e-12));
+    CHECK((z.head<3>() - z0.head<3>()).norm() == Approx(0.25));
+  }
+  SECTION("nearer than cut_box_shift_min_depth_m: not moved") {
+    params.cut_box_shift_min_depth_m = 2.0;
+    d.p_b = Vec3(1.5, 0.0, 0.0);
+    z = z0;
+    r = r0;
+    correct_side_cut(d, params, z, r);
+    CHECK(z == z0);
+    CHECK(r == r0);
+  }
   // Visible part already as wide as the nominal width: nothing to move.
   d.size_w(1) = 0.9;
   z = z0;
   r = r0;
-  correct_side_cut(d, q, params, z, r);
+  correct_side_cut(d, params, z, r);
   CHECK(z == z0);
   CHECK(r == r0);
 }

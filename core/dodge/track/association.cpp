@@ -7,13 +7,13 @@
 namespace dodge {
 
 bool make_measurements(const DetectionList& detections, const TrackerParams& params,
-                       const Eigen::Quaterniond& q_wb, MeasurementSet& out) {
+                       MeasurementSet& out) {
   out.size = detections.size();
   for (int j = 0; j < detections.size(); ++j) {
     const Detection& d = detections[j];
     out.z[j] = measurement_of(d);
     out.r[j] = measurement_covariance_of(d, params);
-    correct_side_cut(d, q_wb, params, out.z[j], out.r[j]);
+    correct_side_cut(d, params, out.z[j], out.r[j]);
     out.usable[j] = !d.structure;
     const Eigen::LLT<MeasurementCovariance> llt(out.r[j]);
     if (llt.info() != Eigen::Success) return false;

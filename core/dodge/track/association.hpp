@@ -18,10 +18,10 @@ struct MeasurementSet {
   bool usable[kMaxDetections] = {};
 };
 // False when some R is not positive definite (validated inputs always are).
-// With the frame's camera orientation q_wb, boxes cut by the left or right image border get
-// the side-cut correction (kalman.hpp, correct_side_cut).
+// Boxes cut by the left or right image border get the side-cut correction (kalman.hpp,
+// correct_side_cut).
 bool make_measurements(const DetectionList& detections, const TrackerParams& params,
-                       const Eigen::Quaterniond& q_wb, MeasurementSet& out);
+                       MeasurementSet& out);
 
 // Matches so far; associate() fills in the pairs of one cascade stage.
 struct Association {

@@ -30,18 +30,19 @@ MeasurementCovariance measurement_covariance_of(const Detection& d, const Tracke
 
 int side_cut_of(const BoxCut& cut) { return cut.left == cut.right ? 0 : (cut.left ? 1 : -1); }
 
-void correct_side_cut(const Detection& d, const Eigen::Quaterniond& q_wb,
-                      const TrackerParams& params, MeasurementVector& z, MeasurementCovariance& r) {
+void correct_side_cut(const Detection& d, const TrackerParams& params, MeasurementVector& z,
+                      MeasurementCovariance& r) {
   const int side = side_cut_of(d.cut);
   if (side == 0) return;
+  // Near the camera the visible part is the person's near surface, not a slice of nominal
+  // width, and the shift would move an obstacle the MAV is passing away from it.
+  if (d.p_b.x() < params.cut_box_shift_min_depth_m) return;
   const double delta = 0.5 * std::fmax(0.0, params.cut_box_nominal_width_m - d.size_w(1));
   if (!(delta > 0.0)) return;
-  // The camera's +y (image left, eq. 2's lateral axis) in W by eq. 4's R_WB, made horizontal.
-  Vec3 n = q_wb * Vec3::UnitY();
-  n.z() = 0.0;
-  const double norm = n.norm();
-  if (!(norm > 0.1)) return;  // camera rolled near 90°: no horizontal cut axis
-  n *= static_cast<double>(side) / norm;
+  // The box's own lateral axis, left of its line of sight (yaw_w): eq. 2 measures the width
+  // across that line, and the hidden part lies along it. Not the camera's y axis: at the image
+  // border (~43° off axis) that would also move the obstacle ~0.7 δ farther away.
+  const Vec3 n = static_cast<double>(side) * Vec3(-std::sin(d.yaw_w), std::cos(d.yaw_w), 0.0);
   z.head<3>() += delta * n;
   const double sigma = 0.5 * delta;
   r.block<3, 3>(0, 0) += (sigma * sigma) * (n * n.transpose());

@@ -23,12 +23,12 @@ MeasurementCovariance measurement_covariance_of(const Detection& detection,
 // own edge).
 int side_cut_of(const BoxCut& cut);
 // The side-cut correction of tracker_params.hpp (cut_box_nominal_width_m) applied to z and R:
-// with δ = ½ max(0, w_nominal − w_visible) and n = side · (the camera's +y axis in W, made
-// horizontal: the axis along which eqs. 2-3 measure the box's width and lateral position),
+// with δ = ½ max(0, w_nominal − w_visible) and n = side · the box's horizontal lateral axis
+// (left of its line of sight yaw_w: the axis along which eq. 2 measures its width),
 // p ← p + δ n and Σp ← Σp + (δ/2)² n nᵀ, side = side_cut_of(detection.cut). Nothing changes
-// for side = 0 or a vertical +y axis.
-void correct_side_cut(const Detection& detection, const Eigen::Quaterniond& q_wb,
-                      const TrackerParams& params, MeasurementVector& z, MeasurementCovariance& r);
+// for side = 0 or a box nearer than cut_box_shift_min_depth_m.
+void correct_side_cut(const Detection& detection, const TrackerParams& params,
+                      MeasurementVector& z, MeasurementCovariance& r);
 
 // A cut box's extent along its cut axis is a lower bound, not a measurement: a person half in
 // view is not half as wide. Repeated at 60 Hz, even with cut_box_size_sigma_m the cut sizes

@@ -104,7 +104,7 @@ Status Tracker::update(const DetectionList& detections, const PoseEstimate& pose
   if (validate_frame(detections, pose, intrinsics, width, height) != Status::Ok)
     return Status::InvalidInput;
   MeasurementSet measurements;
-  if (!make_measurements(detections, params_, pose.q_wb, measurements))
+  if (!make_measurements(detections, params_, measurements))
     return Status::InvalidInput;
 
   const double t = pose.t_s;

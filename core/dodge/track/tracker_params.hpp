@@ -67,6 +67,10 @@ struct TrackerParams {
   // slice of nominal width at the box's depth), and the shift moved the obstacle away from the
   // MAV's path. Use 0.8 where obstacles stay beyond ~2 m, or make the shift range-aware.
   double cut_box_nominal_width_m = 0.0;
+  // The side-cut shift applies only to boxes at least this deep (Detection::p_b.x()): closer,
+  // the visible part is the near surface, and moving the obstacle away from the MAV that passes
+  // it costs clearance. 0: at every depth.
+  double cut_box_shift_min_depth_m = 0.0;
   // A track born from a cut box starts from at least this width (cut at the left or right
   // border) or height (cut at the top or bottom, its centre moved by bound_cut_sizes as for a
   // track of that height): the visible slice is not the obstacle (lab seed 31: a person re-born

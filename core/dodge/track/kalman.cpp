@@ -43,8 +43,9 @@ void correct_side_cut(const Detection& d, const TrackerParams& params, Measureme
   // across that line, and the hidden part lies along it. Not the camera's y axis: at the image
   // border (~43° off axis) that would also move the obstacle ~0.7 δ farther away.
   const Vec3 n = static_cast<double>(side) * Vec3(-std::sin(d.yaw_w), std::cos(d.yaw_w), 0.0);
-  z.head<3>() += delta * n;
-  const double sigma = 0.5 * delta;
+  // Not moved (cut_box_shift_centre off): the visible centre is then off by up to δ, so its σ.
+  if (params.cut_box_shift_centre) z.head<3>() += delta * n;
+  const double sigma = params.cut_box_shift_centre ? 0.5 * delta : delta;
   r.block<3, 3>(0, 0) += (sigma * sigma) * (n * n.transpose());
 }
 

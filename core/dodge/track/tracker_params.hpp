@@ -71,6 +71,9 @@ struct TrackerParams {
   // the visible part is the near surface, and moving the obstacle away from the MAV that passes
   // it costs clearance. 0: at every depth.
   double cut_box_shift_min_depth_m = 0.0;
+  // Off: the centre is not moved, only its σ along the lateral axis grows by δ (the visible
+  // centre is off by up to δ), so the drifting visible centre pulls the track less.
+  bool cut_box_shift_centre = true;
   // A track born from a cut box starts from at least this width (cut at the left or right
   // border) or height (cut at the top or bottom, its centre moved by bound_cut_sizes as for a
   // track of that height): the visible slice is not the obstacle (lab seed 31: a person re-born

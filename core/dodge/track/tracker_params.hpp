@@ -57,15 +57,25 @@ struct TrackerParams {
   // not with the obstacle: a person walking in at 1.2 m/s shows a centre moving at ~0.6 m/s
   // until fully in view, and the camera's yaw drags it too. Its inner edge — the side away
   // from the border — is the obstacle's own, so the measured centre is moved half of
-  // (cut_box_nominal_width_m − visible width) towards the hidden part, along the camera's
-  // horizontal y axis (eq. 2's lateral axis), and gets half that shift as its σ along the same
-  // axis only (a narrower obstacle is then over-corrected by at most 2 σ). 0.8 m is the
-  // width of the paper's humans (semi-axes 0.4, 0.4, 0.9). 0 disables the correction.
-  // Off by default: in closed loop (lab_two_walkers, seeds 1-10) it lowered the updated tracks'
-  // velocity RMSE (0.743 -> 0.622 m/s) but gave 2 collisions instead of 0 — a person within
-  // ~1 m at the image's side is over-corrected (the visible part is its near surface, not a
-  // slice of nominal width at the box's depth), and the shift moved the obstacle away from the
-  // MAV's path. Use 0.8 where obstacles stay beyond ~2 m, or make the shift range-aware.
+  // (cut_box_nominal_width_m − visible width) towards the hidden part, along the box's own
+  // lateral axis (left of its line of sight yaw_w: the axis of eq. 2's width), and gets half
+  // that shift as its σ along the same axis only (a narrower obstacle is then over-corrected by
+  // at most 2 σ). 0.8 m is the width of the paper's humans (semi-axes 0.4, 0.4, 0.9). 0
+  // disables the correction. Measured on the renderer's people (lab, 100 runs): the shifted
+  // centre is within 0.05-0.09 m RMS of the truth at 1-5 m depth (0.10-0.34 m unshifted).
+  // Off by default: it makes the tracks more accurate but the planner has fewer margins.
+  // Closed loop, walkers with turn_accel 1.5 m/s² (main 5a8981f; lab 100 runs / corridor 50),
+  // updated tracks' position / velocity RMSE and collisions (rows 2-4 with
+  // far_cut_range_sigma_m 0.3):
+  //   off (the defaults)              lab 0.175 m / 0.558 m/s, 2   corridor 0.161 / 0.611, 1
+  //   0.8 along the camera's y        lab 0.160 / 0.495, 4          corridor 0.105 / 0.426, 0
+  //   0.8 along the box's lateral     lab 0.123 / 0.431, 6 (false tracks 0.19 -> 0.56 /min)
+  //   ... only beyond 2.5 m depth     lab 0.134 / 0.451, 5          corridor 0.150 / 0.505, 2
+  //   0.8, σ only (no shift; no far σ) lab 0.157 / 0.482, 5     corridor 0.151 / 0.551, 2
+  // The added collisions (lab seeds 11, 37, 43 at ~2.9 s, 82, 91, 97 at ~6.3 s) are with
+  // walkers out of the view beside or below the MAV; in the two looked at (43, 97) the track
+  // was coasting or already deleted (re-accelerated out of view, max_coast_s), so they need a
+  // planner margin for unseen walkers more than a better filter.
   double cut_box_nominal_width_m = 0.0;
   // The side-cut shift applies only to boxes at least this deep (Detection::p_b.x()): closer,
   // the visible part is the near surface, and moving the obstacle away from the MAV that passes
@@ -94,7 +104,9 @@ struct TrackerParams {
   // σ added along the horizontal line of sight (yaw_w) to the position of a box cut by the far
   // range limit: its front, at the limit, wanders with the depth noise there (lab seed 1: a
   // person standing at ~6 m read 5.27-5.57 m in x within 0.3 s, and its track was confirmed at
-  // 1.3 m/s). 0 disables.
+  // 1.3 m/s). 0 disables. Off by default: 0.3 m alone (merged walkers, as above) gave lab
+  // 0.175 m / 0.537 m/s (0.558), 2 collisions (2), but false tracks 0.19 -> 1.35 /min, and
+  // corridor 0.161 / 0.587 (0.611), 0 collisions (1), goal 49 of 50 (50).
   double far_cut_range_sigma_m = 0.0;
 
   // --- Life cycle ---------------------------------------------------------------------------

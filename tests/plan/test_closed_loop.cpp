@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "closed_loop.hpp"
+#include "dodge/math/angles.hpp"
 
 using namespace dodge;
 using namespace dodge::plan;
@@ -52,6 +53,33 @@ TEST_CASE("closed loop: a goal 8 m ahead is reached and held within 0.2 m", "[pl
   REQUIRE(worst <= 0.2);
 }
 
+// A long cruise at the speed limit with gusts and a noisy velocity estimate: x0 is over the
+// limit about half the time. The state rows x0 makes infeasible are widened only as far as a
+// braking flight exceeds them (condensing.hpp); widened to the free response instead, each
+// plan rode its widened bound, the next step widened further, and the speed ratcheted to
+// ~15-35 % over the limit (issue 7: the simulator's flights at up to 2.4 m/s with a 1.5 m/s
+// limit).
+TEST_CASE("closed loop: gusts and velocity-estimate noise do not ratchet the speed past its limit",
+          "[plan][closed_loop]") {
+  MpcParams params;
+  params.limits.max_vxy_mps = 1.5;
+  test::ClosedLoopOptions options;
+  options.duration_s = 12.0;
+  options.gust_sigma_mps2 = 0.3;
+  options.velocity_noise_mps = 0.05;
+  Goal far_goal;
+  far_goal.p_w = Vec3(40.0, 0.0, 1.5);  // never reached: the whole run cruises
+  for (const std::uint64_t seed : {1u, 2u}) {
+    options.seed = seed;
+    const auto r = test::run_closed_loop(params, start_state(), far_goal, {}, options);
+    INFO("seed " << seed << ": max speed " << r.max_horizontal_speed_mps << " m/s, "
+                 << r.relaxed_to_free_response << " steps relaxed to the free response");
+    CHECK(r.fallbacks == 0);
+    CHECK(r.commands_out_of_bounds == 0);
+    CHECK(r.max_horizontal_speed_mps <= 1.5 * 1.06);
+  }
+}
+
 TEST_CASE("closed loop: a static obstacle on the straight line is avoided by >= 0.4 m at 1 kHz",
           "[plan][closed_loop]") {
   const MpcParams params;
@@ -86,4 +114,39 @@ TEST_CASE("closed loop: a walker head-on is avoided", "[plan][closed_loop]") {
   require_clean(r);
   INFO("min separation " << r.min_separation_m << " m at " << r.min_separation_t_s << " s");
   REQUIRE(r.min_separation_m >= 0.4);
+}
+
+// Lab seeds 58 and 67 (issue 7): the MAV came in high, passed above the goal at 1.8 m, and the
+// plan's small reverse velocity turned the yaw reference 180 deg; spinning beside the end wall,
+// its FOV rows (eq. 16) turned away from the goal, it drifted out of the room. The same state as
+// seed 58 at 6.4 s (0.1 m past the goal, 0.6 m above it, 0.5 m from the wall row), no sensing.
+TEST_CASE("closed loop: just past a goal and above it, the MAV settles without turning around",
+          "[plan][closed_loop]") {
+  MpcParams params;
+  params.workspace.min_w = Vec3(-0.6, -3.6, 0.3);  // the lab, shrunk by the MAV's radius
+  params.workspace.max_w = Vec3(8.6, 3.6, 2.6);
+  StateVector x0 = StateVector::Zero();
+  x0.segment<3>(kPx) = Vec3(8.095, 0.127, 1.830);
+  x0.segment<3>(kVx) = Vec3(0.374, 0.026, -0.286);
+  x0[kPhi] = 0.015;
+  x0[kTheta] = -0.090;
+  x0[kPsi] = -0.181;
+  Goal goal;
+  goal.p_w = Vec3(8.0, 0.0, 1.2);
+  test::ClosedLoopOptions options;
+  options.duration_s = 6.0;
+  const auto r = test::run_closed_loop(params, x0, goal, {}, options);
+  require_clean(r);
+  double max_x = -1e9, first_reach = -1.0, max_turn = 0.0;
+  for (std::size_t i = 0; i < r.positions.size(); ++i) {
+    max_x = std::max(max_x, r.positions[i].x());
+    if (first_reach < 0.0 && (r.positions[i] - goal.p_w).norm() <= 0.3) first_reach = r.times[i];
+    max_turn = std::max(max_turn, std::fabs(angle_difference(r.yaws[i], x0[kPsi])));
+  }
+  INFO("reached at " << first_reach << " s, max x " << max_x << " m, max turn " << max_turn
+                     << " rad, final " << r.final_position.transpose());
+  CHECK(max_turn < 0.5);  // 2.5 rad (a half turn and back) when psi_bar follows the velocity
+  CHECK(max_x <= 8.6);
+  REQUIRE(first_reach > 0.0);
+  REQUIRE((r.final_position - goal.p_w).norm() < 0.3);
 }

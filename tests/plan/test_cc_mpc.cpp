@@ -233,7 +233,7 @@ TEST_CASE("identical inputs give bit-identical commands and plans", "[plan]") {
 
 TEST_CASE("extra SQP iterations converge: the step shrinks to the tolerance", "[plan]") {
   MpcParams p;
-  p.max_sqp_iterations = 50;
+  p.max_sqp_iterations = 100;  // Gauss-Newton converges linearly: 61 here (ellipsoidal potential)
   p.sqp_step_tolerance = 1e-9;
   // The braking rows hold their gate at the linearisation (braking_constraint.hpp): not a
   // smooth NLP constraint, so the iterated SQP need not settle with them; RTI (the default,

@@ -175,7 +175,10 @@ class MpcNlp : public Ipopt::TNLP {
     using std::exp;
     using std::sqrt;
     const MpcWeights& w = p_.weights;
-    const S d = sqrt((x.template head<3>() - pb_.obstacles[o].p_w[k].cast<S>()).squaredNorm());
+    // d = |diag(1, 1, s) (p - p_o)|: s = 1 is the paper's sphere, else the ellipsoidal potential.
+    Eigen::Matrix<S, 3, 1> diff = x.template head<3>() - pb_.obstacles[o].p_w[k].cast<S>();
+    diff[2] *= S(pb_.obstacles[o].logistic_vertical_scale);
+    const S d = sqrt(diff.squaredNorm());
     return S(w.collision) /
            (S(1.0) + exp(S(w.collision_lambda) * (d - S(pb_.obstacles[o].logistic_radius_m))));
   }

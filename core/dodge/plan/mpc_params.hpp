@@ -38,14 +38,15 @@ struct MpcWeights {
   double collision = 4.0;          // Q_o of the logistic potential (eq. 15)
   double collision_lambda = 4.0;   // lambda_o, 1/m
   double collision_margin_m = 0.3; // r_o = max semi-axis + MAV radius + this
-  // Eq. 15's d is the paper's Euclidean distance, so its level sets are spheres; r_o from a
-  // person's largest semi-axis (the vertical, ~1.5 m) makes a 2.2 m sphere whose cheapest exit
-  // is upward, and the MAV climbed to the ceiling row over every walker (lab: 2.6-2.76 m in
-  // 98 of 100 runs), lost them below the FOV and descended onto them. true: d scales the
-  // vertical offset by (a_xy + r) / (a_z + r) and r_o = a_xy + r + margin, so the potential's
-  // level sets are the inflated ellipsoid grown by the margin (a_xy the larger horizontal
-  // semi-axis).
-  bool collision_potential_ellipsoid = false;
+  // Eq. 15's d is the paper's Euclidean distance, so its level sets are spheres, and r_o from
+  // a person's largest semi-axis (the vertical, ~1.5 m) makes a 2.2 m sphere: it pushes the MAV
+  // 2.2 m away sideways from a person 0.8 m wide. true (default): d scales the vertical offset
+  // by (a_xy + r) / (a_z + r) and r_o = a_xy + r + margin, so the potential's level sets are
+  // the inflated ellipsoid (erratum 3) grown by the margin, a_xy the larger horizontal
+  // semi-axis. Closed loop (seed 1, sphere -> ellipsoid; harness/README.md): lab 100 runs 10 ->
+  // 6 collisions, corridor 50 runs 0 -> 0, crowd_of_five 20 runs 9 -> 4, crossing / popout /
+  // head_on / overtake unchanged (0 / 3 / 0 / 0); every goal reached either way.
+  bool collision_potential_ellipsoid = true;
   double slack_l1 = 2000.0;        // exact penalty on the chance / FOV slacks (erratum 7)
   double slack_quadratic = 200.0;  // small quadratic term keeps the QP strictly convex
 };

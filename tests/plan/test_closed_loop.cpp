@@ -60,7 +60,7 @@ TEST_CASE("closed loop: a goal 8 m ahead is reached and held within 0.2 m", "[pl
 // ~15-35 % over the limit (issue 7: the simulator's flights at up to 2.4 m/s with a 1.5 m/s
 // limit).
 TEST_CASE("closed loop: gusts and velocity-estimate noise do not ratchet the speed past its limit",
-          "[plan][closed_loop]") {
+          "[plan][closed_loop][slow]") {  // 24 s of 1 kHz plant: host Release only (~10 s in qemu)
   MpcParams params;
   params.limits.max_vxy_mps = 1.5;
   test::ClosedLoopOptions options;

@@ -272,14 +272,15 @@ bool CcMpc::solve_iteration(const MavState& state, bool first, bool globalise) {
   if (first) {
     // The first QP of a step may widen the state rows that x0 makes infeasible
     // (condensing.hpp): no further than braking from x0 also exceeds them.
-    braking_[0] = state.x;
+    braking_flight_[0] = state.x;
     for (int k = 0; k < lin_.num_stages; ++k)
-      braking_[k + 1] = rk4_step(braking_[k], braking_command(braking_[k], params_.limits),
-                                 params_.dt_s, params_.rk4_substeps, params_.model);
+      braking_flight_[k + 1] =
+          rk4_step(braking_flight_[k], braking_command(braking_flight_[k], params_.limits),
+                   params_.dt_s, params_.rk4_substeps, params_.model);
   }
   embed_initial_state(&problem_, lin_, dx0,
                       first ? StateBoundRelaxation::BrakingEnvelope : StateBoundRelaxation::Keep,
-                      braking_, &cqp_);
+                      braking_flight_, &cqp_);
   qp::QpStatus qs = solver_.solve(cqp_.qp, &warm_);
   ++info_.sqp_iterations;
   info_.qp_iterations += solver_.info().iterations;

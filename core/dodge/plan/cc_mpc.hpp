@@ -142,7 +142,7 @@ class CcMpc {
   MpcPlan plan_;
   MpcPlan candidate_;          // the SQP's iterate
   MpcPlan trial_;              // the line search's trial point
-  StateVector braking_[kMaxHorizon + 1];  // the braking flight from x0 (state-row widening)
+  StateVector braking_flight_[kMaxHorizon + 1];  // braking_command flown from x0 (state rows)
   double merit_penalty_ = 0.0; // nu of merit.hpp, non-decreasing within a step
   double candidate_slack_[kMaxSlacks] = {};  // chance, FOV, braking (QpLayout order)
   bool plan_valid_ = false;

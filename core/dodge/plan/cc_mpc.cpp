@@ -269,18 +269,20 @@ void CcMpc::shift_warm_start() {
 bool CcMpc::solve_iteration(const MavState& state, bool first, bool globalise) {
   StateVector dx0 = state.x - lin_.x[0];
   dx0[kPsi] = angle_difference(state.x[kPsi], lin_.x[0][kPsi]);
-  if (first) {
+  embed_initial_state(&problem_, lin_, dx0, StateBoundRelaxation::Keep, nullptr, &cqp_);
+  if (first) cqp_.relaxed_state_rows = 0;
+  if (first && free_response_violates_state_rows(cqp_)) {
     // The first QP of a step may widen the state rows that x0 makes infeasible
-    // (condensing.hpp): no further than braking from x0 also exceeds them.
+    // (condensing.hpp): no further than braking from x0 also exceeds them. Flown only then:
+    // most steps violate nothing.
     braking_flight_[0] = state.x;
     for (int k = 0; k < lin_.num_stages; ++k)
       braking_flight_[k + 1] =
           rk4_step(braking_flight_[k], braking_command(braking_flight_[k], params_.limits),
                    params_.dt_s, params_.rk4_substeps, params_.model);
+    embed_initial_state(&problem_, lin_, dx0, StateBoundRelaxation::BrakingEnvelope,
+                        braking_flight_, &cqp_);
   }
-  embed_initial_state(&problem_, lin_, dx0,
-                      first ? StateBoundRelaxation::BrakingEnvelope : StateBoundRelaxation::Keep,
-                      braking_flight_, &cqp_);
   qp::QpStatus qs = solver_.solve(cqp_.qp, &warm_);
   ++info_.sqp_iterations;
   info_.qp_iterations += solver_.info().iterations;

@@ -219,6 +219,12 @@ void condense(const MpcProblem& problem, const MpcParams& params, const Lineariz
   }
 }
 
+bool free_response_violates_state_rows(const CondensedQp& cqp) {
+  for (int r = cqp.layout.state_row; r < cqp.layout.fov_row; ++r)
+    if (cqp.qp.l(r) > 0.0 || cqp.qp.u(r) < 0.0) return true;
+  return false;
+}
+
 void embed_initial_state(MpcProblem* problem_io, const Linearization& lin,
                          const StateVector& dx0, StateBoundRelaxation relaxation,
                          const StateVector* braking, CondensedQp* out) {

@@ -88,6 +88,9 @@ enum class StateBoundRelaxation : unsigned char {
   FreeResponse,
 };
 
+// After embed_initial_state(): whether the free response (dU = 0) violates any state row.
+bool free_response_violates_state_rows(const CondensedQp& qp);
+
 // Feedback: dx0 = x0 - lin.x[0] (yaw wrapped); the FOV rows from the half-spaces in problem.
 // With a relaxation other than Keep, the state bounds start from the layout's true limits and
 // the widened ones are written to problem->state_min / state_max (the merit function and later

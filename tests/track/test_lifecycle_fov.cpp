@@ -126,3 +126,40 @@ TEST_CASE("a nearer box hides a farther one behind it") {
   REQUIRE_FALSE(occludes(Vec3(4.0, 0.1, 1.0), 0.25, Vec3(2.0, 0.0, 1.0), 0.25, view));  // farther
   REQUIRE_FALSE(occludes(Vec3(2.0, 0.0, 1.0), 0.25, Vec3(4.0, 1.5, 1.0), 0.25, view));  // beside
 }
+
+TEST_CASE("a coasting track beside or below the MAV is kept up to max_coast_near_s") {
+  // Out of the view near the camera it cannot be seen again from there; far away it goes
+  // after max_coast_s as before, and in view after max_coast_in_fov_s.
+  TrackerParams params;
+  params.max_coast_near_s = 4.0;
+  params.coast_near_range_m = 2.5;
+  Track t;
+  lifecycle_birth(1, 0.0, 0.0, t);
+  t.status = TrackStatus::Confirmed;
+  t.x.segment<3>(kTrackP) = Vec3(1.0, -1.5, 0.9);
+  const Vec3 near_camera(0.5, -0.5, 2.6);   // 1.1 m horizontally: z does not count
+  const Vec3 far_camera(-2.0, 0.0, 1.2);    // 3.4 m
+  auto lifetime = [&](const Vec3& camera, bool in_view, const TrackerParams& p) {
+    Track u = t;
+    double s = 0.0;
+    while (!lifecycle_expired(u, p, camera) && s < 10.0) {
+      s += kFrameDt;
+      lifecycle_frame(false, in_view, s, kFrameDt, p, u);
+    }
+    return s;
+  };
+  REQUIRE(lifetime(near_camera, false, params) == Approx(params.max_coast_near_s).margin(kFrameDt));
+  REQUIRE(lifetime(far_camera, false, params) == Approx(params.max_coast_s).margin(kFrameDt));
+  REQUIRE(lifetime(near_camera, true, params) == Approx(params.max_coast_in_fov_s).margin(kFrameDt));
+  TrackerParams off = params;
+  off.max_coast_near_s = 0.0;
+  REQUIRE(lifetime(near_camera, false, off) == Approx(off.max_coast_s).margin(kFrameDt));
+  // A tentative track is not kept by it.
+  Track tentative;
+  lifecycle_birth(2, 0.0, 0.0, tentative);
+  tentative.x = t.x;
+  for (int f = 1; f <= 3; ++f) lifecycle_frame(false, false, f * kFrameDt, kFrameDt, params, tentative);
+  REQUIRE(lifecycle_expired(tentative, params, near_camera));
+  off.coast_near_range_m = -1.0;
+  REQUIRE(validate(off) == Status::InvalidInput);
+}

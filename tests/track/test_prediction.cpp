@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "dodge/track/kalman.hpp"
+#include "dodge/track/manoeuvre.hpp"
 #include "dodge/track/predictor.hpp"
 #include "dodge/track/selection.hpp"
 #include "support/symmetric_eigenvalues.hpp"
@@ -220,4 +221,67 @@ TEST_CASE("tentative tracks are neither predicted nor selected; nothing before t
   PredictedObstacleList selected;
   REQUIRE(fresh.select_relevant(0.0, 25, 0.06, Vec3::Zero(), selected) == Status::Ok);
   REQUIRE(selected.empty());
+}
+
+TEST_CASE("a coasting track is predicted with the coasting acceleration noise, an updated one not") {
+  // Unseen, a person may accelerate as people do (coast_sigma_accel_xy_mps2): the lead to the
+  // MPC's t0 adds Q_pp(t) = σ² t³/3 per horizontal axis with σ the coasting density; the
+  // vertical axis and an updated track keep the model's σ.
+  TrackerParams params;
+  params.coast_sigma_accel_xy_mps2 = 1.5;
+  const Track updated =
+      make_track(Vec3(3, 0, 0.85), Vec3(0, -1, 0), Vec3(0.4, 0.5, 1.7), 0.1, 0.3);
+  Track coasting = updated;
+  coasting.status = TrackStatus::Coasting;
+  const double lead = 1.2;
+  PredictedObstacle a, b;
+  REQUIRE(predict_obstacle(updated, updated.t_s + lead, 5, 0.06, params, a) == Status::Ok);
+  REQUIRE(predict_obstacle(coasting, coasting.t_s + lead, 5, 0.06, params, b) == Status::Ok);
+  const double q_model = params.sigma_accel_xy_mps2 * params.sigma_accel_xy_mps2;
+  const double q_coast = params.coast_sigma_accel_xy_mps2 * params.coast_sigma_accel_xy_mps2;
+  const double t3 = lead * lead * lead / 3.0;
+  for (int axis = 0; axis < 2; ++axis)
+    REQUIRE(b.sigma_p_w[0](axis, axis) - a.sigma_p_w[0](axis, axis) ==
+            Approx((q_coast - q_model) * t3).epsilon(1e-9));
+  REQUIRE(b.sigma_p_w[0](2, 2) == a.sigma_p_w[0](2, 2));
+  REQUIRE(b.p_w[0] == a.p_w[0]);  // the mean is the same constant-velocity prediction
+  REQUIRE(sigma_accel_xy_of(updated, params) == params.sigma_accel_xy_mps2);
+  REQUIRE(sigma_accel_xy_of(coasting, params) == params.coast_sigma_accel_xy_mps2);
+
+  SECTION("off (0): coasting is predicted as an updated track") {
+    params.coast_sigma_accel_xy_mps2 = 0.0;
+    REQUIRE(predict_obstacle(coasting, coasting.t_s + lead, 5, 0.06, params, b) == Status::Ok);
+    REQUIRE(predict_obstacle(updated, updated.t_s + lead, 5, 0.06, params, a) == Status::Ok);
+    REQUIRE(b.sigma_p_w[0] == a.sigma_p_w[0]);
+  }
+  SECTION("a negative density is rejected") {
+    params.coast_sigma_accel_xy_mps2 = -1.0;
+    REQUIRE(validate(params) == Status::InvalidInput);
+  }
+}
+
+TEST_CASE("the tracker coasts a person who vanished with the coasting acceleration noise") {
+  // Frame-to-frame too: after 1 s unseen the horizontal position variance has grown by at
+  // least σ_coast² t³/3 (0.75 m² for 1.5 m/s²/√Hz), an order more than with the model's 0.3.
+  auto coast_variance = [](double coast_sigma) {
+    TrackerParams params;
+    params.coast_sigma_accel_xy_mps2 = coast_sigma;
+    params.max_coast_in_fov_s = 5.0;  // it vanishes in view; not the subject here
+    std::mt19937_64 rng(1);
+    Tracker tracker(params);
+    const Vec3 p0(3, -1, 0.85), v(0, 1, 0);
+    for (int f = 0; f <= 120; ++f) {
+      const double t = f * kFrameDt;
+      DetectionList dets;
+      if (f <= 60)
+        dets.push_back(make_detection(t, p0 + v * t, Vec3(0.4, 0.5, 1.7), camera_pose(t), 0.0, 0.0, rng));
+      tracker.update(dets, camera_pose(t), d435_intrinsics(), kWidth, kHeight);
+    }
+    REQUIRE(tracker.tracks().size() == 1);
+    REQUIRE(tracker.tracks()[0].status == TrackStatus::Coasting);
+    return tracker.tracks()[0].P(kTrackP + 0, kTrackP + 0);
+  };
+  const double off = coast_variance(0.0), on = coast_variance(1.5);
+  REQUIRE(on - off > 0.9 * (1.5 * 1.5 - 0.3 * 0.3) / 3.0);
+  REQUIRE(off < 0.1);
 }

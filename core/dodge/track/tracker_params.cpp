@@ -28,7 +28,9 @@ Status validate(const TrackerParams& p) {
       positive(p.max_sigma_v_mps) && positive(p.min_size_m) &&
       non_negative(p.manoeuvre_sigma_accel_xy_mps2) && positive(p.manoeuvre_nis_on) &&
       non_negative(p.manoeuvre_nis_off) && p.manoeuvre_nis_off < p.manoeuvre_nis_on &&
-      positive(p.manoeuvre_nis_time_s) && non_negative(p.manoeuvre_sigma_v_mps);
+      positive(p.manoeuvre_nis_time_s) && non_negative(p.manoeuvre_sigma_v_mps) &&
+      non_negative(p.coast_sigma_accel_xy_mps2) && non_negative(p.max_coast_near_s) &&
+      non_negative(p.coast_near_range_m);
   if (!ok_values) return Status::InvalidInput;
   if (p.confirm_window < 1 || p.confirm_window > 32) return Status::InvalidInput;
   if (p.confirm_hits < 1 || p.confirm_hits > p.confirm_window) return Status::InvalidInput;

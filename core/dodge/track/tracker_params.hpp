@@ -29,6 +29,17 @@ struct TrackerParams {
   double initial_sigma_v_xy_mps = 1.5;  // a track at birth: v = 0 with this σ (people walk ≤ ~2 m/s)
   double initial_sigma_v_z_mps = 0.3;
 
+  // --- Coasting: what a person can do unseen ------------------------------------------------
+  // While a track coasts (TrackStatus::Coasting: unmatched, e.g. out of the view) it is
+  // predicted with at least this horizontal white-acceleration density instead of
+  // sigma_accel_xy_mps2 (the tracker's frame-to-frame prediction, the lead to the MPC's t0 and
+  // the exact-Kalman horizon: manoeuvre.hpp's sigma_accel_xy_of). 0.3 m/s²/√Hz is a filter's
+  // tuning against box noise, not what a walker does: people start, stop and turn at ~1.5
+  // m/s², and the lab's walkers leave the view while still accelerating from a stand (their
+  // track coasts at 0.4-0.7 m/s for 1.2, 0.5-1.7 m off after 1.5 s, σ 0.3-0.5 m). With 1.0
+  // the position σ grows as 1.0 √(t³/3): 0.53 m at 1 s, 1.06 m at 1.5 s. 0: off.
+  double coast_sigma_accel_xy_mps2 = 0.0;
+
   // --- Manoeuvres: innovation-adaptive process noise (manoeuvre.hpp) ----------------------
   // While the averaged horizontal normalised innovation (χ²(2): mean 2) is above
   // manoeuvre_nis_on (until below manoeuvre_nis_off) the track is predicted with this
@@ -126,6 +137,14 @@ struct TrackerParams {
   // prediction's covariance grows meanwhile (eq. 8), and a track predicted inside the view but
   // not seen still goes after max_coast_in_fov_s.
   double max_coast_s = 2.0;
+  // ... except that a track still predicted within coast_near_range_m (horizontally) of the
+  // camera is kept up to max_coast_near_s: beside or below the MAV it cannot be seen again until
+  // the MAV turns or climbs away, and deleting it is what made the MAV turn back into the person
+  // (lab seeds 20, 57, 81: the walker's track coasted 0.05-0.5 m off, was deleted, and the MAV
+  // hit the walker 0.7-1.4 s later). A fixed max_coast_s 3 s for every track was worse (lab 8
+  // collisions): it keeps far tracks that have drifted away too. 0: off (max_coast_s for all).
+  double max_coast_near_s = 0.0;
+  double coast_near_range_m = 2.5;
   // A coasting track is re-acquired (back to confirmed, its coast timers reset) only after this
   // many consecutive matches: its gate grows while it coasts, and one stray clutter point in
   // it must not keep a vanished obstacle alive.

@@ -54,6 +54,7 @@ template <class V> void visit(V& v, TrackerParams& p) {
   v("sigma_accel_xy_mps2", p.sigma_accel_xy_mps2);
   v("sigma_accel_z_mps2", p.sigma_accel_z_mps2);
   v("sigma_size_rate_mps", p.sigma_size_rate_mps);
+  v("coast_sigma_accel_xy_mps2", p.coast_sigma_accel_xy_mps2);
   v("manoeuvre_sigma_accel_xy_mps2", p.manoeuvre_sigma_accel_xy_mps2);
   v("manoeuvre_nis_on", p.manoeuvre_nis_on);
   v("manoeuvre_nis_off", p.manoeuvre_nis_off);
@@ -74,6 +75,8 @@ template <class V> void visit(V& v, TrackerParams& p) {
   v("confirm_hits", p.confirm_hits);
   v("confirm_window", p.confirm_window);
   v("max_coast_s", p.max_coast_s);
+  v("max_coast_near_s", p.max_coast_near_s);
+  v("coast_near_range_m", p.coast_near_range_m);
   v("reacquire_hits", p.reacquire_hits);
   v("max_coast_in_fov_s", p.max_coast_in_fov_s);
   v("fov_max_range_m", p.fov_max_range_m);

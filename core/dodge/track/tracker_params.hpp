@@ -37,8 +37,12 @@ struct TrackerParams {
   // tuning against box noise, not what a walker does: people start, stop and turn at ~1.5
   // m/s², and the lab's walkers leave the view while still accelerating from a stand (their
   // track coasts at 0.4-0.7 m/s for 1.2, 0.5-1.7 m off after 1.5 s, σ 0.3-0.5 m). With 1.0
-  // the position σ grows as 1.0 √(t³/3): 0.53 m at 1 s, 1.06 m at 1.5 s. 0: off.
-  double coast_sigma_accel_xy_mps2 = 0.0;
+  // the position σ grows as 1.5 √(t³/3): 0.87 m at 1 s, 1.59 m at 1.5 s, and the chance
+  // constraint's ellipsoid with it. Closed loop (fdd549b, lab 100 runs / corridor 50):
+  // collisions lab 6 -> 2 with 0.7, -> 1 with 1.5 (corridor 0 -> 0), coasting RMSE lab
+  // 0.506 m / 0.484 m/s -> 0.470 / 0.424, corridor 0.581 / 1.146 -> 0.546 / 0.944; the cost is
+  // time to goal (lab 9.1 -> 10.1 s) and lab false tracks 0.33 -> 0.53 /min. 0: off.
+  double coast_sigma_accel_xy_mps2 = 1.5;
 
   // --- Manoeuvres: innovation-adaptive process noise (manoeuvre.hpp) ----------------------
   // While the averaged horizontal normalised innovation (χ²(2): mean 2) is above
@@ -142,8 +146,10 @@ struct TrackerParams {
   // the MAV turns or climbs away, and deleting it is what made the MAV turn back into the person
   // (lab seeds 20, 57, 81: the walker's track coasted 0.05-0.5 m off, was deleted, and the MAV
   // hit the walker 0.7-1.4 s later). A fixed max_coast_s 3 s for every track was worse (lab 8
-  // collisions): it keeps far tracks that have drifted away too. 0: off (max_coast_s for all).
-  double max_coast_near_s = 0.0;
+  // collisions): it keeps far tracks that have drifted away too. With the coasting noise above
+  // (1.5): lab 1 -> 0 collisions (min separation 0.283 -> 0.437 m), time to goal 10.1 -> 11.0
+  // s. 0: off (max_coast_s for all).
+  double max_coast_near_s = 4.0;
   double coast_near_range_m = 2.5;
   // A coasting track is re-acquired (back to confirmed, its coast timers reset) only after this
   // many consecutive matches: its gate grows while it coasts, and one stray clutter point in

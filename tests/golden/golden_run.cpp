@@ -97,7 +97,8 @@ GoldenRun::GoldenRun(const Recording& recording, const Goal& goal) : rec_(record
        "mpc_status", "qp_status", "qp_iterations", "sqp_iterations", "fallback", "fallback_kind",
        "plan_age", "obstacles", "qp_variables", "qp_rows", "objective", "step_inf_norm",
        "max_obstacle_slack", "fov_slack", "min_chance_margin", "min_fov_margin",
-       "max_state_violation", "relaxed_state_rows", "inside_obstacle", "x0_px", "x0_py", "x0_pz",
+       "max_state_violation", "relaxed_state_rows", "relaxed_to_free_response",
+       "max_braking_slack", "inside_obstacle", "x0_px", "x0_py", "x0_pz",
        "x0_vx", "x0_vy", "x0_vz", "x0_phi", "x0_theta", "x0_psi", "xN_px", "xN_py", "xN_pz"});
 }
 
@@ -176,7 +177,7 @@ void GoldenRun::control(long j) {
       .i(mpc.plan_age).i(mpc.num_obstacles).i(mpc.qp_variables).i(mpc.qp_rows).f(mpc.objective)
       .f(mpc.step_inf_norm).f(mpc.max_obstacle_slack).f(mpc.fov_slack).f(mpc.min_chance_margin)
       .f(mpc.min_fov_margin).f(mpc.max_state_violation).i(mpc.relaxed_state_rows)
-      .b(mpc.inside_obstacle);
+      .b(mpc.relaxed_to_free_response).f(mpc.max_braking_slack).b(mpc.inside_obstacle);
   for (int k = 0; k < state.x.size(); ++k) row.f(state.x[k]);
   const int n = plan.num_stages;
   row.f(plan.x[n][kPx]).f(plan.x[n][kPy]).f(plan.x[n][kPz]);

@@ -84,6 +84,39 @@ TEST_CASE("a pass closer than the MAV radius is a collision, even between contro
   CHECK(r.min_separation_m > 0.3);
 }
 
+TEST_CASE("time over the speed limit counts the horizontal speed above 1.05 x the limit",
+          "[summary]") {
+  Scenario scenario = standing_person();
+  scenario.mav.max_speed_mps = 1.0;
+  const World world(scenario);
+  std::vector<RunResult> runs(2);
+  RunMonitor a(world, runs[0]), b(world, runs[1]);
+  const Vec3 p(0, -3, 1.2);  // far from the person and the pillar
+  for (int k = 0; k < 500; ++k) a.on_plant_step(k * 1e-3, p, Vec3(1.0, 0, 0));   // at the limit
+  for (int k = 0; k < 250; ++k) a.on_plant_step(k * 1e-3, p, Vec3(0, 1.06, 0));  // over
+  // 1.0 horizontally: a climb or a descent does not count against the horizontal limit.
+  for (int k = 0; k < 250; ++k) b.on_plant_step(k * 1e-3, p, Vec3(0.6, 0.8, 3.0));
+  CHECK(runs[0].plant_steps == 750);
+  CHECK(runs[0].over_speed_limit_steps == 250);
+  CHECK(runs[1].over_speed_limit_steps == 0);
+  runs[0].relaxed_state_row_steps = 3;
+  runs[1].relaxed_state_row_steps = 2;
+  runs[1].free_response_relaxation_steps = 1;
+  const Summary s = summarise("speed", runs);
+  CHECK(s.over_speed_limit_fraction == Approx(0.25));
+  CHECK(s.relaxed_state_row_steps == 5);
+  CHECK(s.free_response_relaxation_steps == 1);
+  dodge::test::TempDir dir;
+  write_summary_json(dir.file("summary.json"), s);
+  std::ifstream in(dir.file("summary.json"));
+  std::stringstream text;
+  text << in.rdbuf();
+  CHECK_THAT(text.str(), Catch::Contains("\"over_speed_limit_fraction\": 0.25") &&
+                             Catch::Contains("\"relaxed_state_row_steps\": 5") &&
+                             Catch::Contains("\"free_response_relaxation_steps\": 1"));
+  CHECK_THAT(format_summary_table(s), Catch::Contains("25.00 % of the time over 1.05 x the limit"));
+}
+
 TEST_CASE("summary aggregates collisions, goals, separation and tracking error", "[summary]") {
   const World world(standing_person());
   std::vector<RunResult> runs = {fly_straight(world, 1.0, 12.0, 10), fly_straight(world, 0.75, 12.0, 11),

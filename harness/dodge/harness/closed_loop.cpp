@@ -155,8 +155,11 @@ RunResult run_closed_loop(const world::Scenario& scenario, const PipelineParams&
       result.mpc_us.push_back(us);
       const std::string outcome = mpc_outcome(status, pipeline->mpc_info());
       ++result.mpc_status[outcome];
+      const plan::MpcInfo& mpc = pipeline->mpc_info();
+      if (mpc.relaxed_state_rows > 0) ++result.relaxed_state_row_steps;
+      if (mpc.relaxed_to_free_response) ++result.free_response_relaxation_steps;
       plant.set_command(u);
-      logs.control_call(t, us, outcome, pipeline->mpc_info());
+      logs.control_call(t, us, outcome, mpc);
       logs.plan(t, outcome, pipeline->plan());
     }
     // The trajectory log at 100 Hz; the separation is checked at every step.

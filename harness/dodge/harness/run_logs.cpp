@@ -63,7 +63,7 @@ RunLogs::RunLogs(const std::string& dir)
               "theta_c", "vz_c", "psi_rate_c"}),
       timing_(in(dir, "timing.csv"),
               {"t_s", "call", "duration_us", "status", "detections", "tracks", "obstacles",
-               "qp_iterations", "fallback"}) {}
+               "qp_iterations", "fallback", "relaxed_state_rows", "relaxed_to_free_response"}) {}
 
 void RunLogs::trajectory(double t_s, const StateVector& x, const InputVector& u, double nearest_m) {
   trajectory_.row({t_s, x[kPx], x[kPy], x[kPz], x[kVx], x[kVy], x[kVz], x[kPhi], x[kTheta], x[kPsi],
@@ -83,14 +83,15 @@ void RunLogs::obstacles(double t_s, const std::vector<world::ObstacleState>& lis
 
 void RunLogs::depth_call(double t_s, double us, Status status, int detections, int tracks) {
   timing_.row_text({format_number(t_s), "depth", format_number(us), to_string(status),
-                    std::to_string(detections), std::to_string(tracks), "", "", ""});
+                    std::to_string(detections), std::to_string(tracks), "", "", "", "", ""});
 }
 
 void RunLogs::control_call(double t_s, double us, const std::string& outcome,
                            const plan::MpcInfo& info) {
   timing_.row_text({format_number(t_s), "mpc", format_number(us), outcome, "", "",
                     std::to_string(info.num_obstacles), std::to_string(info.qp_iterations),
-                    info.fallback ? "1" : "0"});
+                    info.fallback ? "1" : "0", std::to_string(info.relaxed_state_rows),
+                    info.relaxed_to_free_response ? "1" : "0"});
 }
 
 void RunLogs::plan(double t_s, const std::string& outcome, const plan::MpcPlan& plan) {

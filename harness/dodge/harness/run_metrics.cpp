@@ -20,6 +20,9 @@ double RunMonitor::on_plant_step(double t_s, const Vec3& p_w, const Vec3& v_w) {
   if (nearest < world_.scenario().mav.radius_m) result_.collision = true;
   result_.min_wall_clearance_m = std::min(result_.min_wall_clearance_m, world_.wall_clearance(p_w));
   result_.max_speed_mps = std::max(result_.max_speed_mps, v_w.norm());
+  ++result_.plant_steps;
+  if (v_w.head<2>().norm() > kOverSpeedLimitRatio * world_.scenario().mav.max_speed_mps)
+    ++result_.over_speed_limit_steps;
   if (!obstacles_.empty() && t_s + 1e-9 >= next_sample_t_s_) {
     result_.separation_samples_m.push_back(nearest);
     next_sample_t_s_ += sample_period_s_;

@@ -38,6 +38,10 @@ struct RunResult {
   std::vector<double> separation_samples_m;  // nearest obstacle, sampled every sample_period
   double min_wall_clearance_m = 1e9;
   double max_speed_mps = 0.0;
+  // Plant steps, and those whose horizontal speed exceeded 1.05 x the scenario's max_speed_mps:
+  // the MPC's speed rows are a limit the user set, so a planner that rides over it shows here.
+  std::uint64_t plant_steps = 0;
+  std::uint64_t over_speed_limit_steps = 0;
 
   // Tracking, against the truth at each frame: confirmed tracks updated by a detection in that
   // frame (the estimator's error), and separately those coasting on prediction.
@@ -51,6 +55,10 @@ struct RunResult {
   // Runtimes of the pipeline's calls, microseconds.
   std::vector<double> detect_us, mpc_us;  // detect_us: on_depth (detection + tracking)
   std::map<std::string, int> mpc_status;  // ok / max_iterations / infeasible / fallback / ...
+  // Control steps whose QP widened state rows the estimate already violated (MpcInfo::
+  // relaxed_state_rows > 0), and those that had to widen them to the free response.
+  int relaxed_state_row_steps = 0;
+  int free_response_relaxation_steps = 0;
   std::uint64_t saturated_commands = 0;
   std::uint64_t rejected_commands = 0;
 };
@@ -90,6 +98,7 @@ class RunMonitor {
   bool check_goal(double t_s, const Vec3& p_w);
 
   double match_gate_m = 0.5;
+  static constexpr double kOverSpeedLimitRatio = 1.05;  // RunResult::over_speed_limit_steps
 
  private:
   const world::World& world_;

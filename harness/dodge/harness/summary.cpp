@@ -81,6 +81,7 @@ Summary summarise(const std::string& scenario, const std::vector<RunResult>& run
   std::vector<double> separations, detect, mpc;
   std::vector<const std::vector<double>*> pos_err, vel_err, coast_pos, coast_vel;
   double time_sum = 0.0, flight_s = 0.0;
+  std::uint64_t plant_steps = 0, over_speed_steps = 0;
   int false_tracks = 0;
   for (const RunResult& r : runs) {
     if (r.collision) ++s.collisions;
@@ -95,6 +96,10 @@ Summary summarise(const std::string& scenario, const std::vector<RunResult>& run
     s.min_separation_m = std::min(s.min_separation_m, r.min_separation_m);
     s.min_wall_clearance_m = std::min(s.min_wall_clearance_m, r.min_wall_clearance_m);
     s.max_speed_mps = std::max(s.max_speed_mps, r.max_speed_mps);
+    plant_steps += r.plant_steps;
+    over_speed_steps += r.over_speed_limit_steps;
+    s.relaxed_state_row_steps += r.relaxed_state_row_steps;
+    s.free_response_relaxation_steps += r.free_response_relaxation_steps;
     separations.insert(separations.end(), r.separation_samples_m.begin(), r.separation_samples_m.end());
     pos_err.push_back(&r.track_pos_err_m);
     vel_err.push_back(&r.track_vel_err_mps);
@@ -112,6 +117,8 @@ Summary summarise(const std::string& scenario, const std::vector<RunResult>& run
   }
   for (const char* key : {"ok", "max_iterations", "infeasible", "fallback"}) s.mpc_status[key] += 0;
   s.separation_p5_m = separations.empty() ? kNaN : percentile(separations, 0.05);
+  s.over_speed_limit_fraction =
+      plant_steps ? static_cast<double>(over_speed_steps) / static_cast<double>(plant_steps) : 0.0;
   s.mean_time_to_goal_s = s.goal_reached ? time_sum / s.goal_reached : kNaN;
   s.track_pos_rmse_m = rmse(pos_err);
   s.track_vel_rmse_mps = rmse(vel_err);
@@ -132,6 +139,7 @@ void write_summary_json(const std::string& path, const Summary& s) {
     << ",\n  \"separation_p5_m\": " << json_number(s.separation_p5_m)
     << ",\n  \"mean_time_to_goal_s\": " << json_number(s.mean_time_to_goal_s)
     << ",\n  \"max_speed_mps\": " << json_number(s.max_speed_mps)
+    << ",\n  \"over_speed_limit_fraction\": " << json_number(s.over_speed_limit_fraction)
     << ",\n  \"track_pos_rmse_m\": " << json_number(s.track_pos_rmse_m)
     << ",\n  \"track_vel_rmse_mps\": " << json_number(s.track_vel_rmse_mps)
     << ",\n  \"track_samples\": " << s.track_samples
@@ -146,7 +154,9 @@ void write_summary_json(const std::string& path, const Summary& s) {
     o << (first ? "" : ", ") << json_string(k) << ": " << n;
     first = false;
   }
-  o << "},\n  \"min_wall_clearance_m\": " << json_number(s.min_wall_clearance_m)
+  o << "},\n  \"relaxed_state_row_steps\": " << s.relaxed_state_row_steps
+    << ",\n  \"free_response_relaxation_steps\": " << s.free_response_relaxation_steps
+    << ",\n  \"min_wall_clearance_m\": " << json_number(s.min_wall_clearance_m)
     << ",\n  \"real_time_factor\": " << json_number(s.real_time_factor)
     << ",\n  \"failed_runs\": [";
   for (std::size_t i = 0; i < s.failed_runs.size(); ++i)
@@ -176,7 +186,8 @@ std::string format_summary_table(const Summary& s) {
   row("min separation", num(s.min_separation_m, 3) + " m");
   row("separation p5", num(s.separation_p5_m, 3) + " m");
   row("mean time to goal", num(s.mean_time_to_goal_s, 2) + " s");
-  row("max speed", num(s.max_speed_mps, 2) + " m/s");
+  row("max speed", num(s.max_speed_mps, 2) + " m/s (" + num(100.0 * s.over_speed_limit_fraction, 2) +
+                       " % of the time over 1.05 x the limit)");
   row("track position RMSE", num(s.track_pos_rmse_m, 3) + " m (updated tracks, " +
                                  std::to_string(s.track_samples) + " samples)");
   row("track velocity RMSE", num(s.track_vel_rmse_mps, 3) + " m/s");
@@ -189,6 +200,9 @@ std::string format_summary_table(const Summary& s) {
   std::string statuses;
   for (const auto& [k, n] : s.mpc_status) statuses += (statuses.empty() ? "" : ", ") + k + " " + std::to_string(n);
   row("mpc status", statuses);
+  row("steps with state rows widened", std::to_string(s.relaxed_state_row_steps) + " (" +
+                                           std::to_string(s.free_response_relaxation_steps) +
+                                           " to the free response)");
   row("min wall clearance", num(s.min_wall_clearance_m, 3) + " m");
   for (const std::string& f : s.failed_runs) row("failed run", f);
   return o.str();

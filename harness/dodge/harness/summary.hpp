@@ -27,6 +27,8 @@ struct Summary {
   double separation_p5_m = 0.0;   // of the nearest-obstacle separation samples of all runs
   double mean_time_to_goal_s = 0.0;  // over runs that reached the goal (NaN if none did)
   double max_speed_mps = 0.0;
+  // Share of plant steps over 1.05 x the horizontal speed limit (RunResult::over_speed_limit_steps).
+  double over_speed_limit_fraction = 0.0;
   // Confirmed tracks near a walker and updated by a detection in that frame (NaN without any).
   double track_pos_rmse_m = 0.0;
   double track_vel_rmse_mps = 0.0;
@@ -38,6 +40,10 @@ struct Summary {
   double false_tracks_per_min = 0.0;
   Percentiles detect_ms, mpc_ms;  // detect_ms: on_depth, detection and tracking together
   std::map<std::string, int> mpc_status;
+  // Control steps that widened violated state rows, and those widened to the free response
+  // (RunResult::relaxed_state_row_steps, free_response_relaxation_steps).
+  int relaxed_state_row_steps = 0;
+  int free_response_relaxation_steps = 0;
   double min_wall_clearance_m = 0.0;
   double real_time_factor = 0.0;  // simulated / wall seconds per run on one core (set by the caller)
   std::vector<std::string> failed_runs;  // "seed: reason" for runs with a collision or no goal

@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "dodge/track/kalman.hpp"
-#include "dodge/track/manoeuvre.hpp"
 #include "dodge/track/predictor.hpp"
 #include "dodge/track/selection.hpp"
 #include "support/symmetric_eigenvalues.hpp"
@@ -233,6 +232,7 @@ TEST_CASE("a coasting track is predicted with the coasting acceleration noise, a
       make_track(Vec3(3, 0, 0.85), Vec3(0, -1, 0), Vec3(0.4, 0.5, 1.7), 0.1, 0.3);
   Track coasting = updated;
   coasting.status = TrackStatus::Coasting;
+  coasting.last_matched_t_s = coasting.t_s;  // unseen since its time
   const double lead = 1.2;
   PredictedObstacle a, b;
   REQUIRE(predict_obstacle(updated, updated.t_s + lead, 5, 0.06, params, a) == Status::Ok);
@@ -245,8 +245,15 @@ TEST_CASE("a coasting track is predicted with the coasting acceleration noise, a
             Approx((q_coast - q_model) * t3).epsilon(1e-9));
   REQUIRE(b.sigma_p_w[0](2, 2) == a.sigma_p_w[0](2, 2));
   REQUIRE(b.p_w[0] == a.p_w[0]);  // the mean is the same constant-velocity prediction
-  REQUIRE(sigma_accel_xy_of(updated, params) == params.sigma_accel_xy_mps2);
-  REQUIRE(sigma_accel_xy_of(coasting, params) == params.coast_sigma_accel_xy_mps2);
+  // Unseen for 0.5 s before the track's time too: the whole 1.7 s since the last match counts.
+  Track earlier = coasting;
+  earlier.last_matched_t_s = coasting.t_s - 0.5;
+  PredictedObstacle c;
+  REQUIRE(predict_obstacle(earlier, earlier.t_s + lead, 5, 0.06, params, c) == Status::Ok);
+  REQUIRE(c.sigma_p_w[0](0, 0) - a.sigma_p_w[0](0, 0) ==
+          Approx((q_coast - q_model) * std::pow(lead + 0.5, 3) / 3.0).epsilon(1e-9));
+  // The horizon grows from there (eq. 8: Σ_v bounded).
+  REQUIRE(b.sigma_p_w[5](0, 0) > b.sigma_p_w[0](0, 0));
 
   SECTION("off (0): coasting is predicted as an updated track") {
     params.coast_sigma_accel_xy_mps2 = 0.0;
@@ -260,10 +267,14 @@ TEST_CASE("a coasting track is predicted with the coasting acceleration noise, a
   }
 }
 
-TEST_CASE("the tracker coasts a person who vanished with the coasting acceleration noise") {
-  // Frame-to-frame too: after 1 s unseen the horizontal position variance has grown by at
-  // least σ_coast² t³/3 (0.75 m² for 1.5 m/s²/√Hz), an order more than with the model's 0.3.
-  auto coast_variance = [](double coast_sigma) {
+TEST_CASE("the planner is told the coasting uncertainty; the filter keeps its own") {
+  // After 1 s unseen the predicted horizontal position variance handed to the planner has grown
+  // by σ_coast² t³/3 beyond the model's (0.72 m² for 1.5 m/s²/√Hz); the track's own P, and
+  // with it its association gate, is the same as without coasting noise.
+  struct Result {
+    double filter_var, predicted_var;
+  };
+  auto coast = [](double coast_sigma) {
     TrackerParams params;
     params.coast_sigma_accel_xy_mps2 = coast_sigma;
     params.max_coast_in_fov_s = 5.0;  // it vanishes in view; not the subject here
@@ -279,9 +290,14 @@ TEST_CASE("the tracker coasts a person who vanished with the coasting accelerati
     }
     REQUIRE(tracker.tracks().size() == 1);
     REQUIRE(tracker.tracks()[0].status == TrackStatus::Coasting);
-    return tracker.tracks()[0].P(kTrackP + 0, kTrackP + 0);
+    PredictedTrackList predicted;
+    REQUIRE(tracker.predict(120 * kFrameDt, 5, 0.06, predicted) == Status::Ok);
+    REQUIRE(predicted.size() == 1);
+    return Result{tracker.tracks()[0].P(kTrackP + 0, kTrackP + 0), predicted[0].sigma_p_w[0](0, 0)};
   };
-  const double off = coast_variance(0.0), on = coast_variance(1.5);
-  REQUIRE(on - off > 0.9 * (1.5 * 1.5 - 0.3 * 0.3) / 3.0);
-  REQUIRE(off < 0.1);
+  const Result off = coast(0.0), on = coast(1.5);
+  REQUIRE(on.filter_var == off.filter_var);
+  REQUIRE(on.predicted_var - off.predicted_var ==
+          Approx((1.5 * 1.5 - 0.3 * 0.3) / 3.0).epsilon(1e-6));
+  REQUIRE(off.predicted_var < 0.1);
 }

@@ -23,12 +23,9 @@ void inflate_for_manoeuvre(const TrackerParams& params, TrackCovariance& P) {
 }
 
 double sigma_accel_xy_of(const Track& t, const TrackerParams& params) {
-  const double model = t.manoeuvring && params.manoeuvre_sigma_accel_xy_mps2 > 0.0
-                           ? params.manoeuvre_sigma_accel_xy_mps2
-                           : params.sigma_accel_xy_mps2;
-  // Unseen, the person may do anything a person does (coast_sigma_accel_xy_mps2).
-  if (t.status == TrackStatus::Coasting) return std::fmax(model, params.coast_sigma_accel_xy_mps2);
-  return model;
+  return t.manoeuvring && params.manoeuvre_sigma_accel_xy_mps2 > 0.0
+             ? params.manoeuvre_sigma_accel_xy_mps2
+             : params.sigma_accel_xy_mps2;
 }
 
 }  // namespace dodge

@@ -30,8 +30,7 @@ bool manoeuvre_book(double d2_xy, double dt_s, const TrackerParams& params, Trac
 // P_vv,xy += manoeuvre_sigma_v_mps² I (x and y velocity variances; P stays positive definite).
 void inflate_for_manoeuvre(const TrackerParams& params, TrackCovariance& P);
 
-// The horizontal white-acceleration density for predicting this track: the manoeuvre's or the
-// model's, and while the track coasts at least coast_sigma_accel_xy_mps2 (tracker_params.hpp).
+// The horizontal white-acceleration density for predicting this track.
 double sigma_accel_xy_of(const Track& track, const TrackerParams& params);
 
 }  // namespace dodge

@@ -21,6 +21,25 @@ Mat3 velocity_bound_transform(const Mat3& sigma_v, double max_sigma_v) {
   return eig.eigenvectors() * scale.asDiagonal() * eig.eigenvectors().transpose();
 }
 
+void add_unseen_acceleration(const Track& track, double t0_s, const TrackerParams& params,
+                             double sigma_accel_xy, TrackCovariance& P) {
+  if (track.status != TrackStatus::Coasting) return;
+  const double extra = params.coast_sigma_accel_xy_mps2 * params.coast_sigma_accel_xy_mps2 -
+                       sigma_accel_xy * sigma_accel_xy;
+  const double tau = t0_s - track.last_matched_t_s;
+  if (!(extra > 0.0) || !(tau > 0.0)) return;
+  // White acceleration from the last match on: Q(a) propagated plus Q(b) is Q(a + b), so this
+  // is the filter's covariance had it coasted with the coasting density (process_noise).
+  const double tau2 = tau * tau;
+  for (int axis = 0; axis < 2; ++axis) {
+    const int ip = kTrackP + axis, iv = kTrackV + axis;
+    P(ip, ip) += extra * tau2 * tau / 3.0;
+    P(ip, iv) += extra * tau2 / 2.0;
+    P(iv, ip) += extra * tau2 / 2.0;
+    P(iv, iv) += extra * tau;
+  }
+}
+
 Status predict_obstacle(const Track& track, double t0_s, int num_stages, double dt_s,
                         const TrackerParams& params, PredictedObstacle& out) {
   if (!std::isfinite(t0_s) || num_stages < 1 || num_stages > kMaxHorizon ||
@@ -38,6 +57,7 @@ Status predict_obstacle(const Track& track, double t0_s, int num_stages, double 
   } else {
     x.segment<3>(kTrackP) += lead * x.segment<3>(kTrackV);  // MPC slightly behind the frame
   }
+  add_unseen_acceleration(track, t0_s, params, sigma_accel_xy, P);
 
   // Bound Σ_v (§IV-B) by a congruence on the v rows/columns of the joint covariance.
   const Mat3 t = velocity_bound_transform(P.block<3, 3>(kTrackV, kTrackV), params.max_sigma_v_mps);

@@ -12,6 +12,14 @@ namespace dodge {
 // joint covariance positive semi-definite.
 Mat3 velocity_bound_transform(const Mat3& sigma_v, double max_sigma_v);
 
+// For a coasting track, adds to P (the track's covariance propagated to t0_s) the horizontal
+// white acceleration of density coast_sigma_accel_xy_mps2 beyond the model's sigma_accel_xy,
+// over the time since its last match (tracker_params.hpp): what the planner is told about a
+// person out of view. Only the prediction handed to the planner: the filter keeps its own Q,
+// and with it its association gate (a coasting gate grown to metres let clutter re-acquire it).
+void add_unseen_acceleration(const Track& track, double t0_s, const TrackerParams& params,
+                             double sigma_accel_xy, TrackCovariance& P);
+
 // Fills `out` for stages k = 0..num_stages at t0_s + k dt_s:
 //  - stage 0: the filter state propagated exactly (F, Q) from the track's time to t0_s
 //    (backwards: mean only, covariance held);

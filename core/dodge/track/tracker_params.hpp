@@ -30,18 +30,18 @@ struct TrackerParams {
   double initial_sigma_v_z_mps = 0.3;
 
   // --- Coasting: what a person can do unseen ------------------------------------------------
-  // While a track coasts (TrackStatus::Coasting: unmatched, e.g. out of the view) it is
-  // predicted with at least this horizontal white-acceleration density instead of
-  // sigma_accel_xy_mps2 (the tracker's frame-to-frame prediction, the lead to the MPC's t0 and
-  // the exact-Kalman horizon: manoeuvre.hpp's sigma_accel_xy_of). 0.3 m/s²/√Hz is a filter's
-  // tuning against box noise, not what a walker does: people start, stop and turn at ~1.5
-  // m/s², and the lab's walkers leave the view while still accelerating from a stand (their
-  // track coasts at 0.4-0.7 m/s for 1.2, 0.5-1.7 m off after 1.5 s, σ 0.3-0.5 m). With 1.0
-  // the position σ grows as 1.5 √(t³/3): 0.87 m at 1 s, 1.59 m at 1.5 s, and the chance
-  // constraint's ellipsoid with it. Closed loop (fdd549b, lab 100 runs / corridor 50):
-  // collisions lab 6 -> 2 with 0.7, -> 1 with 1.5 (corridor 0 -> 0), coasting RMSE lab
-  // 0.506 m / 0.484 m/s -> 0.470 / 0.424, corridor 0.581 / 1.146 -> 0.546 / 0.944; the cost is
-  // time to goal (lab 9.1 -> 10.1 s) and lab false tracks 0.33 -> 0.53 /min. 0: off.
+  // The prediction handed to the planner (predictor.hpp, add_unseen_acceleration) of a track
+  // that coasts (TrackStatus::Coasting: unmatched, e.g. out of the view) has the covariance of
+  // this horizontal white-acceleration density, not sigma_accel_xy_mps2, since its last match.
+  // 0.3 m/s²/√Hz is a filter's tuning against box noise, not what a walker does: people start,
+  // stop and turn at ~1.5 m/s², and the lab's walkers leave the view while still accelerating
+  // from a stand (their track coasts at 0.4-0.7 m/s for 1.2, 0.5-1.7 m off after 1.5 s with
+  // σ 0.3-0.5 m). With 1.5 the position σ grows as 1.5 √(t³/3): 0.87 m at 1 s, 1.59 m at 1.5 s,
+  // and the chance constraint's ellipsoid with it. The filter keeps its own Q: applied to it
+  // (fdd549b, lab 100 runs) the coasting gate grew to metres and let clutter re-acquire tracks
+  // (false tracks 0.33 -> 0.53 /min, corridor updated velocity RMSE 0.569 -> 0.647 m/s), for
+  // lab collisions 6 -> 2 with 0.7, -> 1 with 1.5. Measured with max_coast_near_s 4:
+  // harness/README.md and the branch report (lab 6 -> 1, corridor 0 -> 0). 0: off.
   double coast_sigma_accel_xy_mps2 = 1.5;
 
   // --- Manoeuvres: innovation-adaptive process noise (manoeuvre.hpp) ----------------------

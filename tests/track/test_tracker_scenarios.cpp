@@ -125,13 +125,12 @@ struct ClutterResult {
 
 // Poisson clutter (mean 2 per frame) uniform in the view volume, random box sizes; every 5 s a
 // person appears somewhere in the view and walks for 3 s, then vanishes.
-ClutterResult run_clutter(double duration_s, std::uint64_t seed,
-                          const TrackerParams& params = TrackerParams{}) {
+ClutterResult run_clutter(double duration_s, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> uni(0.0, 1.0);
   std::poisson_distribution<int> poisson(2.0);
   const CameraIntrinsics k = d435_intrinsics();
-  Tracker tracker(params);
+  Tracker tracker;
   ClutterResult r;
   std::map<int, bool> clutter_born;
   std::set<int> confirmed_ids, confirmed_clutter_ids;
@@ -176,10 +175,8 @@ ClutterResult run_clutter(double duration_s, std::uint64_t seed,
           !(person_present && (track.p_w() - person.at(t)).norm() < 1.0))
         confirmed_clutter_ids.insert(track.id);
       // Diagnostic: frames where a confirmed track is not near the person, who keeps walking
-      // while undetected (a coasting track may follow it for max_coast_s, or max_coast_near_s
-      // near the camera).
-      const double coast = std::fmax(params.max_coast_s, params.max_coast_near_s);
-      const bool person_recent = t >= appear && t < vanish + coast + 0.2;
+      // while undetected (a coasting track may follow it for max_coast_s).
+      const bool person_recent = t >= appear && t < vanish + TrackerParams{}.max_coast_s + 0.2;
       if (!person_recent || (track.p_w() - person.at(t)).norm() > 1.5) ++r.stray_frames;
     }
     if (person_present && !confirmed_this_person) {
@@ -240,12 +237,7 @@ TEST_CASE("clutter is never confirmed and a real person is confirmed within 0.2 
 
 TEST_CASE("clutter over 60 s is never confirmed", "[slow]") {
   for (std::uint64_t seed : {1u, 2u, 3u}) {
-    // The camera stands still: a person who walks out beside it is kept by the near-camera
-    // coast (max_coast_near_s, tested in test_lifecycle_fov) for 4 s and drifts off (seed 1: 146
-    // stale frames), which is not what this counts; off here.
-    TrackerParams params;
-    params.max_coast_near_s = 0.0;
-    const ClutterResult r = run_clutter(60.0, seed, params);
+    const ClutterResult r = run_clutter(60.0, seed);
     WARN("clutter 60 s seed " << seed << ": clutter births " << r.clutter_births << ", confirmed "
          << r.clutter_confirmed << ", stray track-frames " << r.stray_frames
          << ", people " << r.people << ", confirmed within 0.2 s " << r.people_confirmed_in_time

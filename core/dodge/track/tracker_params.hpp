@@ -40,8 +40,9 @@ struct TrackerParams {
   // and the chance constraint's ellipsoid with it. The filter keeps its own Q: applied to it
   // (fdd549b, lab 100 runs) the coasting gate grew to metres and let clutter re-acquire tracks
   // (false tracks 0.33 -> 0.53 /min, corridor updated velocity RMSE 0.569 -> 0.647 m/s), for
-  // lab collisions 6 -> 2 with 0.7, -> 1 with 1.5. Measured with max_coast_near_s 4:
-  // harness/README.md and the branch report (lab 6 -> 1, corridor 0 -> 0). 0: off.
+  // lab collisions 6 -> 2 with 0.7, -> 1 with 1.5. As the planner's only (lab 100 runs /
+  // corridor 50): collisions 6 -> 1 / 0 -> 0, updated-track RMSE 0.190 m / 0.529 m/s -> 0.172 /
+  // 0.499 (lab), time to goal 9.14 -> 10.34 s (lab). 0: off.
   double coast_sigma_accel_xy_mps2 = 1.5;
 
   // --- Manoeuvres: innovation-adaptive process noise (manoeuvre.hpp) ----------------------
@@ -143,13 +144,13 @@ struct TrackerParams {
   double max_coast_s = 2.0;
   // ... except that a track still predicted within coast_near_range_m (horizontally) of the
   // camera is kept up to max_coast_near_s: beside or below the MAV it cannot be seen again until
-  // the MAV turns or climbs away, and deleting it is what made the MAV turn back into the person
-  // (lab seeds 20, 57, 81: the walker's track coasted 0.05-0.5 m off, was deleted, and the MAV
-  // hit the walker 0.7-1.4 s later). A fixed max_coast_s 3 s for every track was worse (lab 8
-  // collisions): it keeps far tracks that have drifted away too. With the coasting noise above
-  // (1.5): lab 1 -> 0 collisions (min separation 0.283 -> 0.437 m), time to goal 10.1 -> 11.0
-  // s. 0: off (max_coast_s for all).
-  double max_coast_near_s = 4.0;
+  // the MAV turns or climbs away (lab seeds 20, 57, 81 at fdd549b: the walker's track coasted
+  // 0.05-0.5 m off, was deleted, and the MAV hit the walker 0.7-1.4 s later). Off: it did not
+  // help once the planner is told the coasting uncertainty (coast_sigma_accel_xy_mps2 1.5; lab
+  // 100 runs with 4 s / 2.5 m: 1 collision either way (seed 77, 0.213 m with it, 0.313 m
+  // without), time to goal 11.25 s vs 10.34 s; with the noise in the filter it took lab 1 -> 0).
+  // A fixed max_coast_s 3 s for every track was worse (lab 8 collisions). 0: off.
+  double max_coast_near_s = 0.0;
   double coast_near_range_m = 2.5;
   // A coasting track is re-acquired (back to confirmed, its coast timers reset) only after this
   // many consecutive matches: its gate grows while it coasts, and one stray clutter point in

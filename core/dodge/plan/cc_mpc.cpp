@@ -61,9 +61,10 @@ Status validate(const MpcParams& p) {
       !positive_finite(m.tau_phi) || !positive_finite(m.tau_theta) || !std::isfinite(m.k_vz) ||
       !std::isfinite(m.k_phi) || !std::isfinite(m.k_theta))
     return Status::InvalidInput;
+  if (!nonnegative_finite(p.ceiling_margin_m)) return Status::InvalidInput;
   for (int i = 0; i < 3; ++i)
     if (std::isnan(p.workspace.min_w[i]) || std::isnan(p.workspace.max_w[i]) ||
-        !(p.workspace.min_w[i] < p.workspace.max_w[i]))
+        !(p.workspace.min_w[i] < p.workspace.max_w[i] - (i == 2 ? p.ceiling_margin_m : 0.0)))
       return Status::InvalidInput;
   const FovParams& f = p.fov;
   if (!(f.half_angle_horizontal_rad > 0.0 && f.half_angle_horizontal_rad < kPi / 2) ||
@@ -85,7 +86,11 @@ Status validate(const MpcParams& p) {
     return Status::InvalidInput;
   if (!nonnegative_finite(p.yaw_reference_min_speed_mps) ||
       !nonnegative_finite(p.yaw_reference_min_goal_distance_m) ||
-      !nonnegative_finite(p.yaw_reference_hold_goal_distance_m))
+      !nonnegative_finite(p.yaw_reference_hold_goal_distance_m) ||
+      !(nonnegative_finite(p.yaw_look_at_max_offset_rad) &&
+        p.yaw_look_at_max_offset_rad < kPi) ||
+      !nonnegative_finite(p.yaw_look_at_near_m) ||
+      !(std::isfinite(p.yaw_look_at_far_m) && p.yaw_look_at_far_m >= p.yaw_look_at_near_m))
     return Status::InvalidInput;
   const BrakingParams& b = p.braking;
   if (!positive_finite(b.deceleration_fraction) || !nonnegative_finite(b.reaction_time_s) ||
@@ -193,7 +198,9 @@ void CcMpc::setup_problem(const MavState& latest, const Goal& goal,
     history.valid = psi_bar_valid_;
     history.previous = psi_bar_prev_[k < n ? k + 1 : n];
     history.current_yaw = latest.x[kPsi];
-    pb.psi_bar[k] = yaw_reference(params_, lin_.x[k], goal, history);
+    const Vec3* look_at =
+        nearest_dynamic_obstacle(params_, obstacles, k, lin_.x[k].segment<3>(kPx));
+    pb.psi_bar[k] = yaw_reference(params_, lin_.x[k], goal, history, look_at);
   }
 }
 

@@ -101,6 +101,10 @@ struct MpcParams {
   BebopModelParams model{};
   BebopLimits limits{};
   WorkspaceBox workspace{};
+  // The planned positions stay this far below workspace.max_w.z (the ceiling row): the plant
+  // overshoots the planned altitude, and a MAV at the ceiling flies over people's heads with
+  // them below its vertical FOV. 0: the row at the workspace's ceiling.
+  double ceiling_margin_m = 0.0;
   FovParams fov{};
   MpcWeights weights{};
   BrakingParams braking{};
@@ -115,6 +119,14 @@ struct MpcParams {
   // Within this horizontal distance of the goal psi_bar holds (the goal's yaw or the previous
   // reference) instead of following the arrival's velocity (yaw_reference.hpp). 0: off.
   double yaw_reference_hold_goal_distance_m = 1.0;
+  // Look-at (yaw_reference.hpp): psi_bar turns from the rule above toward the nearest dynamic
+  // obstacle's predicted position, by at most this angle, so that a walker being sidestepped
+  // stays in the camera's view rather than leaving it sideways and coasting. Full within
+  // yaw_look_at_near_m (horizontal, stage by stage), fading to none at yaw_look_at_far_m.
+  // 0: off (eq. 17's direction of motion).
+  double yaw_look_at_max_offset_rad = 0.0;
+  double yaw_look_at_near_m = 2.5;
+  double yaw_look_at_far_m = 4.0;
   // SQP: iterations per step (1 = RTI). Stops earlier when the step is below the tolerance.
   int max_sqp_iterations = 1;
   double sqp_step_tolerance = 1e-8;  // inf-norm of the input correction

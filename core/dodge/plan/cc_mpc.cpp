@@ -61,10 +61,9 @@ Status validate(const MpcParams& p) {
       !positive_finite(m.tau_phi) || !positive_finite(m.tau_theta) || !std::isfinite(m.k_vz) ||
       !std::isfinite(m.k_phi) || !std::isfinite(m.k_theta))
     return Status::InvalidInput;
-  if (!nonnegative_finite(p.ceiling_margin_m)) return Status::InvalidInput;
   for (int i = 0; i < 3; ++i)
     if (std::isnan(p.workspace.min_w[i]) || std::isnan(p.workspace.max_w[i]) ||
-        !(p.workspace.min_w[i] < p.workspace.max_w[i] - (i == 2 ? p.ceiling_margin_m : 0.0)))
+        !(p.workspace.min_w[i] < p.workspace.max_w[i]))
       return Status::InvalidInput;
   const FovParams& f = p.fov;
   if (!(f.half_angle_horizontal_rad > 0.0 && f.half_angle_horizontal_rad < kPi / 2) ||

@@ -45,8 +45,7 @@ QpLayout make_layout(const MpcParams& params, int num_stages, int num_obstacles)
   }
   single(s++, kVz, -params.limits.max_vz_mps, params.limits.max_vz_mps);
   for (int i = 0; i < 3; ++i) {
-    const double lo = params.workspace.min_w[i];
-    const double hi = params.workspace.max_w[i] - (i == 2 ? params.ceiling_margin_m : 0.0);
+    const double lo = params.workspace.min_w[i], hi = params.workspace.max_w[i];
     if (!(std::fabs(lo) < kNoWall) && !(std::fabs(hi) < kNoWall)) continue;
     single(s, kPx + i, 0.0, 0.0);
     l.state_min[s] = std::fabs(lo) < kNoWall ? lo : -kInfinity;

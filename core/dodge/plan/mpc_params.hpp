@@ -101,10 +101,6 @@ struct MpcParams {
   BebopModelParams model{};
   BebopLimits limits{};
   WorkspaceBox workspace{};
-  // The planned positions stay this far below workspace.max_w.z (the ceiling row): the plant
-  // overshoots the planned altitude, and a MAV at the ceiling flies over people's heads with
-  // them below its vertical FOV. 0: the row at the workspace's ceiling.
-  double ceiling_margin_m = 0.0;
   FovParams fov{};
   MpcWeights weights{};
   BrakingParams braking{};
@@ -123,7 +119,13 @@ struct MpcParams {
   // obstacle's predicted position, by at most this angle, so that a walker being sidestepped
   // stays in the camera's view rather than leaving it sideways and coasting. Full within
   // yaw_look_at_near_m (horizontal, stage by stage), fading to none at yaw_look_at_far_m.
-  // 0: off (eq. 17's direction of motion).
+  // 0: off (eq. 17's direction of motion). Off because it did not help: closed loop (dodge-sim
+  // seed 1, main fdd549b, lab_two_walkers 100 runs, baseline 6 collisions): 15 deg -> 9, 30 deg
+  // -> 13, 30 deg within 1.5-2.5 m -> 17 (every goal reached). It fixes the baseline's six (the
+  // walker kept in view, updated-track samples 19 371 -> 31 822, RMSE 0.190 m / 0.529 m/s ->
+  // 0.166 / 0.493) but adds others, 9 of 13 at 30 deg the first walker at ~3 s: its track,
+  // coasting out of view on a velocity overestimated while it accelerated (1.8-1.95 m/s for
+  // 1.2), is lost, and the MAV, not climbing over it as it does with eq. 17, turns into it.
   double yaw_look_at_max_offset_rad = 0.0;
   double yaw_look_at_near_m = 2.5;
   double yaw_look_at_far_m = 4.0;

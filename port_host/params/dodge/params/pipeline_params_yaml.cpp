@@ -166,7 +166,6 @@ template <class V> void visit(V& v, plan::MpcParams& p) {
   v("yaw_look_at_max_offset_rad", p.yaw_look_at_max_offset_rad);
   v("yaw_look_at_near_m", p.yaw_look_at_near_m);
   v("yaw_look_at_far_m", p.yaw_look_at_far_m);
-  v("ceiling_margin_m", p.ceiling_margin_m);
   v("max_sqp_iterations", p.max_sqp_iterations);
   v("sqp_step_tolerance", p.sqp_step_tolerance);
   v("sqp_line_search", p.sqp_line_search);

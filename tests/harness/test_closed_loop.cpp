@@ -129,6 +129,7 @@ TEST_CASE("the parameters file round-trips and names its mistakes", "[params]") 
   p.mpc.weights.goal_terminal = 5.5;
   p.mpc.workspace.min_w = Vec3(-1, -2, 0.3);
   p.mpc.limits.max_vxy_mps = 2.4;
+  p.mpc.yaw_look_at_max_offset_rad = 0.5;
   params::write_pipeline_params(dir.file("p.yaml"), p);
   const PipelineParams q = params::read_pipeline_params(dir.file("p.yaml"));
   CHECK(q.detector.obstacle_height_threshold_m == 0.45);
@@ -137,6 +138,8 @@ TEST_CASE("the parameters file round-trips and names its mistakes", "[params]") 
   CHECK(q.mpc.workspace.min_w == Vec3(-1, -2, 0.3));
   CHECK(q.mpc.workspace.max_w == p.mpc.workspace.max_w);
   CHECK(q.mpc.limits.max_vxy_mps == 2.4);
+  CHECK(q.mpc.yaw_look_at_max_offset_rad == 0.5);
+  CHECK(q.mpc.yaw_look_at_far_m == p.mpc.yaw_look_at_far_m);
   CHECK(q.mpc.fov.half_angle_vertical_rad == p.mpc.fov.half_angle_vertical_rad);
   CHECK(q.intrinsics.fx == p.intrinsics.fx);
 

@@ -1,6 +1,8 @@
 // The far-range cut's measurement model (kalman.hpp, bound_cut_sizes) and the manoeuvre
 // detector's adaptive process noise (manoeuvre.hpp).
 #include <catch2/catch.hpp>
+
+#include <algorithm>
 #include <cmath>
 
 #include "dodge/track/kalman.hpp"
@@ -126,6 +128,57 @@ TEST_CASE("a person walking towards the camera through the far range limit: the 
                                    << " m/s without");
   CHECK(with_model < 0.35);
   CHECK(without > 1.5 * with_model);
+}
+
+TEST_CASE("a person standing at the far range limit: the visible slab's growth, depth noise "
+          "included, does not move the track (cut_birth_thickness_m)",
+          "[track]") {
+  // Lab seed 1's far walker standing at ~5.2 m depth: its front holds at ~4.9 m while the
+  // visible slab, widened by the depth noise at the limit (~0.1 m there), grows from 0.7 to
+  // 1.15 m as more of the person comes into the range. A track born 0.8 m thick took each
+  // thicker slab as its new lower bound and moved its centre (front + half that) away at up to
+  // 1.3 m/s; born as thick as a person looks there, it stays.
+  const auto speed_rmse = [](double birth_thickness) {
+    TrackerParams params;
+    params.cut_birth_thickness_m = birth_thickness;
+    double sum_v2 = 0.0;
+    int n = 0;
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+      std::mt19937_64 rng(seed);
+      std::normal_distribution<double> n01(0.0, 1.0);
+      Tracker tracker(params);
+      for (int f = 0; f <= 36; ++f) {
+        const double t = f * kFrameDt;
+        const PoseEstimate pose = camera_pose(t);
+        const double front = 4.9 + 0.02 * n01(rng);
+        const double visible = 0.7 + 0.45 * std::min(1.0, t / 0.4) + 0.03 * n01(rng);
+        Detection d = make_detection(t, Vec3(front + 0.5 * visible, 0.0, 1.0),
+                                     Vec3(visible, 0.8, 1.7), pose, 0.0, 0.0, rng);
+        d.sigma_p_w = Vec3(0.1 * 0.1, 0.03 * 0.03, 0.03 * 0.03).asDiagonal();
+        d.u_left = 380;
+        d.u_right = 460;
+        d.v_top = 100;
+        d.v_bottom = 380;
+        d.cut.range_far = true;
+        DetectionList dets;
+        dets.push_back(d);
+        REQUIRE(tracker.update(dets, pose, d435_intrinsics(), kWidth, kHeight) == Status::Ok);
+        const int i = nearest_confirmed(tracker.tracks(), Vec3(5.3, 0.0, 1.0), 1.0);
+        if (i < 0) continue;
+        sum_v2 += tracker.tracks()[i].v_w().head<2>().squaredNorm();
+        ++n;
+      }
+    }
+    REQUIRE(n > 10 * 20);
+    return std::sqrt(sum_v2 / n);
+  };
+  const double with_default = speed_rmse(TrackerParams{}.cut_birth_thickness_m);
+  const double born_thin = speed_rmse(0.8);
+  INFO("speed RMSE of the standing person: " << with_default << " m/s born "
+                                             << TrackerParams{}.cut_birth_thickness_m
+                                             << " m thick, " << born_thin << " m/s born 0.8 m");
+  CHECK(with_default < 0.15);
+  CHECK(born_thin > 2.0 * with_default);
 }
 
 TEST_CASE("the horizontal normalised innovation is the 2-D Mahalanobis distance") {

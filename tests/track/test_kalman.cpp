@@ -145,6 +145,25 @@ TEST_CASE("boxes cut by the image border or the range limit get an inflated size
   REQUIRE(measurement_covariance_of(d, params) == cut);
 }
 
+TEST_CASE("a box cut by the far range limit gets far_cut_vertical_sigma_m on its height only") {
+  TrackerParams params;
+  params.far_cut_vertical_sigma_m = 0.25;
+  Detection d = detection_at(Vec3(3, 4, 1), Vec3(0.4, 0.5, 1.7), 0.2, 0.05);
+  const MeasurementCovariance whole = measurement_covariance_of(d, params);
+  d.cut.range_far = true;
+  MeasurementCovariance extra = measurement_covariance_of(d, params) - whole;
+  CHECK(extra(2, 2) == Approx(0.0625));
+  extra(2, 2) = 0.0;
+  CHECK(extra.block<3, 3>(0, 0).norm() == Approx(0.0).margin(1e-12));
+  SECTION("cut at both range limits, or 0: nothing added") {
+    d.cut.range_near = true;
+    CHECK(measurement_covariance_of(d, params).block<3, 3>(0, 0) == whole.block<3, 3>(0, 0));
+    d.cut.range_near = false;
+    params.far_cut_vertical_sigma_m = 0.0;
+    CHECK(measurement_covariance_of(d, params).block<3, 3>(0, 0) == whole.block<3, 3>(0, 0));
+  }
+}
+
 TEST_CASE("a box cut by the far range limit gets far_cut_range_sigma_m along its line of sight "
           "only") {
   TrackerParams params;

@@ -25,6 +25,10 @@ MeasurementCovariance measurement_covariance_of(const Detection& d, const Tracke
     const double s = params.far_cut_range_sigma_m;
     r.block<3, 3>(0, 0) += (s * s) * (n * n.transpose());
   }
+  if (d.cut.range_far && !d.cut.range_near && params.far_cut_vertical_sigma_m > 0.0) {
+    // The visible cap's middle moves with the tilt of the depth plane that cuts it.
+    r(2, 2) += params.far_cut_vertical_sigma_m * params.far_cut_vertical_sigma_m;
+  }
   return r;
 }
 

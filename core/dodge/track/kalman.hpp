@@ -14,7 +14,8 @@ namespace dodge {
 MeasurementVector measurement_of(const Detection& detection);
 // R = blockdiag(Σp_W, Σs); a box cut by the image border or the range limit (Detection::cut)
 // gets params.cut_box_size_sigma_m² added to its size variances, and one cut by the far range
-// limit params.far_cut_range_sigma_m² along its horizontal line of sight (yaw_w).
+// limit params.far_cut_range_sigma_m² along its horizontal line of sight (yaw_w) and
+// params.far_cut_vertical_sigma_m² to its vertical position.
 MeasurementCovariance measurement_covariance_of(const Detection& detection,
                                                 const TrackerParams& params);
 

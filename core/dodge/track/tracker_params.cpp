@@ -18,7 +18,7 @@ Status validate(const TrackerParams& p) {
       positive(p.initial_sigma_v_z_mps) && positive(p.gate_chi2) &&
       non_negative(p.cut_box_size_sigma_m) &&
       non_negative(p.cut_box_nominal_width_m) && non_negative(p.cut_birth_width_m) && non_negative(p.cut_birth_thickness_m) &&
-      non_negative(p.far_cut_range_sigma_m) &&
+      non_negative(p.far_cut_range_sigma_m) && non_negative(p.far_cut_vertical_sigma_m) &&
       non_negative(p.cut_box_shift_min_depth_m) &&
       non_negative(p.cut_birth_height_m) && positive(p.max_coast_s) &&
       positive(p.max_coast_in_fov_s) && positive(p.fov_max_range_m) &&

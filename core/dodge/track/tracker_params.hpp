@@ -100,7 +100,14 @@ struct TrackerParams {
   // m/s -> 0.187 / 0.601, false tracks 0.56 -> 0.07 /min, collisions 2 -> 2; corridor 0.239 /
   // 1.099 -> 0.237 / 0.999, collisions 4 -> 5 (two grazes of < 2 cm appeared, one went).
   bool far_cut_model = true;
-  double cut_birth_thickness_m = 0.8;
+  // 1.2, not a person's 0.8: at the limit the depth noise (~0.1 m at 5 m) widens the visible
+  // slab to up to ~1.2 m as more of the person comes into range, and a track born thinner took
+  // each wider slab as its new lower bound, moving its centre (front + half of it) away at up to
+  // 1.3 m/s from a standing person (lab seed 1, tests). Lab 100 runs / corridor 50 at fdd549b:
+  // updated tracks' velocity RMSE 0.529 -> 0.460 / 0.569 -> 0.497 m/s (the far boxes' error
+  // along the line of sight 0.44 -> 0.15 m/s RMS), position 0.190 / 0.136 m unchanged, false
+  // tracks 0.33 -> 0.20 / 0 -> 0 per min, collisions 6 -> 6 / 0 -> 0.
+  double cut_birth_thickness_m = 1.2;
   // σ added along the horizontal line of sight (yaw_w) to the position of a box cut by the far
   // range limit: its front, at the limit, wanders with the depth noise there (lab seed 1: a
   // person standing at ~6 m read 5.27-5.57 m in x within 0.3 s, and its track was confirmed at
@@ -108,6 +115,12 @@ struct TrackerParams {
   // 0.175 m / 0.537 m/s (0.558), 2 collisions (2), but false tracks 0.19 -> 1.35 /min, and
   // corridor 0.161 / 0.587 (0.611), 0 collisions (1), goal 49 of 50 (50).
   double far_cut_range_sigma_m = 0.0;
+  // σ added to the vertical position of a box cut by the far range limit: the visible cap of a
+  // person whose back is beyond the limit is cut by the camera's depth plane, which tilts with
+  // the MAV's pitch, so the cap's middle moves up and down as the MAV flies and its height grows
+  // as it approaches (lab 100 runs at fdd549b: far-cut boxes carry 15 % of the updated tracks'
+  // squared velocity error in vz alone, at 0.34 m/s RMS). 0 disables.
+  double far_cut_vertical_sigma_m = 0.0;
 
   // --- Life cycle ---------------------------------------------------------------------------
   // Tentative -> confirmed after M matched frames of the last N. 8 of 10 at 60 Hz confirms a

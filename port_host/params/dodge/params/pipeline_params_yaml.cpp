@@ -71,6 +71,7 @@ template <class V> void visit(V& v, TrackerParams& p) {
   v("far_cut_model", p.far_cut_model);
   v("cut_birth_thickness_m", p.cut_birth_thickness_m);
   v("far_cut_range_sigma_m", p.far_cut_range_sigma_m);
+  v("far_cut_vertical_sigma_m", p.far_cut_vertical_sigma_m);
   v("confirm_hits", p.confirm_hits);
   v("confirm_window", p.confirm_window);
   v("max_coast_s", p.max_coast_s);

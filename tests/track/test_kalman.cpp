@@ -168,6 +168,7 @@ TEST_CASE("a box cut by the far range limit gets far_cut_range_sigma_m along its
           "only") {
   TrackerParams params;
   params.far_cut_range_sigma_m = 0.3;
+  params.far_cut_vertical_sigma_m = 0.0;  // its own test above
   Detection d = detection_at(Vec3(3, 4, 1), Vec3(0.4, 0.5, 1.7), 0.2, 0.05);
   d.yaw_w = std::atan2(4.0, 3.0);  // line of sight along (0.6, 0.8)
   const MeasurementCovariance whole = measurement_covariance_of(d, params);

@@ -119,8 +119,12 @@ struct TrackerParams {
   // person whose back is beyond the limit is cut by the camera's depth plane, which tilts with
   // the MAV's pitch, so the cap's middle moves up and down as the MAV flies and its height grows
   // as it approaches (lab 100 runs at fdd549b: far-cut boxes carry 15 % of the updated tracks'
-  // squared velocity error in vz alone, at 0.34 m/s RMS). 0 disables.
-  double far_cut_vertical_sigma_m = 0.0;
+  // squared velocity error in vz alone, at 0.34 m/s RMS). 0 disables. Lab 100 / corridor 50
+  // runs with cut_birth_thickness_m 1.2: updated velocity RMSE 0.460 -> 0.407 / 0.497 -> 0.467
+  // m/s (far boxes' vz 0.34 -> 0.15 m/s RMS), position 0.190 -> 0.192 / 0.136 -> 0.137 m, false
+  // tracks 0.20 -> 0.07 / 0 -> 0 per min, collisions 6 -> 6 (runs 6, 20, 38, 45, 57, 96) / 0.
+  // Alone (thickness 0.8): lab 0.529 -> 0.485 m/s but 8 collisions, corridor 0.569 -> 0.554.
+  double far_cut_vertical_sigma_m = 0.3;
 
   // --- Life cycle ---------------------------------------------------------------------------
   // Tentative -> confirmed after M matched frames of the last N. 8 of 10 at 60 Hz confirms a

@@ -126,6 +126,7 @@ TEST_CASE("the parameters file round-trips and names its mistakes", "[params]") 
   PipelineParams p;
   p.detector.obstacle_height_threshold_m = 0.45;
   p.tracker.num_relevant = 3;
+  p.tracker.far_cut_vertical_sigma_m = 0.45;
   p.mpc.weights.goal_terminal = 5.5;
   p.mpc.workspace.min_w = Vec3(-1, -2, 0.3);
   p.mpc.limits.max_vxy_mps = 2.4;
@@ -133,6 +134,7 @@ TEST_CASE("the parameters file round-trips and names its mistakes", "[params]") 
   const PipelineParams q = params::read_pipeline_params(dir.file("p.yaml"));
   CHECK(q.detector.obstacle_height_threshold_m == 0.45);
   CHECK(q.tracker.num_relevant == 3);
+  CHECK(q.tracker.far_cut_vertical_sigma_m == 0.45);
   CHECK(q.mpc.weights.goal_terminal == 5.5);
   CHECK(q.mpc.workspace.min_w == Vec3(-1, -2, 0.3));
   CHECK(q.mpc.workspace.max_w == p.mpc.workspace.max_w);

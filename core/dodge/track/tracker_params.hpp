@@ -76,6 +76,10 @@ struct TrackerParams {
   // walkers out of the view beside or below the MAV; in the two looked at (43, 97) the track
   // was coasting or already deleted (re-accelerated out of view, max_coast_s), so they need a
   // planner margin for unseen walkers more than a better filter.
+  // At fdd549b with the far-cut defaults below (thickness 1.2, vertical σ 0.3), 0.8 beyond 2.5 m:
+  // lab 0.407 -> 0.371 m/s, 0.192 -> 0.147 m, collisions 6 -> 3, false tracks 0.07 -> 0.14;
+  // corridor 0.467 -> 0.401 m/s, 0.137 -> 0.131 m, but collisions 0 -> 1 (seed 16, 0.09 m at
+  // 12.5 s, not examined); crossing 0 -> 1 collision, popout 3 -> 2, crowd_of_five 4 -> 4.
   double cut_box_nominal_width_m = 0.0;
   // The side-cut shift applies only to boxes at least this deep (Detection::p_b.x()): closer,
   // the visible part is the near surface, and moving the obstacle away from the MAV that passes
@@ -113,7 +117,8 @@ struct TrackerParams {
   // person standing at ~6 m read 5.27-5.57 m in x within 0.3 s, and its track was confirmed at
   // 1.3 m/s). 0 disables. Off by default: 0.3 m alone (merged walkers, as above) gave lab
   // 0.175 m / 0.537 m/s (0.558), 2 collisions (2), but false tracks 0.19 -> 1.35 /min, and
-  // corridor 0.161 / 0.587 (0.611), 0 collisions (1), goal 49 of 50 (50).
+  // corridor 0.161 / 0.587 (0.611), 0 collisions (1), goal 49 of 50 (50). At fdd549b: lab
+  // 0.529 -> 0.510 m/s, collisions 6 -> 6, false tracks 0.33 -> 1.45 per min.
   double far_cut_range_sigma_m = 0.0;
   // σ added to the vertical position of a box cut by the far range limit: the visible cap of a
   // person whose back is beyond the limit is cut by the camera's depth plane, which tilts with
@@ -124,6 +129,8 @@ struct TrackerParams {
   // m/s (far boxes' vz 0.34 -> 0.15 m/s RMS), position 0.190 -> 0.192 / 0.136 -> 0.137 m, false
   // tracks 0.20 -> 0.07 / 0 -> 0 per min, collisions 6 -> 6 (runs 6, 20, 38, 45, 57, 96) / 0.
   // Alone (thickness 0.8): lab 0.529 -> 0.485 m/s but 8 collisions, corridor 0.569 -> 0.554.
+  // Its cost, 20 runs each: false tracks popout 0.31 -> 0.92, overtake 0 -> 0.60 per min (crowd
+  // 1.02 -> 0.76); collisions and goals unchanged.
   double far_cut_vertical_sigma_m = 0.3;
 
   // --- Life cycle ---------------------------------------------------------------------------

@@ -115,6 +115,20 @@ struct MpcParams {
   // Within this horizontal distance of the goal psi_bar holds (the goal's yaw or the previous
   // reference) instead of following the arrival's velocity (yaw_reference.hpp). 0: off.
   double yaw_reference_hold_goal_distance_m = 1.0;
+  // Look-at (yaw_reference.hpp): psi_bar turns from the rule above toward the nearest dynamic
+  // obstacle's predicted position, by at most this angle, so that a walker being sidestepped
+  // stays in the camera's view rather than leaving it sideways and coasting. Full within
+  // yaw_look_at_near_m (horizontal, stage by stage), fading to none at yaw_look_at_far_m.
+  // 0: off (eq. 17's direction of motion). Off because it did not help: closed loop (dodge-sim
+  // seed 1, main fdd549b, lab_two_walkers 100 runs, baseline 6 collisions): 15 deg -> 9, 30 deg
+  // -> 13, 30 deg within 1.5-2.5 m -> 17 (every goal reached). It fixes the baseline's six (the
+  // walker kept in view, updated-track samples 19 371 -> 31 822, RMSE 0.190 m / 0.529 m/s ->
+  // 0.166 / 0.493) but adds others, 9 of 13 at 30 deg the first walker at ~3 s: its track,
+  // coasting out of view on a velocity overestimated while it accelerated (1.8-1.95 m/s for
+  // 1.2), is lost, and the MAV, not climbing over it as it does with eq. 17, turns into it.
+  double yaw_look_at_max_offset_rad = 0.0;
+  double yaw_look_at_near_m = 2.5;
+  double yaw_look_at_far_m = 4.0;
   // SQP: iterations per step (1 = RTI). Stops earlier when the step is below the tolerance.
   int max_sqp_iterations = 1;
   double sqp_step_tolerance = 1e-8;  // inf-norm of the input correction

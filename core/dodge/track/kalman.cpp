@@ -154,6 +154,16 @@ bool compute_innovation(const TrackVector& x, const TrackCovariance& P, const Me
 
 void kalman_update(const Innovation& in, const MeasurementCovariance& R, TrackVector& x,
                    TrackCovariance& P) {
+  kalman_update(in, R, Vec3::Zero(), 1.0, x, P);
+}
+
+Vec3 side_cut_lateral_axis(const Detection& d) {
+  if (side_cut_of(d.cut) == 0) return Vec3::Zero();
+  return Vec3(-std::sin(d.yaw_w), std::cos(d.yaw_w), 0.0);
+}
+
+void kalman_update(const Innovation& in, const MeasurementCovariance& R, const Vec3& velocity_axis,
+                   double velocity_gain, TrackVector& x, TrackCovariance& P) {
   // PHᵀ: the p and s columns of P.
   Eigen::Matrix<double, kTrackStateDim, kTrackMeasurementDim> pht;
   pht.leftCols<3>() = P.block<kTrackStateDim, 3>(0, kTrackP);
@@ -161,7 +171,14 @@ void kalman_update(const Innovation& in, const MeasurementCovariance& R, TrackVe
   // K = PHᵀ S⁻¹, solved as S Kᵀ = H P.
   const Eigen::Matrix<double, kTrackMeasurementDim, kTrackStateDim> kt =
       in.s_llt.solve(pht.transpose());
-  const Eigen::Matrix<double, kTrackStateDim, kTrackMeasurementDim> k = kt.transpose();
+  Eigen::Matrix<double, kTrackStateDim, kTrackMeasurementDim> k = kt.transpose();
+  if (velocity_gain < 1.0) {
+    // The measurement's drift along the axis is not the obstacle's motion: hold that velocity.
+    const Mat3 hold =
+        Mat3::Identity() - (1.0 - velocity_gain) * (velocity_axis * velocity_axis.transpose());
+    const Eigen::Matrix<double, 3, kTrackMeasurementDim> kv = k.middleRows<3>(kTrackV);
+    k.middleRows<3>(kTrackV) = hold * kv;
+  }
   x += k * in.nu;
   // Joseph form: P = (I − KH) P (I − KH)ᵀ + K R Kᵀ.
   TrackCovariance a = TrackCovariance::Identity();

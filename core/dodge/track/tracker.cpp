@@ -166,7 +166,8 @@ Status Tracker::update(const DetectionList& detections, const PoseEstimate& pose
         ok = compute_innovation(track.x, track.P, z, measurements.r[j], innovation);
       }
       if (ok) {
-        kalman_update(innovation, measurements.r[j], track.x, track.P);
+        kalman_update(innovation, measurements.r[j], side_cut_lateral_axis(detections[j]),
+                      params_.side_cut_lateral_velocity_gain, track.x, track.P);
         track.yaw_w = detections[j].yaw_w;
         track.last_d2 = association.d2[i];
         matched = true;

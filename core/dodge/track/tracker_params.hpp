@@ -104,6 +104,13 @@ struct TrackerParams {
   // Off: the centre is not moved, only its σ along the lateral axis grows by δ (the visible
   // centre is off by up to δ), so the drifting visible centre pulls the track less.
   bool cut_box_shift_centre = true;
+  // A box cut by the left or right border says nothing about the obstacle's velocity along the
+  // box's lateral axis n (left of yaw_w): its visible centre moves along n with the border and
+  // the camera's yaw, not with the obstacle (side cuts: 32 % of the lab's updated samples, 49 %
+  // of its squared velocity error). The update's velocity gain along n is scaled by this factor
+  // (K_v <- (I - (1 - g) n n^T) K_v, kalman_update); the position still follows the visible
+  // centre, so the planner's margins are as before. 1: the plain update.
+  double side_cut_lateral_velocity_gain = 1.0;
   // A track born from a cut box starts from at least this width (cut at the left or right
   // border) or height (cut at the top or bottom, its centre moved by bound_cut_sizes as for a
   // track of that height): the visible slice is not the obstacle (lab seed 31: a person re-born

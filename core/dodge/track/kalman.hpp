@@ -90,6 +90,12 @@ void kalman_update(const Innovation& innovation, const MeasurementCovariance& R,
 // The axis along which a box's visible centre drifts when one image side cuts it: its lateral
 // axis (left of yaw_w), the one eq. 2 measures its width along; zero when side_cut_of is 0.
 Vec3 side_cut_lateral_axis(const Detection& detection);
+// With params.side_cut_inner_edge, a box cut by one image side (side_cut_of ≠ 0) at least
+// cut_box_shift_min_depth_m deep: its centre is moved by ½ (max(w_visible, w_track) − w_visible)
+// along side · side_cut_lateral_axis, towards the hidden part, so the measurement is the uncut
+// edge + half the track's width. Nothing else changes.
+void measure_side_cut_inner_edge(const Detection& detection, const TrackerParams& params,
+                                 const TrackVector& x, MeasurementVector& z);
 
 // A new track from one detection: p and s measured, v = 0 with the initial velocity σ.
 void kalman_initialise(const MeasurementVector& z, const MeasurementCovariance& R,

@@ -154,6 +154,7 @@ Status Tracker::update(const DetectionList& detections, const PoseEstimate& pose
       Innovation innovation;
       MeasurementVector z = measurements.z[j];
       bound_cut_sizes(detections[j], params_, track.x, z);
+      measure_side_cut_inner_edge(detections[j], params_, track.x, z);
       bool ok = compute_innovation(track.x, track.P, z, measurements.r[j], innovation);
       if (ok && track.status == TrackStatus::Coasting && !trial) {  // a re-acquisition attempt
         track.trial_x = track.x;

@@ -111,6 +111,13 @@ struct TrackerParams {
   // (K_v <- (I - (1 - g) n n^T) K_v, kalman_update); the position still follows the visible
   // centre, so the planner's margins are as before. 1: the plain update.
   double side_cut_lateral_velocity_gain = 1.0;
+  // A box cut by one image side, matched to a track: its inner edge (away from the border) is
+  // the obstacle's own, so it is measured as that edge + half the track's width towards the
+  // hidden part (kalman.hpp, measure_side_cut_inner_edge), like the far cut's front. Unlike
+  // cut_box_nominal_width_m it is applied after association with the track's own width, so
+  // gating and births see the visible box. Boxes nearer than cut_box_shift_min_depth_m keep
+  // their visible centre.
+  bool side_cut_inner_edge = false;
   // A track born from a cut box starts from at least this width (cut at the left or right
   // border) or height (cut at the top or bottom, its centre moved by bound_cut_sizes as for a
   // track of that height): the visible slice is not the obstacle (lab seed 31: a person re-born

@@ -234,3 +234,44 @@ TEST_CASE("a side-cut box's update holds the velocity along its lateral axis by 
                                           Vec3::Zero()).finished();
   CHECK(vn.dot(P_held * vn) > vn.dot(P_plain * vn));
 }
+
+TEST_CASE("side_cut_inner_edge measures a side-cut box as its uncut edge + half the track's "
+          "width") {
+  TrackerParams params;
+  params.side_cut_inner_edge = true;
+  // Cut at the image's left: the hidden part lies along +n; visible 0.3 m of a 0.7 m track.
+  Detection d = detection_at(Vec3(3, 1, 1), Vec3(0.4, 0.3, 1.7), 0.1, 0.05);
+  d.yaw_w = 0.0;
+  d.p_b = Vec3(3.0, 0.0, 0.0);
+  d.cut.left = true;
+  TrackVector x = TrackVector::Zero();
+  x(kTrackS + 1) = 0.7;
+  MeasurementVector z = measurement_of(d);
+  measure_side_cut_inner_edge(d, params, x, z);
+  CHECK(z.head<3>().isApprox(Vec3(3.0, 1.2, 1.0)));  // inner edge y = 0.85, + 0.35
+  CHECK(z.tail<3>() == d.size_w);
+  SECTION("cut at the right: moved the other way") {
+    d.cut.left = false;
+    d.cut.right = true;
+    z = measurement_of(d);
+    measure_side_cut_inner_edge(d, params, x, z);
+    CHECK(z.head<3>().isApprox(Vec3(3.0, 0.8, 1.0)));
+  }
+  SECTION("not moved: off, both sides, wider than the track, or nearer than the min depth") {
+    MeasurementVector same = measurement_of(d);
+    TrackerParams off;
+    measure_side_cut_inner_edge(d, off, x, same);
+    CHECK(same == measurement_of(d));
+    Detection both = d;
+    both.cut.right = true;
+    measure_side_cut_inner_edge(both, params, x, same);
+    CHECK(same == measurement_of(d));
+    x(kTrackS + 1) = 0.2;
+    measure_side_cut_inner_edge(d, params, x, same);
+    CHECK(same == measurement_of(d));
+    x(kTrackS + 1) = 0.7;
+    params.cut_box_shift_min_depth_m = 3.5;
+    measure_side_cut_inner_edge(d, params, x, same);
+    CHECK(same == measurement_of(d));
+  }
+}

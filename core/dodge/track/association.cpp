@@ -15,6 +15,8 @@ bool make_measurements(const DetectionList& detections, const TrackerParams& par
     out.r[j] = measurement_covariance_of(d, params);
     correct_side_cut(d, params, out.z[j], out.r[j]);
     out.usable[j] = !d.structure;
+    out.inner_edge_axis[j] = side_cut_inner_edge_axis(d, params);
+    out.visible_w[j] = d.size_w(1);
     const Eigen::LLT<MeasurementCovariance> llt(out.r[j]);
     if (llt.info() != Eigen::Success) return false;
     double log_det = 0.0;
@@ -58,11 +60,14 @@ Status associate(const TrackList& tracks, const bool (&eligible)[kMaxTracks],
     for (int c = 0; c < cols; ++c) {
       const int j = col_det[c];
       problem.allowed[r][c] = false;
+      MeasurementVector z = m.z[j];
+      if (!m.inner_edge_axis[j].isZero(0.0))
+        shift_to_inner_edge(m.inner_edge_axis[j], m.visible_w[j], t.x, z);
       // Cheap exact pre-gate: d² ≥ ν_pᵀS_pp⁻¹ν_p ≥ ‖ν_p‖² / trace(S_pp).
       const double trace_spp = t.P.block<3, 3>(kTrackP, kTrackP).trace() + m.r[j].block<3, 3>(0, 0).trace();
-      if ((m.z[j].head<3>() - t.x.segment<3>(kTrackP)).squaredNorm() > params.gate_chi2 * trace_spp)
+      if ((z.head<3>() - t.x.segment<3>(kTrackP)).squaredNorm() > params.gate_chi2 * trace_spp)
         continue;
-      if (!compute_innovation(t.x, t.P, m.z[j], m.r[j], innovation)) continue;
+      if (!compute_innovation(t.x, t.P, z, m.r[j], innovation)) continue;
       if (!(innovation.d2 <= params.gate_chi2)) continue;
       double cost = innovation.d2 + (innovation.log_det_s - m.log_det_r[j]);
       if (cost < 0.0) cost = 0.0;  // rounding only: S ≥ R

@@ -16,6 +16,10 @@ struct MeasurementSet {
   MeasurementCovariance r[kMaxDetections];
   double log_det_r[kMaxDetections] = {};
   bool usable[kMaxDetections] = {};
+  // side_cut_inner_edge (kalman.hpp): towards the hidden part (zero: not moved), and the
+  // visible width; gating moves z[j] per track as the update does.
+  Vec3 inner_edge_axis[kMaxDetections];
+  double visible_w[kMaxDetections] = {};
 };
 // False when some R is not positive definite (validated inputs always are).
 // Boxes cut by the left or right image border get the side-cut correction (kalman.hpp,

@@ -162,16 +162,26 @@ Vec3 side_cut_lateral_axis(const Detection& d) {
   return Vec3(-std::sin(d.yaw_w), std::cos(d.yaw_w), 0.0);
 }
 
-void measure_side_cut_inner_edge(const Detection& d, const TrackerParams& params,
-                                 const TrackVector& x, MeasurementVector& z) {
+Vec3 side_cut_inner_edge_axis(const Detection& d, const TrackerParams& params) {
   const int side = side_cut_of(d.cut);
-  if (!params.side_cut_inner_edge || side == 0) return;
-  if (d.p_b.x() < params.cut_box_shift_min_depth_m) return;
+  if (!params.side_cut_inner_edge || side == 0) return Vec3::Zero();
+  if (d.p_b.x() < params.cut_box_shift_min_depth_m) return Vec3::Zero();
+  return static_cast<double>(side) * side_cut_lateral_axis(d);
+}
+
+void shift_to_inner_edge(const Vec3& axis, double visible_w, const TrackVector& x,
+                         MeasurementVector& z) {
   // The visible centre moves at half the obstacle's speed while the border cuts it; the inner
   // edge moves with the obstacle.
-  const double visible_w = d.size_w(1);
   const double shift = 0.5 * (std::fmax(visible_w, x(kTrackS + 1)) - visible_w);
-  z.head<3>() += (static_cast<double>(side) * shift) * side_cut_lateral_axis(d);
+  z.head<3>() += shift * axis;
+}
+
+void measure_side_cut_inner_edge(const Detection& d, const TrackerParams& params,
+                                 const TrackVector& x, MeasurementVector& z) {
+  const Vec3 axis = side_cut_inner_edge_axis(d, params);
+  if (axis.isZero(0.0)) return;
+  shift_to_inner_edge(axis, d.size_w(1), x, z);
 }
 
 void kalman_update(const Innovation& in, const MeasurementCovariance& R, const Vec3& velocity_axis,

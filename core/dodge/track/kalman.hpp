@@ -96,6 +96,11 @@ Vec3 side_cut_lateral_axis(const Detection& detection);
 // edge + half the track's width. Nothing else changes.
 void measure_side_cut_inner_edge(const Detection& detection, const TrackerParams& params,
                                  const TrackVector& x, MeasurementVector& z);
+// The same in two parts, for association (association.cpp): the direction towards the hidden
+// part (side · side_cut_lateral_axis, or zero when nothing is moved), and the move itself.
+Vec3 side_cut_inner_edge_axis(const Detection& detection, const TrackerParams& params);
+void shift_to_inner_edge(const Vec3& axis, double visible_w, const TrackVector& x,
+                         MeasurementVector& z);
 
 // A new track from one detection: p and s measured, v = 0 with the initial velocity σ.
 void kalman_initialise(const MeasurementVector& z, const MeasurementCovariance& R,

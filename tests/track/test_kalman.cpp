@@ -260,6 +260,7 @@ TEST_CASE("side_cut_inner_edge measures a side-cut box as its uncut edge + half 
   SECTION("not moved: off, both sides, wider than the track, or nearer than the min depth") {
     MeasurementVector same = measurement_of(d);
     TrackerParams off;
+    off.side_cut_inner_edge = false;
     measure_side_cut_inner_edge(d, off, x, same);
     CHECK(same == measurement_of(d));
     Detection both = d;

@@ -338,6 +338,7 @@ TEST_CASE("a person walking in from the image side: the cut box's centre is move
           "inner edge + half a nominal width",
           "[track]") {
   TrackerParams params;
+  params.side_cut_inner_edge = false;    // its own test below
   params.cut_box_nominal_width_m = 0.8;  // off by default (tracker_params.hpp)
   const CutStats corrected = walk_in_from_left(params);
   params.cut_box_nominal_width_m = 0.0;  // the raw visible centre
@@ -351,6 +352,24 @@ TEST_CASE("a person walking in from the image side: the cut box's centre is move
   CHECK(corrected.position_rmse < 0.1);
   CHECK(raw.velocity_rmse > 2.0 * corrected.velocity_rmse);  // what the correction is for
   CHECK(raw.position_rmse > 2.0 * corrected.position_rmse);
+}
+
+TEST_CASE("a person walking in from the image side: side_cut_inner_edge measures the cut box "
+          "as its inner edge + half the track's width",
+          "[track]") {
+  TrackerParams params;  // side_cut_inner_edge on by default
+  const CutStats inner_edge = walk_in_from_left(params);
+  params.side_cut_inner_edge = false;  // the raw visible centre
+  const CutStats raw = walk_in_from_left(params);
+  INFO("inner edge: v RMSE " << inner_edge.velocity_rmse << " m/s, p RMSE "
+                             << inner_edge.position_rmse << " m over " << inner_edge.samples
+                             << " frames; raw: " << raw.velocity_rmse << " m/s, "
+                             << raw.position_rmse << " m");
+  REQUIRE(inner_edge.samples >= 20);
+  // Position 0.17 -> 0.03 m; the velocity here is the new track's convergence from rest
+  // (0.44 m/s either way), so it is not compared.
+  CHECK(raw.position_rmse > 4.0 * inner_edge.position_rmse);
+  CHECK(inner_edge.position_rmse < 0.06);
 }
 
 TEST_CASE("side cut: which side, the shift along the camera's horizontal y, σ on that axis only",

@@ -116,8 +116,15 @@ struct TrackerParams {
   // hidden part (kalman.hpp, measure_side_cut_inner_edge), like the far cut's front. Unlike
   // cut_box_nominal_width_m it is applied after association with the track's own width, so
   // gating and births see the visible box. Boxes nearer than cut_box_shift_min_depth_m keep
-  // their visible centre.
-  bool side_cut_inner_edge = false;
+  // their visible centre. Closed loop at 90a048f (lab 100 / corridor 50 runs), updated tracks'
+  // position / velocity RMSE, collisions, false tracks:
+  //   off                  lab 0.174 m / 0.400 m/s, 0, 0.12/min  corridor 0.128 / 0.408, 1, 0.07
+  //   on                   lab 0.121 / 0.371, 0, 0.12            corridor 0.099 / 0.296, 0, 0.00
+  //   on, not in gating    lab 0.117 / 0.352, 11 (the walkers' tracks lost their own boxes)
+  //   on, beyond 2.5 m, not in gating: lab 0.147 / 0.416, 2
+  // Coasting tracks too (they coast on the updated velocity): lab 0.475 -> 0.323 m, 0.449 ->
+  // 0.264 m/s.
+  bool side_cut_inner_edge = true;
   // A track born from a cut box starts from at least this width (cut at the left or right
   // border) or height (cut at the top or bottom, its centre moved by bound_cut_sizes as for a
   // track of that height): the visible slice is not the obstacle (lab seed 31: a person re-born

@@ -82,6 +82,8 @@ void bound_cut_birth(const Detection& d, const TrackerParams& params, Measuremen
   prior(kTrackS + 1) = params.cut_birth_width_m;
   prior(kTrackS + 2) = params.cut_birth_height_m;
   bound_cut_sizes(d, params, prior, z);
+  // Born where the updates will measure it, or the first update is a jump taken as velocity.
+  measure_side_cut_inner_edge(d, params, prior, z);
 }
 
 TrackCovariance process_noise(double dt, const TrackerParams& params) {

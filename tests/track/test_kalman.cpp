@@ -276,3 +276,19 @@ TEST_CASE("side_cut_inner_edge measures a side-cut box as its uncut edge + half 
     CHECK(same == measurement_of(d));
   }
 }
+
+TEST_CASE("a birth from a side-cut box starts at its inner edge + half cut_birth_width_m") {
+  TrackerParams params;  // side_cut_inner_edge on, cut_birth_width_m 0.8
+  Detection d = detection_at(Vec3(3, 1, 1), Vec3(0.4, 0.3, 1.7), 0.1, 0.05);
+  d.yaw_w = 0.0;
+  d.p_b = Vec3(3.0, 0.0, 0.0);
+  d.cut.right = true;  // the hidden part lies towards −y
+  MeasurementVector z = measurement_of(d);
+  bound_cut_birth(d, params, z);
+  CHECK(z.head<3>().isApprox(Vec3(3.0, 0.75, 1.0)));  // inner edge y = 1.15, − 0.4
+  CHECK(z(4) == Approx(0.8));
+  params.side_cut_inner_edge = false;
+  z = measurement_of(d);
+  bound_cut_birth(d, params, z);
+  CHECK(z.head<3>().isApprox(Vec3(3.0, 1.0, 1.0)));
+}

@@ -127,7 +127,13 @@ struct TrackerParams {
   //   on, not in gating    lab 0.117 / 0.352, 11 (the walkers' tracks lost their own boxes)
   //   on, beyond 2.5 m, not in gating: lab 0.147 / 0.416, 2
   // Coasting tracks too (they coast on the updated velocity): lab 0.475 -> 0.323 m, 0.449 ->
-  // 0.264 m/s.
+  // 0.264 m/s. With births from side-cut boxes at the inner edge as well (bound_cut_birth; the
+  // default): lab 0.120 m / 0.336 m/s, 0 collisions (min separation 0.446 -> 0.622 m), false
+  // tracks 0.18 /min; corridor 0.101 / 0.301, 0, 0.00; 20 runs each, collisions (off -> on):
+  // crossing 1 -> 0, popout 1 -> 1, head_on 0, overtake 0, crowd_of_five 5 -> 5; velocity
+  // RMSE crossing 0.572 -> 0.397, popout 0.518 -> 0.322, head_on 0.353 -> 0.275, overtake
+  // 0.331 -> 0.195, crowd_of_five 0.559 -> 0.438 m/s; false tracks popout 0.29 -> 0.69, crowd
+  // 0.84 -> 0.00, the others ~unchanged.
   bool side_cut_inner_edge = true;
   // A track born from a cut box starts from at least this width (cut at the left or right
   // border) or height (cut at the top or bottom, its centre moved by bound_cut_sizes as for a

@@ -130,7 +130,6 @@ TEST_CASE("the parameters file round-trips and names its mistakes", "[params]") 
   p.tracker.max_coast_near_s = 3.5;
   p.tracker.coast_near_range_m = 1.5;
   p.tracker.far_cut_vertical_sigma_m = 0.45;
-  p.tracker.side_cut_lateral_velocity_gain = 0.25;
   p.tracker.side_cut_inner_edge = true;
   p.mpc.weights.goal_terminal = 5.5;
   p.mpc.workspace.min_w = Vec3(-1, -2, 0.3);
@@ -144,7 +143,6 @@ TEST_CASE("the parameters file round-trips and names its mistakes", "[params]") 
   CHECK(q.tracker.max_coast_near_s == 3.5);
   CHECK(q.tracker.coast_near_range_m == 1.5);
   CHECK(q.tracker.far_cut_vertical_sigma_m == 0.45);
-  CHECK(q.tracker.side_cut_lateral_velocity_gain == 0.25);
   CHECK(q.tracker.side_cut_inner_edge);
   CHECK(q.mpc.weights.goal_terminal == 5.5);
   CHECK(q.mpc.workspace.min_w == Vec3(-1, -2, 0.3));

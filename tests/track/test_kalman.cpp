@@ -189,50 +189,12 @@ TEST_CASE("a box cut by the far range limit gets far_cut_range_sigma_m along its
   }
 }
 
-TEST_CASE("a side-cut box's update holds the velocity along its lateral axis by "
-          "side_cut_lateral_velocity_gain") {
-  TrackerParams params;
-  // A track at rest, its position and velocity correlated (it has been moving), and a box cut at
-  // the image's left whose visible centre is 0.2 m to the side (yaw_w 30°: n = (−sin, cos, 0)).
+TEST_CASE("a side-cut box's lateral axis is left of its yaw, and zero for an uncut box") {
   Detection d = detection_at(Vec3(3, 1, 1), Vec3(0.4, 0.3, 1.7), 0.1, 0.05);
   d.yaw_w = M_PI / 6.0;
+  CHECK(side_cut_lateral_axis(d) == Vec3::Zero());
   d.cut.left = true;
-  const Vec3 n = side_cut_lateral_axis(d);
-  REQUIRE(n.isApprox(Vec3(-0.5, std::sqrt(3.0) / 2.0, 0.0)));
-  CHECK(side_cut_lateral_axis(detection_at(Vec3(3, 1, 1), Vec3(0.4, 0.3, 1.7), 0.1, 0.05)) ==
-        Vec3::Zero());
-  d.p_w += 0.2 * n;
-  TrackVector x0 = TrackVector::Zero();
-  x0.segment<3>(kTrackP) = Vec3(3, 1, 1);
-  x0.segment<3>(kTrackS) = Vec3(0.4, 0.8, 1.7);
-  TrackCovariance P0 = TrackCovariance::Identity() * 0.04;
-  for (int a = 0; a < 3; ++a) P0(kTrackP + a, kTrackV + a) = P0(kTrackV + a, kTrackP + a) = 0.03;
-  const MeasurementVector z = measurement_of(d);
-  const MeasurementCovariance R = measurement_covariance_of(d, params);
-  Innovation in;
-  REQUIRE(compute_innovation(x0, P0, z, R, in));
-  auto updated = [&](double gain, TrackVector& x, TrackCovariance& P) {
-    x = x0;
-    P = P0;
-    kalman_update(in, R, n, gain, x, P);
-  };
-  TrackVector x_plain, x_held, x_half;
-  TrackCovariance P_plain, P_held, P_half;
-  updated(1.0, x_plain, P_plain);
-  updated(0.0, x_held, P_held);
-  updated(0.5, x_half, P_half);
-  const double v_plain = n.dot(x_plain.segment<3>(kTrackV));
-  CHECK(v_plain > 0.05);  // the plain filter takes the visible centre's offset as velocity
-  CHECK(std::abs(n.dot(x_held.segment<3>(kTrackV))) < 1e-12);
-  CHECK(n.dot(x_half.segment<3>(kTrackV)) == Approx(0.5 * v_plain));
-  // The position still follows the visible centre, as in the plain update.
-  CHECK(x_held.segment<3>(kTrackP) == x_plain.segment<3>(kTrackP));
-  // Joseph form: symmetric positive definite, and the held velocity keeps more variance.
-  CHECK(P_held == P_held.transpose());
-  CHECK(test::min_symmetric_eigenvalue(P_held) > 0.0);
-  const Eigen::Matrix<double, 9, 1> vn = (Eigen::Matrix<double, 9, 1>() << Vec3::Zero(), n,
-                                          Vec3::Zero()).finished();
-  CHECK(vn.dot(P_held * vn) > vn.dot(P_plain * vn));
+  CHECK(side_cut_lateral_axis(d).isApprox(Vec3(-0.5, std::sqrt(3.0) / 2.0, 0.0)));
 }
 
 TEST_CASE("side_cut_inner_edge measures a side-cut box as its uncut edge + half the track's "

@@ -209,7 +209,6 @@ TEST_CASE("invalid parameters are refused at construction and every call fails")
   SECTION("non-positive gate") { params.gate_chi2 = 0.0; }
   SECTION("K above the MPC capacity") { params.num_relevant = kMaxMpcObstacles + 1; }
   SECTION("NaN noise") { params.sigma_accel_xy_mps2 = std::numeric_limits<double>::quiet_NaN(); }
-  SECTION("side-cut velocity gain above 1") { params.side_cut_lateral_velocity_gain = 1.5; }
   Tracker tracker(params);
   REQUIRE(tracker.init_status() == Status::InvalidInput);
   DetectionList none;

@@ -61,8 +61,7 @@ Status associate(const TrackList& tracks, const bool (&eligible)[kMaxTracks],
       const int j = col_det[c];
       problem.allowed[r][c] = false;
       MeasurementVector z = m.z[j];
-      if (!m.inner_edge_axis[j].isZero(0.0))
-        shift_to_inner_edge(m.inner_edge_axis[j], m.visible_w[j], t.x, z);
+      shift_to_inner_edge(m.inner_edge_axis[j], m.visible_w[j], t.x, z);
       // Cheap exact pre-gate: d² ≥ ν_pᵀS_pp⁻¹ν_p ≥ ‖ν_p‖² / trace(S_pp).
       const double trace_spp = t.P.block<3, 3>(kTrackP, kTrackP).trace() + m.r[j].block<3, 3>(0, 0).trace();
       if ((z.head<3>() - t.x.segment<3>(kTrackP)).squaredNorm() > params.gate_chi2 * trace_spp)

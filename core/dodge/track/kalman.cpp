@@ -154,11 +154,6 @@ bool compute_innovation(const TrackVector& x, const TrackCovariance& P, const Me
   return std::isfinite(out.d2);
 }
 
-void kalman_update(const Innovation& in, const MeasurementCovariance& R, TrackVector& x,
-                   TrackCovariance& P) {
-  kalman_update(in, R, Vec3::Zero(), 1.0, x, P);
-}
-
 Vec3 side_cut_lateral_axis(const Detection& d) {
   if (side_cut_of(d.cut) == 0) return Vec3::Zero();
   return Vec3(-std::sin(d.yaw_w), std::cos(d.yaw_w), 0.0);
@@ -173,6 +168,7 @@ Vec3 side_cut_inner_edge_axis(const Detection& d, const TrackerParams& params) {
 
 void shift_to_inner_edge(const Vec3& axis, double visible_w, const TrackVector& x,
                          MeasurementVector& z) {
+  if (axis.isZero(0.0)) return;  // not a side cut, or side_cut_inner_edge off
   // The visible centre moves at half the obstacle's speed while the border cuts it; the inner
   // edge moves with the obstacle.
   const double shift = 0.5 * (std::fmax(visible_w, x(kTrackS + 1)) - visible_w);
@@ -181,13 +177,11 @@ void shift_to_inner_edge(const Vec3& axis, double visible_w, const TrackVector& 
 
 void measure_side_cut_inner_edge(const Detection& d, const TrackerParams& params,
                                  const TrackVector& x, MeasurementVector& z) {
-  const Vec3 axis = side_cut_inner_edge_axis(d, params);
-  if (axis.isZero(0.0)) return;
-  shift_to_inner_edge(axis, d.size_w(1), x, z);
+  shift_to_inner_edge(side_cut_inner_edge_axis(d, params), d.size_w(1), x, z);
 }
 
-void kalman_update(const Innovation& in, const MeasurementCovariance& R, const Vec3& velocity_axis,
-                   double velocity_gain, TrackVector& x, TrackCovariance& P) {
+void kalman_update(const Innovation& in, const MeasurementCovariance& R, TrackVector& x,
+                   TrackCovariance& P) {
   // PHᵀ: the p and s columns of P.
   Eigen::Matrix<double, kTrackStateDim, kTrackMeasurementDim> pht;
   pht.leftCols<3>() = P.block<kTrackStateDim, 3>(0, kTrackP);
@@ -195,14 +189,7 @@ void kalman_update(const Innovation& in, const MeasurementCovariance& R, const V
   // K = PHᵀ S⁻¹, solved as S Kᵀ = H P.
   const Eigen::Matrix<double, kTrackMeasurementDim, kTrackStateDim> kt =
       in.s_llt.solve(pht.transpose());
-  Eigen::Matrix<double, kTrackStateDim, kTrackMeasurementDim> k = kt.transpose();
-  if (velocity_gain < 1.0) {
-    // The measurement's drift along the axis is not the obstacle's motion: hold that velocity.
-    const Mat3 hold =
-        Mat3::Identity() - (1.0 - velocity_gain) * (velocity_axis * velocity_axis.transpose());
-    const Eigen::Matrix<double, 3, kTrackMeasurementDim> kv = k.middleRows<3>(kTrackV);
-    k.middleRows<3>(kTrackV) = hold * kv;
-  }
+  const Eigen::Matrix<double, kTrackStateDim, kTrackMeasurementDim> k = kt.transpose();
   x += k * in.nu;
   // Joseph form: P = (I − KH) P (I − KH)ᵀ + K R Kᵀ.
   TrackCovariance a = TrackCovariance::Identity();

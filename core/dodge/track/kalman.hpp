@@ -81,12 +81,6 @@ bool compute_innovation(const TrackVector& x, const TrackCovariance& P,
 // The update with gain K = PHᵀS⁻¹, P in Joseph form (stays symmetric positive definite).
 void kalman_update(const Innovation& innovation, const MeasurementCovariance& R, TrackVector& x,
                    TrackCovariance& P);
-// The same with the velocity gain along the unit horizontal axis n scaled by g ∈ [0, 1]:
-// K_v ← (I − (1 − g) n nᵀ) K_v. A sub-optimal gain, so P stays consistent only in the Joseph
-// form (which holds for any gain). n = 0 or g = 1: the plain update.
-void kalman_update(const Innovation& innovation, const MeasurementCovariance& R,
-                   const Vec3& velocity_axis, double velocity_gain, TrackVector& x,
-                   TrackCovariance& P);
 // The axis along which a box's visible centre drifts when one image side cuts it: its lateral
 // axis (left of yaw_w), the one eq. 2 measures its width along; zero when side_cut_of is 0.
 Vec3 side_cut_lateral_axis(const Detection& detection);
@@ -97,7 +91,8 @@ Vec3 side_cut_lateral_axis(const Detection& detection);
 void measure_side_cut_inner_edge(const Detection& detection, const TrackerParams& params,
                                  const TrackVector& x, MeasurementVector& z);
 // The same in two parts, for association (association.cpp): the direction towards the hidden
-// part (side · side_cut_lateral_axis, or zero when nothing is moved), and the move itself.
+// part (side · side_cut_lateral_axis, or zero when nothing is moved), and the move itself
+// (none for a zero axis).
 Vec3 side_cut_inner_edge_axis(const Detection& detection, const TrackerParams& params);
 void shift_to_inner_edge(const Vec3& axis, double visible_w, const TrackVector& x,
                          MeasurementVector& z);

@@ -154,7 +154,8 @@ Status Tracker::update(const DetectionList& detections, const PoseEstimate& pose
       Innovation innovation;
       MeasurementVector z = measurements.z[j];
       bound_cut_sizes(detections[j], params_, track.x, z);
-      measure_side_cut_inner_edge(detections[j], params_, track.x, z);
+      // As association gated it (the axis and visible width it recorded).
+      shift_to_inner_edge(measurements.inner_edge_axis[j], measurements.visible_w[j], track.x, z);
       bool ok = compute_innovation(track.x, track.P, z, measurements.r[j], innovation);
       if (ok && track.status == TrackStatus::Coasting && !trial) {  // a re-acquisition attempt
         track.trial_x = track.x;
@@ -167,8 +168,7 @@ Status Tracker::update(const DetectionList& detections, const PoseEstimate& pose
         ok = compute_innovation(track.x, track.P, z, measurements.r[j], innovation);
       }
       if (ok) {
-        kalman_update(innovation, measurements.r[j], side_cut_lateral_axis(detections[j]),
-                      params_.side_cut_lateral_velocity_gain, track.x, track.P);
+        kalman_update(innovation, measurements.r[j], track.x, track.P);
         track.yaw_w = detections[j].yaw_w;
         track.last_d2 = association.d2[i];
         matched = true;

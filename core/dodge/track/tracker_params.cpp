@@ -20,7 +20,6 @@ Status validate(const TrackerParams& p) {
       non_negative(p.cut_box_nominal_width_m) && non_negative(p.cut_birth_width_m) && non_negative(p.cut_birth_thickness_m) &&
       non_negative(p.far_cut_range_sigma_m) && non_negative(p.far_cut_vertical_sigma_m) &&
       non_negative(p.cut_box_shift_min_depth_m) &&
-      p.side_cut_lateral_velocity_gain >= 0.0 && p.side_cut_lateral_velocity_gain <= 1.0 &&
       non_negative(p.cut_birth_height_m) && positive(p.max_coast_s) &&
       positive(p.max_coast_in_fov_s) && positive(p.fov_max_range_m) &&
       non_negative(p.fov_min_range_m) && p.fov_min_range_m < p.fov_max_range_m &&

@@ -104,17 +104,11 @@ struct TrackerParams {
   // Off: the centre is not moved, only its σ along the lateral axis grows by δ (the visible
   // centre is off by up to δ), so the drifting visible centre pulls the track less.
   bool cut_box_shift_centre = true;
-  // A box cut by the left or right border says nothing about the obstacle's velocity along the
-  // box's lateral axis n (left of yaw_w): its visible centre moves along n with the border and
-  // the camera's yaw, not with the obstacle (side cuts: 32 % of the lab's updated samples, 49 %
-  // of its squared velocity error). The update's velocity gain along n is scaled by this factor
-  // (K_v <- (I - (1 - g) n n^T) K_v, kalman_update); the position still follows the visible
-  // centre, so the planner's margins are as before. 1: the plain update. Off: the visible
-  // centre moves at about half the obstacle's speed, so holding the velocity only makes it
-  // slower (90a048f, lab 100 runs, 0: velocity RMSE 0.400 -> 0.455 m/s, side-cut samples
-  // 0.49 -> 0.61 m/s, collisions 0 -> 1, false tracks 0.12 -> 0.30 /min); side_cut_inner_edge
+  // Holding the update's velocity along a side-cut box's lateral axis instead (a scaled gain,
+  // tried and removed): the visible centre moves at about half the obstacle's speed, so holding
+  // the velocity only made it slower (90a048f, lab 100 runs, gain 0: velocity RMSE 0.400 ->
+  // 0.455 m/s, collisions 0 -> 1, false tracks 0.12 -> 0.30 /min); side_cut_inner_edge
   // measures what the drift hides instead.
-  double side_cut_lateral_velocity_gain = 1.0;
   // A box cut by one image side, matched to a track: its inner edge (away from the border) is
   // the obstacle's own, so it is measured as that edge + half the track's width towards the
   // hidden part (kalman.hpp, measure_side_cut_inner_edge), like the far cut's front. Unlike

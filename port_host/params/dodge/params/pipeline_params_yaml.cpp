@@ -67,7 +67,6 @@ template <class V> void visit(V& v, TrackerParams& p) {
   v("cut_box_nominal_width_m", p.cut_box_nominal_width_m);
   v("cut_box_shift_min_depth_m", p.cut_box_shift_min_depth_m);
   v("cut_box_shift_centre", p.cut_box_shift_centre);
-  v("side_cut_lateral_velocity_gain", p.side_cut_lateral_velocity_gain);
   v("side_cut_inner_edge", p.side_cut_inner_edge);
   v("cut_birth_width_m", p.cut_birth_width_m);
   v("cut_birth_height_m", p.cut_birth_height_m);

@@ -10,9 +10,11 @@ if(TARGET dodge_world)
     LIBS dodge_world
     LABELS unit property)
 endif()
-# test_port_host writes its bad-input images with OpenCV: host builds only.
+# test_port_host writes its bad-input images with OpenCV: host builds only. dodge::opencv, not
+# find_package(OpenCV): Debian ships OpenCV's cmake config only in libopencv-dev, which
+# scripts/setup does not install (harness/cmake/opencv_modules.cmake says why).
 if(TARGET dodge_port_host AND DODGE_BUILD_HOST_TOOLS)
-  find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+  include(${PROJECT_SOURCE_DIR}/harness/cmake/opencv_modules.cmake)
   dodge_add_catch_test(NAME test_port_host
     SOURCES test_depth_sequence.cpp test_state_from_poses.cpp
     LIBS dodge_port_host dodge::opencv

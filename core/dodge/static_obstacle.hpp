@@ -1,0 +1,22 @@
+#pragma once
+// What the planner avoids that does not move: axis-aligned boxes in the world frame W, each a
+// part of a wall, a piece of furniture or a static track's footprint, as the depth images
+// showed it (the static map, core/dodge/map). Moving obstacles are PredictedObstacle
+// (prediction.hpp) with their chance constraints; static boxes get the separating half-spaces
+// of plan/static_constraint.hpp and do not compete with them for the MPC's obstacle slots.
+#include "dodge/capacity.hpp"
+#include "dodge/fixed_vector.hpp"
+#include "dodge/types.hpp"
+
+namespace dodge {
+
+struct StaticBox {
+  Vec3 min_w = Vec3::Zero();  // lower corner in W, metres
+  Vec3 max_w = Vec3::Zero();  // upper corner, >= min_w in every axis
+  int id = -1;                // the source's key (map cell or track id), for logs only
+};
+
+// The boxes near the MAV for one MPC step, nearest first.
+using StaticBoxList = FixedVector<StaticBox, kMaxStaticBoxes>;
+
+}  // namespace dodge

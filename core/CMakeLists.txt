@@ -20,7 +20,7 @@ if(DODGE_PRECOMPILED_HEADERS)
 endif()
 
 # Each component adds its own sources with target_sources(dodge_core PRIVATE ...).
-foreach(component detect track qp plan pipeline)
+foreach(component detect track map qp plan pipeline)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/dodge/${component}/CMakeLists.txt)
     add_subdirectory(dodge/${component})
   endif()

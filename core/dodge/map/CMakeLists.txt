@@ -1,0 +1,5 @@
+# core/map: the bounded static map of walls, furniture and static tracks (issue 18).
+target_sources(dodge_core PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/static_map_params.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/static_map.cpp
+)

@@ -1,0 +1,324 @@
+#include "dodge/map/static_map.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dodge/math/symmetric.hpp"
+#include "dodge/validate.hpp"
+
+namespace dodge {
+
+namespace {
+
+// a mod n in [0, n) for any sign of a.
+int positive_mod(std::int32_t a, int n) {
+  const int r = static_cast<int>(a % n);
+  return r < 0 ? r + n : r;
+}
+
+bool finite_detection(const Detection& d) {
+  return all_finite(d.p_w) && all_finite(d.size_w) && all_finite(d.p_b) &&
+         std::isfinite(d.d_top_m) && std::isfinite(d.d_bottom_m);
+}
+
+// Footprint cells per side rasterised for one track at most: a static track is smaller than
+// a structure (2 m), so this only bounds the work for a diverged size estimate.
+constexpr int kMaxTrackFootprintCells = 32;
+
+// A candidate of boxes_near: its distance and what breaks ties.
+struct Nearby {
+  double distance_m = 0.0;
+  std::int32_t ix = 0, iy = 0;
+  int slot = 0;
+};
+bool nearer(const Nearby& a, const Nearby& b) {
+  if (a.distance_m != b.distance_m) return a.distance_m < b.distance_m;
+  if (a.ix != b.ix) return a.ix < b.ix;
+  return a.iy < b.iy;
+}
+
+}  // namespace
+
+StaticMap::StaticMap(const StaticMapParams& params)
+    : params_(params), init_status_(validate(params)) {
+  if (init_status_ == Status::Ok) side_ = params.window_side_cells;
+}
+
+void StaticMap::reset() {
+  for (StaticCell& c : cells_) c = StaticCell{};
+  info_ = StaticMapInfo{};
+  has_time_ = false;
+  t_s_ = 0.0;
+  frame_ = 0;
+}
+
+int StaticMap::slot_of(std::int32_t ix, std::int32_t iy) const {
+  return positive_mod(iy, side_) * side_ + positive_mod(ix, side_);
+}
+
+StaticBox StaticMap::box_of(const StaticCell& cell, int slot) const {
+  const double s = params_.cell_size_m;
+  StaticBox box;
+  box.min_w = Vec3(cell.ix * s, cell.iy * s, cell.z_min_m);
+  box.max_w = Vec3((cell.ix + 1) * s, (cell.iy + 1) * s, cell.z_max_m);
+  box.id = slot;
+  return box;
+}
+
+double StaticMap::centre_distance_m(std::int32_t ix, std::int32_t iy, const Vec3& p_w) const {
+  const double s = params_.cell_size_m;
+  return std::hypot((ix + 0.5) * s - p_w.x(), (iy + 0.5) * s - p_w.y());
+}
+
+Status StaticMap::validate_frame(const DepthImageView& frame, const CameraIntrinsics& k,
+                                 const UDepthMap& u_map, const DepthBins& bins,
+                                 const DetectionList& detections, const TrackList& tracks,
+                                 const PoseEstimate& pose) const {
+  if (init_status_ != Status::Ok) return Status::InvalidInput;
+  if (validate(frame) != Status::Ok || validate(k) != Status::Ok ||
+      validate(pose) != Status::Ok)
+    return Status::InvalidInput;
+  if (!(std::fabs(pose.p_w.x()) <= kMaxStaticMapCoordinateM &&
+        std::fabs(pose.p_w.y()) <= kMaxStaticMapCoordinateM))
+    return Status::InvalidInput;
+  if (has_time_ && pose.t_s < t_s_) return Status::InvalidInput;
+  // The U-map of this frame's size, over these bins.
+  const int group = u_map.column_group();
+  if (group < 1 || u_map.columns() != (frame.width + group - 1) / group ||
+      u_map.columns() > kMaxUMapColumns || bins.count() < 1 || u_map.bins() != bins.count())
+    return Status::InvalidInput;
+  for (const Detection& d : detections)
+    if (!finite_detection(d)) return Status::InvalidInput;
+  for (const Track& t : tracks)
+    if (!all_finite(t.x) || !std::isfinite(t.yaw_w)) return Status::InvalidInput;
+  return Status::Ok;
+}
+
+Status StaticMap::update(const DepthImageView& frame, const CameraIntrinsics& intrinsics,
+                         const UDepthMap& u_map, const DepthBins& bins,
+                         const DetectionList& detections, const TrackList& tracks,
+                         const PoseEstimate& pose) {
+  if (validate_frame(frame, intrinsics, u_map, bins, detections, tracks, pose) != Status::Ok)
+    return Status::InvalidInput;  // info_ too stays as it was
+  if (has_time_ && pose.t_s == t_s_) {
+    info_.repeated_timestamp = true;
+    return info_.status = Status::Ok;
+  }
+  const long frames = info_.frames + 1;
+  info_ = StaticMapInfo{};
+  info_.frames = frames;
+  info_.t_s = pose.t_s;
+  has_time_ = true;
+  t_s_ = pose.t_s;
+  ++frame_;
+
+  find_returns(u_map);
+  forget_and_clear(frame, intrinsics, u_map, bins, pose);
+  insert_structures(intrinsics, u_map, bins, detections, pose);
+  insert_static_tracks(tracks, pose);
+
+  for (int i = 0; i < slot_count(); ++i) {
+    if (!cells_[i].occupied) continue;
+    ++info_.num_cells;
+    if (reported(cells_[i])) ++info_.num_reported;
+  }
+  return info_.status = info_.num_rejected > 0 ? Status::CapacityExceeded : Status::Ok;
+}
+
+void StaticMap::find_returns(const UDepthMap& u_map) {
+  for (int c = 0; c < u_map.columns(); ++c) {
+    nearest_return_bin_[c] = -1;
+    for (int b = 0; b < u_map.bins(); ++b)
+      if (u_map.count(c, b) >= params_.min_return_pixels) {
+        nearest_return_bin_[c] = b;
+        break;
+      }
+  }
+}
+
+bool StaticMap::seen_through(const StaticCell& cell, const DepthImageView& frame,
+                             const CameraIntrinsics& k, const UDepthMap& u_map,
+                             const DepthBins& bins, const PoseEstimate& pose) const {
+  const double s = params_.cell_size_m;
+  const Mat3 r_bw = pose.q_wb.toRotationMatrix().transpose();
+  const double x_w = (cell.ix + 0.5) * s, y_w = (cell.iy + 0.5) * s;
+  const Vec3 mid_b = r_bw * (Vec3(x_w, y_w, 0.5 * (cell.z_min_m + cell.z_max_m)) - pose.p_w);
+  if (mid_b.x() < bins.lower_m(0)) return false;  // behind or nearer than the camera sees
+  const double u = k.cx - k.fx * mid_b.y() / mid_b.x();
+  const long u_px = std::lround(u);
+  if (!(u_px >= 0 && u_px < frame.width)) return false;  // outside the image's columns
+  const int col = static_cast<int>(u_px) / u_map.column_group();
+  const int nearest = nearest_return_bin_[col];
+  if (nearest < 0) return false;  // no data is not free space
+  // The cell's far side (its half diagonal beyond the centre) in front of the return.
+  const double far_side_m = mid_b.x() + 0.5 * std::sqrt(2.0) * s;
+  if (!(far_side_m + params_.clear_margin_m < bins.lower_m(nearest))) return false;
+  // The cell's rows of this column: its top and bottom through the camera.
+  const Vec3 top_b = r_bw * (Vec3(x_w, y_w, cell.z_max_m) - pose.p_w);
+  const Vec3 bottom_b = r_bw * (Vec3(x_w, y_w, cell.z_min_m) - pose.p_w);
+  if (top_b.x() <= 0.0 || bottom_b.x() <= 0.0) return false;
+  const double v_top = k.cy - k.fy * top_b.z() / top_b.x();
+  const double v_bottom = k.cy - k.fy * bottom_b.z() / bottom_b.x();
+  const double v_lo = std::fmin(v_top, v_bottom), v_hi = std::fmax(v_top, v_bottom);
+  if (!(v_hi >= -0.5 && v_lo <= frame.height - 0.5)) return false;  // above or below the view
+  const int row_first = std::max(0, static_cast<int>(std::lround(v_lo)));
+  const int row_last = std::min(frame.height - 1, static_cast<int>(std::lround(v_hi)));
+  // Pixels with a bin in those rows lie beyond the return, hence beyond the cell: it was seen
+  // through at its own height, not only above or below it.
+  const int u_first = u_map.first_u(col), u_last = u_map.last_u(col);
+  const int no_bin = u_map.bins();
+  int through = 0;
+  for (int v = row_first; v <= row_last; ++v) {
+    const std::uint8_t* row = u_map.pixel_bins_row(v);
+    for (int uu = u_first; uu <= u_last; ++uu)
+      if (row[uu] < no_bin && ++through >= params_.min_return_pixels) return true;
+  }
+  return false;
+}
+
+void StaticMap::forget_and_clear(const DepthImageView& frame, const CameraIntrinsics& k,
+                                 const UDepthMap& u_map, const DepthBins& bins,
+                                 const PoseEstimate& pose) {
+  for (StaticCell& cell : cells_) {
+    if (!cell.occupied) continue;
+    if (t_s_ - cell.last_seen_t_s > params_.keep_time_s) {
+      cell = StaticCell{};
+      ++info_.num_forgotten;
+    } else if (seen_through(cell, frame, k, u_map, bins, pose)) {
+      cell = StaticCell{};
+      ++info_.num_cleared;
+    }
+  }
+}
+
+void StaticMap::observe(double x_w, double y_w, double z_lo_m, double z_hi_m,
+                        const Vec3& mav_p_w) {
+  const double s = params_.cell_size_m;
+  const auto ix = static_cast<std::int32_t>(std::floor(x_w / s));
+  const auto iy = static_cast<std::int32_t>(std::floor(y_w / s));
+  StaticCell& cell = cells_[slot_of(ix, iy)];
+  if (cell.occupied && (cell.ix != ix || cell.iy != iy)) {
+    // Another cell aliases this slot: the one nearer the MAV keeps it.
+    if (centre_distance_m(cell.ix, cell.iy, mav_p_w) <= centre_distance_m(ix, iy, mav_p_w)) {
+      ++info_.num_rejected;
+      return;
+    }
+    cell = StaticCell{};
+    ++info_.num_evicted;
+  }
+  if (!cell.occupied) {
+    cell.occupied = true;
+    cell.ix = ix;
+    cell.iy = iy;
+    cell.z_min_m = z_lo_m;
+    cell.z_max_m = z_hi_m;
+    ++info_.num_new;
+  } else {
+    cell.z_min_m = std::fmin(cell.z_min_m, z_lo_m);
+    cell.z_max_m = std::fmax(cell.z_max_m, z_hi_m);
+  }
+  cell.last_seen_t_s = t_s_;
+  if (cell.last_hit_frame != frame_) {
+    cell.last_hit_frame = frame_;
+    ++cell.hits;
+  }
+}
+
+void StaticMap::insert_structures(const CameraIntrinsics& k, const UDepthMap& u_map,
+                                  const DepthBins& bins, const DetectionList& detections,
+                                  const PoseEstimate& pose) {
+  const Mat3 r_wb = pose.q_wb.toRotationMatrix();
+  const int group = u_map.column_group();
+  for (const Detection& d : detections) {
+    if (!d.structure) continue;
+    const double half_h = 0.5 * std::fabs(d.size_w.z());
+    const double z_lo = d.p_w.z() - half_h, z_hi = d.p_w.z() + half_h;
+    const int col_first = std::max(0, d.u_left / group);
+    const int col_last = std::min(u_map.columns() - 1, d.u_right / group);
+    for (int c = col_first; c <= col_last; ++c) {
+      const double u_centre = 0.5 * (u_map.first_u(c) + u_map.last_u(c));
+      for (int b = 0; b < u_map.bins(); ++b) {
+        const double depth_m = bins.center_m(b);
+        if (depth_m < d.d_top_m || depth_m > d.d_bottom_m || !u_map.is_poi(c, b)) continue;
+        // y_B = -(u - cx) d / fx; the height of the detection's centre (the footprint only
+        // needs x, y; z moves them only through roll and pitch).
+        const Vec3 p_b(depth_m, -(u_centre - k.cx) * depth_m / k.fx, d.p_b.z());
+        const Vec3 p_w = pose.p_w + r_wb * p_b;
+        observe(p_w.x(), p_w.y(), z_lo, z_hi, pose.p_w);
+        ++info_.num_structure_points;
+      }
+    }
+  }
+}
+
+void StaticMap::insert_static_tracks(const TrackList& tracks, const PoseEstimate& pose) {
+  const double s = params_.cell_size_m;
+  for (const Track& t : tracks) {
+    if (t.status != TrackStatus::Confirmed || t.motion != MotionLabel::Static) continue;
+    const Vec3 p = t.p_w(), size = t.size().cwiseAbs();
+    const double half_l = 0.5 * size.x(), half_w = 0.5 * size.y(), half_h = 0.5 * size.z();
+    const double c = std::cos(t.yaw_w), sn = std::sin(t.yaw_w);
+    // The yawed footprint's bounding square, in cells, bounded against a diverged size.
+    const double reach_x = std::fabs(c) * half_l + std::fabs(sn) * half_w;
+    const double reach_y = std::fabs(sn) * half_l + std::fabs(c) * half_w;
+    const auto ix0 = static_cast<std::int32_t>(std::floor((p.x() - reach_x) / s));
+    const auto iy0 = static_cast<std::int32_t>(std::floor((p.y() - reach_y) / s));
+    const int nx = std::min(kMaxTrackFootprintCells,
+                            static_cast<int>(std::floor((p.x() + reach_x) / s) - ix0) + 1);
+    const int ny = std::min(kMaxTrackFootprintCells,
+                            static_cast<int>(std::floor((p.y() + reach_y) / s) - iy0) + 1);
+    bool any = false;
+    for (int jy = 0; jy < ny; ++jy)
+      for (int jx = 0; jx < nx; ++jx) {
+        const double x = (ix0 + jx + 0.5) * s, y = (iy0 + jy + 0.5) * s;
+        // The cell's centre in the box's own axes (l along yaw_w).
+        const double along = c * (x - p.x()) + sn * (y - p.y());
+        const double across = -sn * (x - p.x()) + c * (y - p.y());
+        if (std::fabs(along) > half_l || std::fabs(across) > half_w) continue;
+        observe(x, y, p.z() - half_h, p.z() + half_h, pose.p_w);
+        ++info_.num_track_cells;
+        any = true;
+      }
+    // A footprint smaller than a cell still occupies the cell of its centre.
+    if (!any) {
+      observe(p.x(), p.y(), p.z() - half_h, p.z() + half_h, pose.p_w);
+      ++info_.num_track_cells;
+    }
+  }
+}
+
+Status StaticMap::boxes_near(const Vec3& p_w, double radius_m, StaticBoxList* out) const {
+  if (out == nullptr || !all_finite(p_w) || !(std::isfinite(radius_m) && radius_m > 0.0))
+    return Status::InvalidInput;
+  // The kMaxStaticBoxes nearest as a max-heap on distance (the farthest kept one on top).
+  Nearby heap[kMaxStaticBoxes];
+  int kept = 0;
+  bool overflow = false;
+  const double s = params_.cell_size_m;
+  for (int i = 0; i < slot_count(); ++i) {
+    const StaticCell& cell = cells_[i];
+    if (!reported(cell)) continue;
+    // Horizontal distance from p_w to the cell's square.
+    const double dx = std::fmax(0.0, std::fmax(cell.ix * s - p_w.x(), p_w.x() - (cell.ix + 1) * s));
+    const double dy = std::fmax(0.0, std::fmax(cell.iy * s - p_w.y(), p_w.y() - (cell.iy + 1) * s));
+    const Nearby n{std::hypot(dx, dy), cell.ix, cell.iy, i};
+    if (n.distance_m > radius_m) continue;
+    if (kept < kMaxStaticBoxes) {
+      heap[kept++] = n;
+      std::push_heap(heap, heap + kept, nearer);
+    } else {
+      overflow = true;
+      if (nearer(n, heap[0])) {
+        std::pop_heap(heap, heap + kept, nearer);
+        heap[kept - 1] = n;
+        std::push_heap(heap, heap + kept, nearer);
+      }
+    }
+  }
+  std::sort_heap(heap, heap + kept, nearer);
+  out->clear();
+  for (int j = 0; j < kept; ++j) out->push_back(box_of(cells_[heap[j].slot], heap[j].slot));
+  return overflow ? Status::CapacityExceeded : Status::Ok;
+}
+
+}  // namespace dodge

@@ -1,0 +1,147 @@
+#pragma once
+// StaticMap: what the depth images showed of walls, partitions, furniture and static tracks,
+// kept as a bounded 2-D grid in W (issue 18). The detector flags such things as structure and
+// the tracker does not follow them; the map keeps their footprint cell by cell (a box around
+// an oblique wall's detection would span the whole corridor) and hands the cells near the MAV
+// to the MPC as StaticBoxes (static_obstacle.hpp).
+//
+//   StaticMap map(params);                                  // ~0.9 MB: static storage or heap
+//   map.update(frame, intrinsics, detector.u_map(), detector.depth_bins(),
+//              detections, tracker.tracks(), pose);         // every depth frame
+//   map.boxes_near(mav_p_w, params.query_radius_m, &boxes); // every MPC step
+//
+// Grid: square cells of cell_size_m keyed by integer coordinates (ix, iy) = floor(x / cell,
+// y / cell); a cell lives in slot (ix mod side, iy mod side) of a side x side array and the
+// slot remembers its key, so two cells `side` apart are told apart. When an observation maps
+// to a slot held by another cell, the one nearer the MAV (horizontally, by cell centre) keeps
+// the slot: a farther resident is evicted (the window follows the MAV), a farther newcomer is
+// rejected and update() reports CapacityExceeded.
+//
+// One update(), at the pose's time t:
+//  1. forget: cells not seen occupied for keep_time_s are dropped;
+//  2. clear: a cell whose centre projects into a U-map column whose nearest return (the first
+//     depth bin with min_return_pixels pixels; no-data, ground and out-of-range pixels do not
+//     count) lies more than clear_margin_m beyond the cell's far side, and whose own rows of
+//     that column hold at least min_return_pixels pixels with data, was seen through and is
+//     dropped. Out of view, nearer than the bins, or in a column without a return: kept;
+//  3. insert: every POI cell of the U-map inside the column and depth range of a structure
+//     detection (its column's centre at its bin's centre depth, through the pose into W), z
+//     from that detection's box; every Confirmed (matched this frame) Static track's footprint
+//     (its yawed box) rasterised by cell centre, z from its box. A cell seen again widens its
+//     z range (min / max), counts one hit per frame and takes the frame time.
+// Cells with min_hits hits are reported (boxes_near, num_reported); fewer are noise until then.
+//
+// Validation: InvalidInput with nothing changed for invalid params, frame, intrinsics or pose,
+// a pose farther than kMaxStaticMapCoordinateM from the origin, a U-map or bins that do not
+// belong to the frame, non-finite detections or tracks, or a time before the previous one. A
+// repeated time is a duplicate frame: Ok, nothing changes. No call allocates; identical calls
+// give bit-identical maps.
+#include <cstdint>
+
+#include "dodge/detect/depth_bins.hpp"
+#include "dodge/detect/detection.hpp"
+#include "dodge/detect/u_depth_map.hpp"
+#include "dodge/map/static_map_params.hpp"
+#include "dodge/static_obstacle.hpp"
+#include "dodge/status.hpp"
+#include "dodge/track/track.hpp"
+#include "dodge/types.hpp"
+
+namespace dodge {
+
+inline constexpr int kMaxStaticMapSlots = kMaxStaticMapSide * kMaxStaticMapSide;
+// Positions the map accepts (|x|, |y| of the pose): keys floor(x / cell) stay inside int32.
+inline constexpr double kMaxStaticMapCoordinateM = 1.0e5;
+
+struct StaticCell {
+  bool occupied = false;
+  std::int32_t ix = 0, iy = 0;  // key: the cell spans [ix, ix + 1) x [iy, iy + 1) cells in W
+  double z_min_m = 0.0, z_max_m = 0.0;
+  double last_seen_t_s = 0.0;   // latest frame that saw it occupied
+  long last_hit_frame = -1;     // the map's frame counter at that frame (one hit per frame)
+  int hits = 0;                 // frames that saw it occupied
+};
+
+struct StaticMapInfo {
+  Status status = Status::NotReady;  // of the last update
+  double t_s = 0.0;
+  long frames = 0;                   // updates accepted (duplicates not counted)
+  bool repeated_timestamp = false;
+  int num_cells = 0;                 // occupied slots, reported or not
+  int num_reported = 0;              // of which with min_hits hits
+  int num_structure_points = 0;      // POI cells inserted from structures this frame
+  int num_track_cells = 0;           // footprint cells inserted from static tracks this frame
+  int num_new = 0;                   // cells created this frame
+  int num_forgotten = 0;             // dropped after keep_time_s this frame
+  int num_cleared = 0;               // seen through this frame
+  int num_evicted = 0;               // farther cells that gave their slot to a nearer one
+  int num_rejected = 0;              // observations dropped: their slot holds a nearer cell
+};
+
+class StaticMap {
+ public:
+  explicit StaticMap(const StaticMapParams& params = StaticMapParams{});
+
+  // Ok, or InvalidInput when the parameters failed validate(); then every update is refused.
+  Status init_status() const { return init_status_; }
+
+  // One depth frame at pose.t_s (see the header comment): `frame` gives the image size, u_map
+  // and bins are the detector's for this frame, detections its output, tracks the tracker's
+  // after this frame. Ok, CapacityExceeded (observations rejected at occupied slots, the rest
+  // processed) or InvalidInput (nothing changed).
+  Status update(const DepthImageView& frame, const CameraIntrinsics& intrinsics,
+                const UDepthMap& u_map, const DepthBins& bins, const DetectionList& detections,
+                const TrackList& tracks, const PoseEstimate& pose);
+
+  // The reported cells whose square lies within radius_m of p_w (horizontal distance to the
+  // square), nearest first (ties by key), each as its square x [z_min, z_max] with id = its
+  // slot. CapacityExceeded when more than kMaxStaticBoxes qualify (the nearest kept);
+  // InvalidInput (out untouched) for a non-finite p_w or radius_m <= 0.
+  Status boxes_near(const Vec3& p_w, double radius_m, StaticBoxList* out) const;
+
+  // Forgets every cell and the time; keeps the parameters.
+  void reset();
+
+  const StaticMapParams& params() const { return params_; }
+  const StaticMapInfo& info() const { return info_; }
+  int side() const { return side_; }
+  int slot_count() const { return side_ * side_; }
+  const StaticCell& slot(int i) const { return cells_[i]; }
+  bool reported(const StaticCell& cell) const {
+    return cell.occupied && cell.hits >= params_.min_hits;
+  }
+  // The slot of key (ix, iy), and the cell's square in W.
+  int slot_of(std::int32_t ix, std::int32_t iy) const;
+  StaticBox box_of(const StaticCell& cell, int slot) const;
+
+ private:
+  Status validate_frame(const DepthImageView& frame, const CameraIntrinsics& intrinsics,
+                        const UDepthMap& u_map, const DepthBins& bins,
+                        const DetectionList& detections, const TrackList& tracks,
+                        const PoseEstimate& pose) const;
+  void find_returns(const UDepthMap& u_map);
+  bool seen_through(const StaticCell& cell, const DepthImageView& frame,
+                    const CameraIntrinsics& intrinsics, const UDepthMap& u_map,
+                    const DepthBins& bins, const PoseEstimate& pose) const;
+  void forget_and_clear(const DepthImageView& frame, const CameraIntrinsics& intrinsics,
+                        const UDepthMap& u_map, const DepthBins& bins, const PoseEstimate& pose);
+  void insert_structures(const CameraIntrinsics& intrinsics, const UDepthMap& u_map,
+                         const DepthBins& bins, const DetectionList& detections,
+                         const PoseEstimate& pose);
+  void insert_static_tracks(const TrackList& tracks, const PoseEstimate& pose);
+  // One observation of the cell holding point (x, y) with heights [z_lo, z_hi].
+  void observe(double x_w, double y_w, double z_lo_m, double z_hi_m, const Vec3& mav_p_w);
+  double centre_distance_m(std::int32_t ix, std::int32_t iy, const Vec3& p_w) const;
+
+  StaticMapParams params_;
+  Status init_status_ = Status::Ok;
+  int side_ = kMaxStaticMapSide;
+  StaticMapInfo info_;
+  bool has_time_ = false;
+  double t_s_ = 0.0;
+  long frame_ = 0;
+  StaticCell cells_[kMaxStaticMapSlots]{};
+  int nearest_return_bin_[kMaxUMapColumns]{};  // per U-map column, -1: no return
+};
+
+}  // namespace dodge

@@ -1,0 +1,21 @@
+#include "dodge/map/static_map_params.hpp"
+
+#include <cmath>
+
+namespace dodge {
+
+namespace {
+bool positive(double x) { return std::isfinite(x) && x > 0.0; }
+}  // namespace
+
+Status validate(const StaticMapParams& p) {
+  const bool ok = positive(p.cell_size_m) && p.cell_size_m >= kMinStaticMapCellM &&
+                  p.cell_size_m <= kMaxStaticMapCellM && positive(p.keep_time_s) &&
+                  positive(p.query_radius_m) && std::isfinite(p.clear_margin_m) &&
+                  p.clear_margin_m >= 0.0 && p.window_side_cells >= 1 &&
+                  p.window_side_cells <= kMaxStaticMapSide && p.min_hits >= 1 &&
+                  p.min_return_pixels >= 1;
+  return ok ? Status::Ok : Status::InvalidInput;
+}
+
+}  // namespace dodge

@@ -1,0 +1,44 @@
+#pragma once
+// Parameters of the static map (static_map.hpp): its grid, when a cell counts, how long it is
+// kept and when free space clears it.
+#include "dodge/status.hpp"
+
+namespace dodge {
+
+// Slots per side of the map's window: the grid is a kMaxStaticMapSide² ring-indexed array.
+inline constexpr int kMaxStaticMapSide = 128;
+// Cell sizes the map accepts: integer cell keys stay far inside int32 for any position it
+// accepts (static_map.hpp), and a cell stays smaller than the obstacles it stands for.
+inline constexpr double kMinStaticMapCellM = 0.02;
+inline constexpr double kMaxStaticMapCellM = 2.0;
+
+struct StaticMapParams {
+  // Off: the pipeline neither fills nor queries the map, and static tracks keep competing
+  // for the MPC's obstacle slots as they did without one.
+  bool enabled = true;
+  // Edge of a square cell in W's x-y plane. 128 cells of 0.15 m: a 19.2 m window.
+  double cell_size_m = 0.15;
+  // Slots per side (1..kMaxStaticMapSide). Cells 'side' apart share a slot; the one nearer the
+  // MAV keeps it.
+  int window_side_cells = kMaxStaticMapSide;
+  // Frames a cell must be seen occupied in before it is reported: one frame's stray POI is
+  // noise.
+  int min_hits = 2;
+  // A cell not seen occupied for this long is dropped (so one out of view is kept this long).
+  double keep_time_s = 10.0;
+  // A cell is seen through when the nearest return of its image column lies farther than the
+  // cell's far side by more than this (depth noise and the U-map's bin width stay below it).
+  double clear_margin_m = 0.3;
+  // Pixels a U-map cell needs to be a column's return, and pixels with data a cell's own rows
+  // of that column need to count as seen through.
+  int min_return_pixels = 3;
+  // boxes_near's radius around the MAV: the horizon's reach (about 2 m/s x 1.5 s) plus room
+  // for the MAV and the margins.
+  double query_radius_m = 4.0;
+};
+
+// Cell size in [kMinStaticMapCellM, kMaxStaticMapCellM]; finite positive keep time and radius;
+// finite non-negative margin; side in [1, kMaxStaticMapSide]; min_hits, min_return_pixels >= 1.
+Status validate(const StaticMapParams& params);
+
+}  // namespace dodge

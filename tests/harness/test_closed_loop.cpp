@@ -131,6 +131,14 @@ TEST_CASE("the parameters file round-trips and names its mistakes", "[params]") 
   p.tracker.coast_near_range_m = 1.5;
   p.tracker.far_cut_vertical_sigma_m = 0.45;
   p.tracker.side_cut_inner_edge = true;
+  p.map.enabled = false;
+  p.map.cell_size_m = 0.2;
+  p.map.window_side_cells = 96;
+  p.map.min_hits = 3;
+  p.map.keep_time_s = 7.5;
+  p.map.clear_margin_m = 0.25;
+  p.map.min_return_pixels = 5;
+  p.map.query_radius_m = 3.5;
   p.mpc.weights.goal_terminal = 5.5;
   p.mpc.workspace.min_w = Vec3(-1, -2, 0.3);
   p.mpc.limits.max_vxy_mps = 2.4;
@@ -144,6 +152,14 @@ TEST_CASE("the parameters file round-trips and names its mistakes", "[params]") 
   CHECK(q.tracker.coast_near_range_m == 1.5);
   CHECK(q.tracker.far_cut_vertical_sigma_m == 0.45);
   CHECK(q.tracker.side_cut_inner_edge);
+  CHECK_FALSE(q.map.enabled);
+  CHECK(q.map.cell_size_m == 0.2);
+  CHECK(q.map.window_side_cells == 96);
+  CHECK(q.map.min_hits == 3);
+  CHECK(q.map.keep_time_s == 7.5);
+  CHECK(q.map.clear_margin_m == 0.25);
+  CHECK(q.map.min_return_pixels == 5);
+  CHECK(q.map.query_radius_m == 3.5);
   CHECK(q.mpc.weights.goal_terminal == 5.5);
   CHECK(q.mpc.workspace.min_w == Vec3(-1, -2, 0.3));
   CHECK(q.mpc.workspace.max_w == p.mpc.workspace.max_w);
@@ -169,4 +185,6 @@ TEST_CASE("the parameters file round-trips and names its mistakes", "[params]") 
              Catch::Contains("expected one of paper_eq8, exact_kalman, got 'magic'"));
   CHECK_THAT(error_of("detector: {far_m: -5}\n"), Catch::Contains("detector: rejected by the component's validate()"));
   CHECK_THAT(error_of("planner: {}\n"), Catch::Contains("planner: unknown key"));
+  CHECK_THAT(error_of("map: {cell_size: 0.2}\n"), Catch::Contains("map.cell_size: unknown key"));
+  CHECK_THAT(error_of("map: {min_hits: 0}\n"), Catch::Contains("map: rejected by the component's validate()"));
 }

@@ -165,3 +165,50 @@ TEST_CASE("pipeline: identical inputs give bit-identical detections, tracks and 
     }
   });
 }
+
+TEST_CASE("pipeline: a wall ahead fills the static map and reaches on_control as static boxes",
+          "[pipeline]") {
+  auto run = [](bool map_enabled) {
+    PipelineParams params;
+    params.map.enabled = map_enabled;
+    auto pipeline = std::make_unique<Pipeline>(params);
+    REQUIRE(pipeline->init_status() == Status::Ok);
+    test::SyntheticCamera camera(params.intrinsics, params.image_width, params.image_height);
+    // A wall 3 m ahead, 4 m wide and 2.8 m high: a structure, not a track.
+    const std::vector<test::BoxPerson> wall{{Vec3(3.1, 0.0, 1.4), Vec3(0.2, 4.0, 2.8)}};
+    StateVector x = StateVector::Zero();
+    x[kPz] = 1.5;
+    for (int f = 0; f < 6; ++f) {
+      const double t = f / 60.0;
+      REQUIRE(pipeline->on_depth(camera.render(x, wall, t), test::SyntheticCamera::pose(x, t)) ==
+              Status::Ok);
+    }
+    MavState s;
+    s.t_s = 0.1;
+    s.x = x;
+    Goal goal;
+    goal.p_w = Vec3(8.0, 0.0, 1.5);
+    InputVector u;
+    pipeline->on_control(0.1, s, goal, &u);
+    CHECK(pipeline->tracks().empty());
+    if (!map_enabled) {
+      CHECK(pipeline->info().num_static_cells == 0);
+      CHECK(pipeline->info().num_static_boxes == 0);
+      CHECK(pipeline->static_boxes().empty());
+      return;
+    }
+    CHECK(pipeline->info().map_status == Status::Ok);
+    CHECK(pipeline->info().num_static_cells == pipeline->static_map().info().num_reported);
+    // 4 m of wall face in 0.15 m cells, each within the query radius (4 m) of the MAV.
+    CHECK(pipeline->info().num_static_cells >= 20);
+    CHECK(pipeline->info().num_static_boxes == pipeline->static_boxes().size());
+    CHECK(pipeline->info().num_static_boxes >= 20);
+    for (const StaticBox& b : pipeline->static_boxes()) {
+      CHECK(b.min_w.x() >= 2.7);
+      CHECK(b.max_w.x() <= 3.5);
+      CHECK(b.max_w.z() > 2.0);
+    }
+  };
+  SECTION("map enabled") { run(true); }
+  SECTION("map disabled") { run(false); }
+}

@@ -184,6 +184,17 @@ TEST_CASE("select_relevant returns the K obstacles closest to the MAV over the h
     for (int i = 1; i < out.size(); ++i)
       REQUIRE(predicted_clearance(out[i - 1], path) <= predicted_clearance(out[i], path));
   }
+  SECTION("dynamic only: the static people leave the slots to the runner") {
+    MavPath path;
+    path.push_back(mav);
+    REQUIRE(tracker.select_relevant(0.5, 25, 0.06, path, 8, out, RelevantTracks::DynamicOnly) ==
+            Status::Ok);
+    REQUIRE(out.size() == 1);
+    REQUIRE((out[0].p_w[0] - (runner0 + runner_v * 0.5)).norm() < 0.1);
+    REQUIRE(tracker.select_relevant(0.5, 25, 0.06, path, 8, out, RelevantTracks::All) ==
+            Status::Ok);
+    REQUIRE(out.size() == 6);
+  }
   SECTION("a planned path per stage changes the ranking") {
     MavPath path;  // the MAV flies toward (2.5, 1.0) and beyond: that person becomes relevant
     for (int k = 0; k <= 25; ++k) path.push_back(Vec3(0.1 * k, 0.04 * k, 1.0));

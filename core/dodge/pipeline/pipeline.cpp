@@ -38,7 +38,8 @@ Status validate(const PipelineParams& p) {
   if (!(p.intrinsics.cx > -0.5 && p.intrinsics.cx < p.image_width - 0.5 &&
         p.intrinsics.cy > -0.5 && p.intrinsics.cy < p.image_height - 0.5))
     return Status::InvalidInput;
-  if (validate(p.detector) != Status::Ok || validate(p.tracker) != Status::Ok)
+  if (validate(p.detector) != Status::Ok || validate(p.tracker) != Status::Ok ||
+      validate(p.map) != Status::Ok)
     return Status::InvalidInput;
   return plan::validate(with_camera_fov(p).mpc);
 }
@@ -48,17 +49,20 @@ Pipeline::Pipeline(const PipelineParams& params)
       init_status_(validate(params)),
       detector_(params_.detector),
       tracker_(params_.tracker),
+      map_(params_.map),
       mpc_(params_.mpc) {
   if (detector_.configuration_status() != Status::Ok || tracker_.init_status() != Status::Ok ||
-      mpc_.init_status() != Status::Ok)
+      map_.init_status() != Status::Ok || mpc_.init_status() != Status::Ok)
     init_status_ = Status::InvalidInput;
 }
 
 void Pipeline::reset() {
   tracker_.reset();
+  map_.reset();
   mpc_.reset();
   detections_.clear();
   obstacles_.clear();
+  statics_.clear();
   command_.setZero();
   info_ = PipelineInfo{};
 }
@@ -67,6 +71,10 @@ Status Pipeline::on_depth(const DepthImageView& frame, const PoseEstimate& pose)
   if (init_status_ != Status::Ok) return info_.depth_status = Status::InvalidInput;
   if (validate(frame) != Status::Ok || validate(pose) != Status::Ok ||
       frame.width != params_.image_width || frame.height != params_.image_height)
+    return info_.depth_status = Status::InvalidInput;
+  // The map's range, checked before the tracker changes anything.
+  if (params_.map.enabled && !(std::fabs(pose.p_w.x()) <= kMaxStaticMapCoordinateM &&
+                               std::fabs(pose.p_w.y()) <= kMaxStaticMapCoordinateM))
     return info_.depth_status = Status::InvalidInput;
   // The detector and tracker validate again and change nothing on InvalidInput.
   DetectionList found;
@@ -77,11 +85,19 @@ Status Pipeline::on_depth(const DepthImageView& frame, const PoseEstimate& pose)
       tracker_.update(found, pose, params_.intrinsics, params_.image_width, params_.image_height);
   info_.track_status = ts;
   if (ts == Status::InvalidInput) return info_.depth_status = ts;
+  Status ms = Status::Ok;
+  if (params_.map.enabled) {
+    // After the tracker: its static tracks of this frame go into the map.
+    ms = map_.update(frame, params_.intrinsics, detector_.u_map(), detector_.depth_bins(), found,
+                     tracker_.tracks(), pose);
+    info_.map_status = ms;
+    info_.num_static_cells = map_.info().num_reported;
+  }
   detections_ = found;
   ++info_.frames;
   info_.num_detections = found.size();
   info_.num_tracks = tracker_.tracks().size();
-  return info_.depth_status = (ds != Status::Ok ? ds : ts);
+  return info_.depth_status = (ds != Status::Ok ? ds : (ts != Status::Ok ? ts : ms));
 }
 
 Status Pipeline::on_control(double t_s, const MavState& state, const Goal& goal,
@@ -89,6 +105,8 @@ Status Pipeline::on_control(double t_s, const MavState& state, const Goal& goal,
   ++info_.controls;
   const plan::MpcParams& mp = params_.mpc;
   obstacles_.clear();
+  statics_.clear();
+  info_.num_static_boxes = 0;
   if (init_status_ != Status::Ok || info_.frames == 0 || !std::isfinite(t_s)) {
     const Status s = init_status_ != Status::Ok || !std::isfinite(t_s) ? Status::InvalidInput
                                                                        : Status::NotReady;
@@ -113,6 +131,13 @@ Status Pipeline::on_control(double t_s, const MavState& state, const Goal& goal,
                                                  params_.tracker.num_relevant, obstacles_);
   if (info_.select_status != Status::Ok) obstacles_.clear();
   info_.num_obstacles = obstacles_.size();
+  if (params_.map.enabled) {
+    // Around where the MAV is now (its state, else where the ranking put it).
+    const Vec3 here = all_finite(state.x) ? Vec3(state.x.segment<3>(kPx)) : mav_path_[0];
+    info_.statics_status = map_.boxes_near(here, params_.map.query_radius_m, &statics_);
+    if (info_.statics_status == Status::InvalidInput) statics_.clear();
+    info_.num_static_boxes = statics_.size();
+  }
   const Status s = mpc_.step(state, goal, obstacles_, &command_);
   *command = command_;
   return info_.control_status = s;

@@ -1,20 +1,24 @@
 #pragma once
 // Pipeline: the one object a port or the harness calls (DESIGN.md "Data flow"). It owns the
-// U-depth detector, the tracker and the chance-constrained MPC.
+// U-depth detector, the tracker, the static map and the chance-constrained MPC.
 //
-//   Pipeline pipeline(params);                        // ~5 MB: static storage or the heap
+//   Pipeline pipeline(params);                        // ~6 MB: static storage or the heap
 //   pipeline.on_depth(frame, pose);                   // every depth frame (60 Hz)
 //   pipeline.on_control(t, state, goal, &command);    // every MPC step (60 ms)
 //
 // on_depth: detections (UDepthDetector::detect) and tracks (Tracker::update) from one frame and
-// the camera pose it was taken at. on_control: the K most relevant tracks predicted over the
-// horizon from time t (Tracker::select_relevant, ranked against the last plan), one MPC step,
+// the camera pose it was taken at, then the static map (StaticMap::update: structure
+// footprints from the U-map and the static tracks) when params().map.enabled. on_control: the K most relevant tracks predicted over the
+// horizon from time t (Tracker::select_relevant, ranked against the last plan), the map's boxes
+// within map.query_radius_m of the MAV (StaticMap::boxes_near), one MPC step,
 // the command and the plan. No clocks, threads or allocation; identical calls give
 // bit-identical results. The command is always finite and within the input bounds, whatever
 // the status.
 #include "dodge/detect/detection.hpp"
 #include "dodge/detect/detector_params.hpp"
 #include "dodge/detect/u_depth_detector.hpp"
+#include "dodge/map/static_map.hpp"
+#include "dodge/map/static_map_params.hpp"
 #include "dodge/plan/cc_mpc.hpp"
 #include "dodge/plan/mpc_params.hpp"
 #include "dodge/prediction.hpp"
@@ -28,6 +32,7 @@ namespace dodge {
 struct PipelineParams {
   DetectorParams detector{};
   TrackerParams tracker{};   // tracker.num_relevant is K, the obstacles fed to the MPC
+  StaticMapParams map{};     // structure and static tracks kept for the MPC's static boxes
   plan::MpcParams mpc{};     // its FOV angles are replaced by those derived from the camera
   CameraIntrinsics intrinsics{424.0 / 0.9490, 240.0 / 0.5543, 423.5, 239.5};  // D435 848x480
   int image_width = 848;
@@ -47,11 +52,15 @@ struct PipelineInfo {
   Status track_status = Status::NotReady;
   Status control_status = Status::NotReady;  // of the last on_control
   Status select_status = Status::NotReady;
+  Status map_status = Status::NotReady;     // of the last StaticMap::update
+  Status statics_status = Status::NotReady; // of the last StaticMap::boxes_near
   long frames = 0;        // depth frames accepted
   long controls = 0;      // on_control calls
   int num_detections = 0;
   int num_tracks = 0;
   int num_obstacles = 0;  // fed to the MPC in the last on_control
+  int num_static_cells = 0;  // reported cells of the static map after the last frame
+  int num_static_boxes = 0;  // static boxes near the MAV in the last on_control
 };
 
 class Pipeline {
@@ -67,7 +76,8 @@ class Pipeline {
 
   // InvalidInput (nothing changes) for an invalid frame or pose, or a frame whose size is not
   // params().image_width x image_height. Otherwise the detector's status (Ok, CapacityExceeded)
-  // or the tracker's when that is worse.
+  // or the tracker's or the static map's when that is worse. With the map enabled, a pose
+  // beyond kMaxStaticMapCoordinateM is InvalidInput too.
   Status on_depth(const DepthImageView& frame, const PoseEstimate& pose);
 
   // The MPC step at time t_s from the state estimate toward the goal; writes the command.
@@ -80,6 +90,8 @@ class Pipeline {
   const DetectionList& detections() const { return detections_; }
   const TrackList& tracks() const { return tracker_.tracks(); }
   const PredictedObstacleList& obstacles() const { return obstacles_; }
+  const StaticBoxList& static_boxes() const { return statics_; }
+  const StaticMap& static_map() const { return map_; }
   const plan::MpcPlan& plan() const { return mpc_.plan(); }
   const plan::MpcInfo& mpc_info() const { return mpc_.info(); }
   const PipelineInfo& info() const { return info_; }
@@ -93,9 +105,11 @@ class Pipeline {
   Status init_status_ = Status::Ok;
   UDepthDetector detector_;
   Tracker tracker_;
+  StaticMap map_;
   plan::CcMpc mpc_;
   DetectionList detections_;
   PredictedObstacleList obstacles_;
+  StaticBoxList statics_;
   MavPath mav_path_;
   InputVector command_ = InputVector::Zero();
   PipelineInfo info_;

@@ -28,6 +28,10 @@
 
 namespace dodge {
 
+// Which confirmed tracks select_relevant ranks: all of them, or only those labelled Dynamic,
+// when the static ones reach the planner another way (the static map's boxes).
+enum class RelevantTracks : unsigned char { All = 0, DynamicOnly };
+
 struct TrackerInfo {
   double t_s = 0.0;           // frame time of the latest update
   double dt_s = 0.0;          // time since the previous frame (0 for the first)
@@ -68,9 +72,11 @@ class Tracker {
   // The k confirmed tracks with the smallest predicted clearance to the MAV over the horizon
   // (selection.hpp), closest first, ties by id. `mav`: one position or one per stage 0..N.
   // InvalidInput (out untouched) as predict(), or for k ∉ [1, kMaxMpcObstacles], an empty,
-  // non-finite or wrongly sized path (size must be 1 or num_stages + 1).
+  // non-finite or wrongly sized path (size must be 1 or num_stages + 1). `which` leaves out
+  // the Static tracks when DynamicOnly.
   Status select_relevant(double t_s, int num_stages, double dt_s, const MavPath& mav, int k,
-                         PredictedObstacleList& out) const;
+                         PredictedObstacleList& out,
+                         RelevantTracks which = RelevantTracks::All) const;
   // The same for a MAV held at mav_p_w and k = params().num_relevant.
   Status select_relevant(double t_s, int num_stages, double dt_s, const Vec3& mav_p_w,
                          PredictedObstacleList& out) const;

@@ -94,6 +94,17 @@ template <class V> void visit(V& v, TrackerParams& p) {
   v("num_relevant", p.num_relevant);
 }
 
+template <class V> void visit(V& v, StaticMapParams& p) {
+  v("enabled", p.enabled);
+  v("cell_size_m", p.cell_size_m);
+  v("window_side_cells", p.window_side_cells);
+  v("min_hits", p.min_hits);
+  v("keep_time_s", p.keep_time_s);
+  v("clear_margin_m", p.clear_margin_m);
+  v("min_return_pixels", p.min_return_pixels);
+  v("query_radius_m", p.query_radius_m);
+}
+
 template <class V> void visit(V& v, plan::MpcWeights& w) {
   v("goal_terminal", w.goal_terminal);
   v("goal_stage", w.goal_stage);
@@ -283,12 +294,14 @@ PipelineParams read_pipeline_params(const std::string& path,
   PipelineParams p;
   root.section("detector", p.detector);
   root.section("tracker", p.tracker);
+  root.section("map", p.map);
   root.section("mpc", p.mpc);
   CameraSection camera{&p.intrinsics, &p.image_width, &p.image_height};
   root.section("camera", camera);
   root.map().finish();
   check(validate(p.detector), root.map(), "detector");
   check(validate(p.tracker), root.map(), "tracker");
+  check(validate(p.map), root.map(), "map");
   check(plan::validate(p.mpc), root.map(), "mpc");
   check(validate(p), root.map(), "camera");
   return p;
@@ -297,11 +310,13 @@ PipelineParams read_pipeline_params(const std::string& path,
 void write_pipeline_params(const std::string& path, const PipelineParams& params) {
   PipelineParams p = params;
   std::ostringstream text;
-  text << "# dodge pipeline parameters: every field of DetectorParams, TrackerParams, MpcParams\n"
-          "# and the camera; absent keys take the defaults documented in core/dodge/*/*params*.hpp\n";
+  text << "# dodge pipeline parameters: every field of DetectorParams, TrackerParams,\n"
+          "# StaticMapParams, MpcParams and the camera; absent keys take the defaults documented\n"
+          "# in core/dodge/*/*params*.hpp\n";
   Writer w(text, 0);
   w.section("detector", p.detector);
   w.section("tracker", p.tracker);
+  w.section("map", p.map);
   w.section("mpc", p.mpc);
   CameraSection camera{&p.intrinsics, &p.image_width, &p.image_height};
   w.section("camera", camera);

@@ -25,9 +25,11 @@ inline PoseEstimate rig_pose(double t_s, const Vec3& p_w = Vec3(0.0, 0.0, 1.2), 
   return pose;
 }
 
-// A confirmed static track: a box of `size` (l, w, h) centred at p_w.
+// A confirmed static track, settled (static since long before t = 0): a box of `size` (l, w, h)
+// centred at p_w.
 inline Track static_track(int id, const Vec3& p_w, const Vec3& size, double yaw = 0.0) {
   Track t;
+  t.born_t_s = -100.0;
   t.id = id;
   t.status = TrackStatus::Confirmed;
   t.motion = MotionLabel::Static;

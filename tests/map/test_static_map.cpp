@@ -57,6 +57,8 @@ TEST_CASE("static map parameters: each out-of-range value is refused") {
   CHECK(refused([](StaticMapParams& p) { p.min_return_pixels = 0; }));
   CHECK(refused([](StaticMapParams& p) { p.query_radius_m = 0.0; }));
   CHECK(refused([](StaticMapParams& p) { p.query_radius_m = -1.0; }));
+  CHECK(refused([](StaticMapParams& p) { p.track_min_static_age_s = -0.1; }));
+  CHECK(refused([&](StaticMapParams& p) { p.track_min_static_age_s = nan; }));
   // A map with refused parameters refuses every update.
   StaticMapParams bad;
   bad.min_hits = 0;
@@ -141,6 +143,27 @@ TEST_CASE("static map: a static track's yawed footprint is rasterised by cell ce
   CHECK(cells >= 10);
   CHECK(cells <= 24);
   CHECK(map.info().num_track_cells == cells);
+}
+
+TEST_CASE("static map: a static track enters only once settled, and never while coasting") {
+  MapRig rig;
+  sim::Scene empty;
+  Track young = static_track(1, Vec3(3.0, 0.0, 0.9), Vec3(0.5, 0.5, 1.8));
+  young.born_t_s = young.t_s - 0.5 * rig.map->params().track_min_static_age_s;
+  REQUIRE(rig.frame(empty, rig_pose(0.0), one_track(young)) == Status::Ok);
+  CHECK(rig.map->info().num_track_cells == 0);
+  Track coasting = static_track(2, Vec3(3.0, 0.0, 0.9), Vec3(0.5, 0.5, 1.8));
+  coasting.status = TrackStatus::Coasting;
+  REQUIRE(rig.frame(empty, rig_pose(0.1), one_track(coasting)) == Status::Ok);
+  CHECK(rig.map->info().num_track_cells == 0);
+  Track dynamic = static_track(3, Vec3(3.0, 0.0, 0.9), Vec3(0.5, 0.5, 1.8));
+  dynamic.motion = MotionLabel::Dynamic;
+  REQUIRE(rig.frame(empty, rig_pose(0.2), one_track(dynamic)) == Status::Ok);
+  CHECK(rig.map->info().num_track_cells == 0);
+  Track settled = young;
+  settled.born_t_s = settled.t_s - rig.map->params().track_min_static_age_s;
+  REQUIRE(rig.frame(empty, rig_pose(0.3), one_track(settled)) == Status::Ok);
+  CHECK(rig.map->info().num_track_cells > 0);
 }
 
 TEST_CASE("static map: a cell not seen for keep_time_s is forgotten") {

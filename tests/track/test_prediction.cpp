@@ -191,6 +191,13 @@ TEST_CASE("select_relevant returns the K obstacles closest to the MAV over the h
             Status::Ok);
     REQUIRE(out.size() == 1);
     REQUIRE((out[0].p_w[0] - (runner0 + runner_v * 0.5)).norm() < 0.1);
+    // Static for 0.5 s only: not yet settled for a 1 s age, so they keep their slots.
+    REQUIRE(tracker.select_relevant(0.5, 25, 0.06, path, 8, out, RelevantTracks::DynamicOnly,
+                                    1.0) == Status::Ok);
+    REQUIRE(out.size() == 6);
+    REQUIRE(tracker.select_relevant(0.5, 25, 0.06, path, 8, out, RelevantTracks::DynamicOnly,
+                                    0.5) == Status::Ok);
+    REQUIRE(out.size() == 1);
     REQUIRE(tracker.select_relevant(0.5, 25, 0.06, path, 8, out, RelevantTracks::All) ==
             Status::Ok);
     REQUIRE(out.size() == 6);

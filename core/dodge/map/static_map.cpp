@@ -254,7 +254,9 @@ void StaticMap::insert_structures(const CameraIntrinsics& k, const UDepthMap& u_
 void StaticMap::insert_static_tracks(const TrackList& tracks, const PoseEstimate& pose) {
   const double s = params_.cell_size_m;
   for (const Track& t : tracks) {
-    if (t.status != TrackStatus::Confirmed || t.motion != MotionLabel::Static) continue;
+    // Matched this frame (not coasting on a prediction) and settled.
+    if (t.status != TrackStatus::Confirmed || !settled_static(t, params_.track_min_static_age_s))
+      continue;
     const Vec3 p = t.p_w(), size = t.size().cwiseAbs();
     const double half_l = 0.5 * size.x(), half_w = 0.5 * size.y(), half_h = 0.5 * size.z();
     const double c = std::cos(t.yaw_w), sn = std::sin(t.yaw_w);

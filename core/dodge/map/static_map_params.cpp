@@ -14,7 +14,8 @@ Status validate(const StaticMapParams& p) {
                   positive(p.query_radius_m) && std::isfinite(p.clear_margin_m) &&
                   p.clear_margin_m >= 0.0 && p.window_side_cells >= 1 &&
                   p.window_side_cells <= kMaxStaticMapSide && p.min_hits >= 1 &&
-                  p.min_return_pixels >= 1;
+                  p.min_return_pixels >= 1 &&
+                  std::isfinite(p.track_min_static_age_s) && p.track_min_static_age_s >= 0.0;
   return ok ? Status::Ok : Status::InvalidInput;
 }
 

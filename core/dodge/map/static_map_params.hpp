@@ -35,6 +35,9 @@ struct StaticMapParams {
   // boxes_near's radius around the MAV: the horizon's reach (about 2 m/s x 1.5 s) plus room
   // for the MAV and the margins.
   double query_radius_m = 4.0;
+  // A static track enters the map once settled_static (track.hpp) for this long since birth;
+  // until then it stays with the moving obstacles (the pipeline ranks it for the MPC).
+  double track_min_static_age_s = 1.5;
 };
 
 // Cell size in [kMinStaticMapCellM, kMaxStaticMapCellM]; finite positive keep time and radius;

@@ -74,6 +74,13 @@ struct Track {
   bool confirmed() const { return status != TrackStatus::Tentative; }
 };
 
+// A track the static map holds (core/dodge/map): confirmed, labelled Static and that for at least
+// min_age_s since birth. A walker is born Static (v = 0) and needs a few frames to show its speed,
+// so a young static track stays with the moving obstacles instead of printing its path into the map.
+inline bool settled_static(const Track& t, double min_age_s) {
+  return t.confirmed() && t.motion == MotionLabel::Static && t.t_s - t.born_t_s >= min_age_s;
+}
+
 using TrackList = FixedVector<Track, kMaxTracks>;
 
 }  // namespace dodge

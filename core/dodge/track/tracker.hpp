@@ -28,8 +28,8 @@
 
 namespace dodge {
 
-// Which confirmed tracks select_relevant ranks: all of them, or only those labelled Dynamic,
-// when the static ones reach the planner another way (the static map's boxes).
+// Which confirmed tracks select_relevant ranks: all of them, or all but the settled static
+// ones (settled_static, track.hpp), when those reach the planner another way (the static map).
 enum class RelevantTracks : unsigned char { All = 0, DynamicOnly };
 
 struct TrackerInfo {
@@ -73,10 +73,11 @@ class Tracker {
   // (selection.hpp), closest first, ties by id. `mav`: one position or one per stage 0..N.
   // InvalidInput (out untouched) as predict(), or for k ∉ [1, kMaxMpcObstacles], an empty,
   // non-finite or wrongly sized path (size must be 1 or num_stages + 1). `which` leaves out
-  // the Static tracks when DynamicOnly.
+  // the tracks settled_static(track, settled_static_age_s) when DynamicOnly.
   Status select_relevant(double t_s, int num_stages, double dt_s, const MavPath& mav, int k,
                          PredictedObstacleList& out,
-                         RelevantTracks which = RelevantTracks::All) const;
+                         RelevantTracks which = RelevantTracks::All,
+                         double settled_static_age_s = 0.0) const;
   // The same for a MAV held at mav_p_w and k = params().num_relevant.
   Status select_relevant(double t_s, int num_stages, double dt_s, const Vec3& mav_p_w,
                          PredictedObstacleList& out) const;

@@ -102,6 +102,7 @@ template <class V> void visit(V& v, StaticMapParams& p) {
   v("keep_time_s", p.keep_time_s);
   v("clear_margin_m", p.clear_margin_m);
   v("min_return_pixels", p.min_return_pixels);
+  v("track_min_static_age_s", p.track_min_static_age_s);
   v("query_radius_m", p.query_radius_m);
 }
 

@@ -3,7 +3,8 @@
 
     python3 harness/report.py DIR
 
-top_view.png        the MAV's paths and the walkers' paths seen from above
+top_view.png        the MAV's paths and the walkers' paths seen from above, with the room's walls, the
+                    static obstacles (boxes with their yaw, cylinders) and the geofence
 separation.png      distance MAV centre -> each obstacle's surface over time, every run (paper Fig. 5a)
 separation_hist.png histogram of all those distances (Fig. 5b)
 runtimes.png        box plots of the pipeline's per-call runtimes (Fig. 5c)
@@ -75,8 +76,20 @@ def distance_axes(ax, xlabel, ylabel, title):
     ax.legend(loc="upper right", fontsize=8)
 
 
+def box_outline(ax, box, **style):
+    """The x-y outline of a summary.json box {"min": [x, y, z], "max": [x, y, z]}."""
+    (x0, y0, _), (x1, y1, _) = box["min"], box["max"]
+    ax.plot([x0, x1, x1, x0, x0], [y0, y0, y1, y1, y0], **style)
+
+
 def top_view(runs, radius, summary, path):
     fig, ax = plt.subplots(figsize=(9, 7))
+    if summary.get("room"):
+        known = summary.get("known_workspace")
+        box_outline(ax, summary["room"], color="0.2", lw=2.5,
+                    label="walls (known to the planner)" if known else "walls (not known to the planner)")
+    if summary.get("geofence"):
+        box_outline(ax, summary["geofence"], color="tab:red", lw=1.2, ls=":", label="geofence")
     truth = obstacle_tracks(read_csv(os.path.join(runs[0], "obstacles_truth.csv")))
     for oid, o in truth.items():
         kind = int(o["kind"][0])
@@ -99,7 +112,9 @@ def top_view(runs, radius, summary, path):
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
-    ax.set_title(f"{summary.get('scenario', '')}: top view, {len(runs)} runs (grey: static obstacles)")
+    walls = "" if "known_workspace" not in summary else (
+        ", walls known" if summary["known_workspace"] else ", walls unknown")
+    ax.set_title(f"{summary.get('scenario', '')}: top view, {len(runs)} runs{walls} (grey: static obstacles)")
     ax.grid(True, alpha=0.3)
     ax.legend(loc="best", fontsize=8)
     save(fig, path)

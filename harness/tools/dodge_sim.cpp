@@ -1,6 +1,6 @@
 // dodge-sim: closed-loop simulation of a scenario (harness/README.md).
 //   dodge-sim --scenario FILE.yaml [--seed S] [--runs R] [--jobs J] [--out DIR]
-//             [--save-frames] [--params FILE.yaml] [--no-report]
+//             [--save-frames] [--params FILE.yaml] [--no-report] [--known-workspace]
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -22,7 +22,9 @@ namespace {
 
 constexpr const char* kUsage =
     "usage: dodge-sim --scenario FILE.yaml [--seed S] [--runs R] [--jobs J] [--out DIR]\n"
-    "                 [--save-frames] [--params FILE.yaml] [--no-report]\n";
+    "                 [--save-frames] [--params FILE.yaml] [--no-report] [--known-workspace]\n"
+    "  --known-workspace  give the planner the room's walls (default: only the floor clearance,\n"
+    "                     the maximum altitude and the scenario's geofence, as on a real flight)\n";
 
 // harness/report.py next to the sources this program was built from.
 std::string report_script() { return std::string(DODGE_SOURCE_DIR) + "/harness/report.py"; }
@@ -37,7 +39,7 @@ int main(int argc, char** argv) {
   try {
     const harness::CliArgs args(argc, argv,
                                 {"--scenario", "--seed", "--runs", "--jobs", "--out", "--params"},
-                                {"--save-frames", "--no-report", "--help"});
+                                {"--save-frames", "--no-report", "--known-workspace", "--help"});
     if (args.has("--help")) {
       std::cout << kUsage;
       return 0;
@@ -46,7 +48,10 @@ int main(int argc, char** argv) {
     const world::Scenario scenario = world::load_scenario(args.text("--scenario"));
     PipelineParams base;
     if (args.has("--params")) base = params::read_pipeline_params(args.text("--params"));
-    const PipelineParams params = harness::pipeline_params_for(scenario, base);
+    const bool known_workspace = args.has("--known-workspace");
+    const PipelineParams params = harness::pipeline_params_for(
+        scenario, base,
+        known_workspace ? harness::WorkspaceKnowledge::KnownRoom : harness::WorkspaceKnowledge::FlightEnvelope);
     if (!ok(validate(params)))
       throw std::invalid_argument((args.has("--params") ? args.text("--params") : std::string("defaults")) +
                                   ": the pipeline parameters are invalid for scenario " + scenario.name);
@@ -69,7 +74,13 @@ int main(int argc, char** argv) {
                  static_cast<unsigned long long>(batch.first_seed + batch.runs - 1), batch.jobs,
                  batch.out_dir.c_str());
     const harness::BatchResult result = harness::run_batch(scenario, params, batch);
-    const harness::Summary summary = harness::summarise(scenario.name, result.runs);
+    harness::Summary summary = harness::summarise(scenario.name, result.runs);
+    summary.known_workspace = known_workspace;
+    summary.room_min_w = scenario.bounds_min;
+    summary.room_max_w = scenario.bounds_max;
+    summary.has_geofence = scenario.geofence.enabled;
+    summary.geofence_min_w = scenario.geofence.min_w;
+    summary.geofence_max_w = scenario.geofence.max_w;
     harness::Summary summary_with_rtf = summary;
     const double rtf = result.sim_s / std::max(result.run_wall_s, 1e-9);
     summary_with_rtf.real_time_factor = rtf;

@@ -34,8 +34,27 @@ struct OnboardConfig {
 // Reads the onboard section of path. False with a one-line "file:line: key: problem" on error.
 bool read_onboard_config(const std::string& path, OnboardConfig& out, std::string& error);
 
+// The pilot's flight envelope, the `flight_envelope:` section of the same file. A real flight
+// knows no room: what bounds the MAV's centre is a clearance above the floor (z = 0 of the pose
+// frame), a maximum altitude and, optionally, a geofence box; walls and furniture are avoided
+// from the depth images. The envelope is the MPC's workspace box (mpc.workspace): a file sets
+// one or the other. Defaults: mpc.workspace's.
+struct FlightEnvelope {
+  double floor_clearance_m = plan::WorkspaceBox{}.min_w.z();
+  double max_altitude_m = plan::WorkspaceBox{}.max_w.z();
+  bool has_geofence = false;
+  Vec3 geofence_min_w = Vec3::Zero();  // the box the MAV's centre stays in
+  Vec3 geofence_max_w = Vec3::Zero();
+};
+
+// mpc.workspace for an envelope: z from the floor clearance to the maximum altitude, x and y
+// unbounded (plan::WorkspaceBox's "no side") unless a geofence narrows them; a geofence's z
+// sides narrow the altitude band where they are tighter.
+plan::WorkspaceBox workspace_for(const FlightEnvelope& envelope);
+
 // The pipeline sections (detector, tracker, mpc, camera) of the same file, read by the core's
-// parameter loader with `onboard` as a section it leaves alone. False with a one-line
+// parameter loader with `onboard` and `flight_envelope` as sections it leaves alone; a
+// `flight_envelope` section then sets mpc.workspace (workspace_for). False with a one-line
 // "file:line: key: problem" on error; `out` is untouched then.
 bool read_pipeline_sections(const std::string& path, PipelineParams& out, std::string& error);
 

@@ -22,7 +22,7 @@ if(TARGET dodge_port_host AND DODGE_BUILD_HOST_TOOLS)
 endif()
 if(TARGET dodge_harness)
   dodge_add_catch_test(NAME test_harness
-    SOURCES test_summary.cpp
+    SOURCES test_summary.cpp test_wall_collisions.cpp
     LIBS dodge_harness
     LABELS unit)
 endif()

@@ -121,6 +121,33 @@ TEST_CASE("dodge-replay refuses bad input with one line and leaves no output", "
   CHECK_FALSE(fs::exists(dir.file("replay") + ".partial"));
 }
 
+TEST_CASE("the planner gets the flight envelope, not the room's walls, unless told", "[params]") {
+  world::Scenario s = short_crossing();  // room (-1, -3, 0) .. (8, 3, 3), radius 0.4
+  const PipelineParams base;
+  SECTION("by default: the floor clearance and the maximum altitude only") {
+    const plan::WorkspaceBox box = pipeline_params_for(s, base).mpc.workspace;
+    CHECK(box.min_w == Vec3(-1e9, -1e9, 0.3));
+    CHECK(box.max_w == Vec3(1e9, 1e9, 3.0 - 0.4));
+  }
+  SECTION("the known room: all six sides, shrunk by the radius") {
+    const plan::WorkspaceBox box = pipeline_params_for(s, base, WorkspaceKnowledge::KnownRoom).mpc.workspace;
+    CHECK(box.min_w == Vec3(-1 + 0.4, -3 + 0.4, 0.3));
+    CHECK(box.max_w == Vec3(8 - 0.4, 3 - 0.4, 3.0 - 0.4));
+  }
+  SECTION("a geofence narrows the envelope where it is tighter") {
+    s.geofence.enabled = true;
+    s.geofence.min_w = Vec3(-0.5, -2.0, 0.0);
+    s.geofence.max_w = Vec3(7.5, 2.0, 2.2);
+    const plan::WorkspaceBox box = pipeline_params_for(s, base).mpc.workspace;
+    CHECK(box.min_w == Vec3(-0.5, -2.0, 0.3));
+    CHECK(box.max_w == Vec3(7.5, 2.0, 2.2));
+    const plan::WorkspaceBox known = pipeline_params_for(s, base, WorkspaceKnowledge::KnownRoom).mpc.workspace;
+    CHECK(known.min_w == Vec3(-0.5, -2.0, 0.3));
+    CHECK(known.max_w == Vec3(7.5, 2.0, 2.2));
+  }
+  CHECK(ok(validate(pipeline_params_for(s, base))));
+}
+
 TEST_CASE("the parameters file round-trips and names its mistakes", "[params]") {
   dodge::test::TempDir dir;
   PipelineParams p;

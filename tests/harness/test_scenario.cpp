@@ -166,9 +166,32 @@ TEST_CASE("scenario errors name the line, the key and the problem", "[scenario]"
     CHECK_THAT(error_of(replace(kValid, "width: 424", "width: 1280")),
                Catch::Contains("sensor.width: must be in 1..848"));
   }
+  SECTION("inverted geofence") {
+    CHECK_THAT(error_of(kValid + "geofence: {min: [0, -1, 0], max: [9, -2, 3]}\n"),
+               Catch::Contains("geofence.max: must be greater than min on every axis"));
+  }
+  SECTION("goal outside the geofence") {
+    CHECK_THAT(error_of(kValid + "geofence: {min: [-1, -1, 0], max: [5, 1, 3]}\n"),
+               Catch::Contains("mav.goal: must lie inside the geofence"));
+  }
+  SECTION("misspelt geofence key") {
+    CHECK_THAT(error_of(kValid + "geofence: {min: [-1, -1, 0], maxi: [9, 1, 3]}\n"),
+               Catch::Contains("geofence: missing required key 'max'"));
+  }
   SECTION("not a map") {
     CHECK_THAT(error_of("- just\n- a list\n"), Catch::Contains("expected a map"));
   }
+}
+
+TEST_CASE("the optional geofence is read as the box the MAV's centre stays in", "[scenario]") {
+  dodge::test::TempDir dir;
+  const Scenario without = load_scenario(dir.write("a.yaml", kValid));
+  CHECK_FALSE(without.geofence.enabled);
+  const Scenario with =
+      load_scenario(dir.write("b.yaml", kValid + "geofence: {min: [-0.5, -2, 0.5], max: [8.5, 2, 2.5]}\n"));
+  REQUIRE(with.geofence.enabled);
+  CHECK(with.geofence.min_w == Vec3(-0.5, -2, 0.5));
+  CHECK(with.geofence.max_w == Vec3(8.5, 2, 2.5));
 }
 
 TEST_CASE("every shipped scenario parses", "[scenario]") {

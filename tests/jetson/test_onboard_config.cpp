@@ -75,3 +75,62 @@ TEST_CASE("the onboard reader rejects an unknown onboard key, naming it", "[unit
   CHECK(error.find("o.yaml") != std::string::npos);
   CHECK(error.find("pose_prot") != std::string::npos);
 }
+
+TEST_CASE("the pilot's flight envelope sets the MPC's workspace", "[unit]") {
+  using dodge::Vec3;
+  using dodge::onboard::FlightEnvelope;
+  using dodge::onboard::workspace_for;
+  TempDir dir;
+  std::string error;
+  const dodge::plan::WorkspaceBox defaults;
+
+  SECTION("floor clearance and maximum altitude: only the z sides") {
+    const std::string path = dir.write("e.yaml", std::string(kBoth) +
+                                                     "flight_envelope:\n"
+                                                     "  floor_clearance_m: 0.5\n"
+                                                     "  max_altitude_m: 2.2\n");
+    PipelineParams params;
+    REQUIRE(read_pipeline_sections(path, params, error));
+    CHECK(params.mpc.workspace.min_w == Vec3(defaults.min_w.x(), defaults.min_w.y(), 0.5));
+    CHECK(params.mpc.workspace.max_w == Vec3(defaults.max_w.x(), defaults.max_w.y(), 2.2));
+    CHECK(params.mpc.collision_probability == 0.01);  // the rest of the file still applies
+    OnboardConfig config;  // and the onboard reader accepts the section next to its own
+    CHECK(read_onboard_config(path, config, error));
+  }
+  SECTION("a geofence bounds x and y, and z where it is tighter") {
+    const std::string path = dir.write("g.yaml",
+                                       "flight_envelope:\n"
+                                       "  max_altitude_m: 2.5\n"
+                                       "  geofence: {min: [-2, -3, 0], max: [10, 3, 2.0]}\n");
+    PipelineParams params;
+    REQUIRE(read_pipeline_sections(path, params, error));
+    CHECK(params.mpc.workspace.min_w == Vec3(-2, -3, defaults.min_w.z()));
+    CHECK(params.mpc.workspace.max_w == Vec3(10, 3, 2.0));
+  }
+  SECTION("without the section: mpc.workspace's defaults, floor 0.3 m, ceiling 3 m") {
+    PipelineParams params;
+    REQUIRE(read_pipeline_sections(dir.write("n.yaml", kBoth), params, error));
+    CHECK(params.mpc.workspace.min_w == defaults.min_w);
+    CHECK(params.mpc.workspace.max_w == defaults.max_w);
+    const FlightEnvelope envelope;
+    CHECK(workspace_for(envelope).min_w == defaults.min_w);
+    CHECK(workspace_for(envelope).max_w == defaults.max_w);
+  }
+  SECTION("mistakes are named and change nothing") {
+    PipelineParams params;
+    params.mpc.dt_s = 0.07;
+    const auto fails = [&](const char* name, const std::string& text, const char* what) {
+      INFO(text);
+      CHECK_FALSE(read_pipeline_sections(dir.write(name, text), params, error));
+      CHECK(error.find(name) != std::string::npos);
+      CHECK(error.find(what) != std::string::npos);
+    };
+    fails("inverted.yaml", "flight_envelope:\n  floor_clearance_m: 2\n  max_altitude_m: 1\n",
+          "max_altitude_m");
+    fails("typo.yaml", "flight_envelope:\n  max_altitude: 2\n", "max_altitude");
+    fails("fence.yaml", "flight_envelope:\n  geofence: {min: [0, 0, 0], max: [5, -1, 3]}\n", "geofence");
+    fails("both.yaml", "flight_envelope:\n  max_altitude_m: 2\nmpc:\n  workspace:\n    max_w: [5, 5, 2]\n",
+          "mpc.workspace is set too");
+    CHECK(params.mpc.dt_s == 0.07);
+  }
+}

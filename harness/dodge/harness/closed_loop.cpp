@@ -58,17 +58,33 @@ std::string mpc_outcome(Status status, const plan::MpcInfo& info) {
 
 }  // namespace
 
-PipelineParams pipeline_params_for(const world::Scenario& s, const PipelineParams& base) {
+PipelineParams pipeline_params_for(const world::Scenario& s, const PipelineParams& base,
+                                   WorkspaceKnowledge workspace) {
   PipelineParams p = base;
   p.intrinsics = CameraIntrinsics{s.sensor.fx, s.sensor.fy, s.sensor.cx, s.sensor.cy};
   p.image_width = s.sensor.width;
   p.image_height = s.sensor.height;
   p.mpc.limits.max_vxy_mps = s.mav.max_speed_mps;
   p.mpc.mav_radius_m = s.mav.radius_m;
-  // The MAV's centre keeps its radius from the walls and the ceiling, and 0.3 m off the floor.
-  const Vec3 margin(s.mav.radius_m, s.mav.radius_m, 0.0);
-  p.mpc.workspace.min_w = s.bounds_min + margin + Vec3(0, 0, 0.3);
-  p.mpc.workspace.max_w = s.bounds_max - margin - Vec3(0, 0, s.mav.radius_m);
+  constexpr double kFloorClearanceM = 0.3;
+  plan::WorkspaceBox& box = p.mpc.workspace;
+  if (workspace == WorkspaceKnowledge::KnownRoom) {
+    // The MAV's centre keeps its radius from the walls and the ceiling.
+    const Vec3 margin(s.mav.radius_m, s.mav.radius_m, 0.0);
+    box.min_w = s.bounds_min + margin;
+    box.max_w = s.bounds_max - margin;
+  } else {
+    box.min_w = plan::WorkspaceBox{}.min_w;
+    box.max_w = plan::WorkspaceBox{}.max_w;
+    box.min_w.z() = s.bounds_min.z();
+    box.max_w.z() = s.bounds_max.z();
+  }
+  box.min_w.z() += kFloorClearanceM;
+  box.max_w.z() -= s.mav.radius_m;
+  if (s.geofence.enabled) {
+    box.min_w = box.min_w.cwiseMax(s.geofence.min_w);
+    box.max_w = box.max_w.cwiseMin(s.geofence.max_w);
+  }
   return p;
 }
 

@@ -24,8 +24,20 @@ struct RunTiming {
   double cpu_s = 0.0;   // CPU time of the run's thread: its cost, also on a loaded machine
 };
 
-// The pipeline parameters for a scenario: its camera, its speed limit and workspace.
-PipelineParams pipeline_params_for(const world::Scenario& scenario, const PipelineParams& base);
+// What the planner is told of the room (mpc.workspace).
+enum class WorkspaceKnowledge {
+  // What a pilot sets on a real flight: the floor clearance (the MAV's centre 0.3 m above the
+  // floor), the maximum altitude (ceiling - radius) and the scenario's geofence if it has one;
+  // walls, partitions and furniture must be seen to be avoided.
+  FlightEnvelope,
+  // The room's six faces, shrunk by the MAV's radius (0.3 m off the floor): walls for free, the
+  // comparison (dodge-sim --known-workspace) and the golden recording.
+  KnownRoom,
+};
+
+// The pipeline parameters for a scenario: its camera, its speed limit and mpc.workspace.
+PipelineParams pipeline_params_for(const world::Scenario& scenario, const PipelineParams& base,
+                                   WorkspaceKnowledge workspace = WorkspaceKnowledge::FlightEnvelope);
 
 // Runs one seed. Throws std::runtime_error for I/O failures; a failing pipeline call is part
 // of the result (mpc_status, end_reason), not an exception.

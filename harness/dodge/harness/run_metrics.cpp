@@ -8,26 +8,54 @@ namespace dodge::harness {
 RunMonitor::RunMonitor(const world::World& world, RunResult& result, double sample_period_s)
     : world_(world), result_(result), sample_period_s_(sample_period_s) {}
 
+std::string separation_target_name(const world::ObstacleState* obstacle) {
+  if (obstacle == nullptr) return "wall";
+  return std::string(obstacle->kind == world::ObstacleKind::Walker ? "walker " : "static ") +
+         std::to_string(obstacle->id);
+}
+
 double RunMonitor::on_plant_step(double t_s, const Vec3& p_w, const Vec3& v_w) {
   world_.obstacles_at(t_s, obstacles_);
-  double nearest = 1e9;
-  for (const world::ObstacleState& o : obstacles_)
-    nearest = std::min(nearest, world::World::separation(o, p_w));
+  double nearest_obstacle = 1e9;
+  const world::ObstacleState* nearest_target = nullptr;
+  for (const world::ObstacleState& o : obstacles_) {
+    const double d = world::World::separation(o, p_w);
+    if (d < nearest_obstacle) nearest_obstacle = d, nearest_target = &o;
+  }
+  const double wall = world_.wall_or_ceiling_clearance(p_w);
+  // Ties go to the obstacle: a person against a wall is what the MAV came close to.
+  const double nearest = std::min(nearest_obstacle, wall);
+  if (wall < nearest_obstacle) nearest_target = nullptr;
+  result_.min_obstacle_separation_m = std::min(result_.min_obstacle_separation_m, nearest_obstacle);
   if (nearest < result_.min_separation_m) {
     result_.min_separation_m = nearest;
     result_.min_separation_time_s = t_s;
+    result_.min_separation_to = separation_target_name(nearest_target);
   }
-  if (nearest < world_.scenario().mav.radius_m) result_.collision = true;
+  const double radius = world_.scenario().mav.radius_m;
+  if (nearest < radius) {
+    result_.collision = true;
+    auto touched = [&](const std::string& name) {
+      if (std::find(result_.collided_with.begin(), result_.collided_with.end(), name) ==
+          result_.collided_with.end())
+        result_.collided_with.push_back(name);
+    };
+    // Every surface within the radius, not only the nearest: a MAV between a wall and a person
+    // can touch both.
+    for (const world::ObstacleState& o : obstacles_)
+      if (world::World::separation(o, p_w) < radius) touched(separation_target_name(&o));
+    if (wall < radius) touched(separation_target_name(nullptr));
+  }
   result_.min_wall_clearance_m = std::min(result_.min_wall_clearance_m, world_.wall_clearance(p_w));
   result_.max_speed_mps = std::max(result_.max_speed_mps, v_w.norm());
   ++result_.plant_steps;
   if (v_w.head<2>().norm() > kOverSpeedLimitRatio * world_.scenario().mav.max_speed_mps)
     ++result_.over_speed_limit_steps;
-  if (!obstacles_.empty() && t_s + 1e-9 >= next_sample_t_s_) {
+  if (t_s + 1e-9 >= next_sample_t_s_) {
     result_.separation_samples_m.push_back(nearest);
     next_sample_t_s_ += sample_period_s_;
   }
-  return nearest;
+  return nearest_obstacle;
 }
 
 void score_tracks(const std::vector<world::ObstacleState>& obstacles,

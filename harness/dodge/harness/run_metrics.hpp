@@ -31,12 +31,17 @@ struct RunResult {
   double end_time_s = 0.0;       // when the run stopped
   std::string end_reason;        // "goal", "timeout", "left_workspace", "error: ..."
 
-  // Separation, checked at every plant step.
-  double min_separation_m = 1e9;        // over all obstacles and steps
+  // Separation, checked at every plant step: MAV centre to the nearest surface of an obstacle,
+  // a side wall or the ceiling (the floor is 0.3 m below the centre by design: not counted).
+  double min_separation_m = 1e9;        // over all obstacles, walls and steps
   double min_separation_time_s = 0.0;
+  std::string min_separation_to;        // what it was to: separation_target_name()
+  double min_obstacle_separation_m = 1e9;  // obstacles only (walkers and static objects)
   bool collision = false;               // separation below the MAV radius at some step
-  std::vector<double> separation_samples_m;  // nearest obstacle, sampled every sample_period
-  double min_wall_clearance_m = 1e9;
+  // What the separation fell below the radius to, each once, in the order first touched.
+  std::vector<std::string> collided_with;
+  std::vector<double> separation_samples_m;  // nearest surface, sampled every sample_period
+  double min_wall_clearance_m = 1e9;    // to any face of the room box, the floor included
   double max_speed_mps = 0.0;
   // Plant steps, and those whose horizontal speed exceeded 1.05 x the scenario's max_speed_mps:
   // the MPC's speed rows are a limit the user set, so a planner that rides over it shows here.
@@ -63,6 +68,10 @@ struct RunResult {
   std::uint64_t rejected_commands = 0;
 };
 
+// "walker 3" / "static 0" (the obstacle's id, as in obstacles_truth.csv: static objects first,
+// in scenario order), or "wall" (a side wall or the ceiling).
+std::string separation_target_name(const world::ObstacleState* obstacle);
+
 // Scores one frame's tracks against the true obstacles at that time (see RunMonitor::on_tracks).
 // `workspace`, when given, exempts tracks near its walls from counting as false.
 struct WorkspaceBounds {
@@ -86,7 +95,8 @@ class RunMonitor {
  public:
   RunMonitor(const world::World& world, RunResult& result, double sample_period_s = 0.01);
 
-  // The true MAV position and velocity at t_s. Returns the nearest obstacle's separation.
+  // The true MAV position and velocity at t_s. Returns the nearest obstacle's separation (walls
+  // not included: trajectory.csv's nearest_separation_m).
   double on_plant_step(double t_s, const Vec3& p_w, const Vec3& v_w);
   // Tracks after the frame at t_s. A confirmed track is true when its centre is within
   // match_gate_m of an obstacle's surface (or inside it); its error is measured against the

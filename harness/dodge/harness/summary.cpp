@@ -44,6 +44,27 @@ std::string json_string(const std::string& s) {
   return out + "\"";
 }
 
+std::string json_vec3(const Vec3& v) {
+  return "[" + json_number(v.x()) + ", " + json_number(v.y()) + ", " + json_number(v.z()) + "]";
+}
+
+std::string json_box(const Vec3& min_w, const Vec3& max_w) {
+  return "{\"min\": " + json_vec3(min_w) + ", \"max\": " + json_vec3(max_w) + "}";
+}
+
+std::string json_run_line(const RunLine& r) {
+  std::string with = "[";
+  for (std::size_t i = 0; i < r.collided_with.size(); ++i)
+    with += (i ? ", " : "") + json_string(r.collided_with[i]);
+  return "{\"seed\": " + std::to_string(r.seed) + ", \"collision\": " + (r.collision ? "true" : "false") +
+         ", \"collided_with\": " + with + "], \"goal_reached\": " + (r.goal_reached ? "true" : "false") +
+         ", \"end_reason\": " + json_string(r.end_reason) +
+         ", \"min_separation_m\": " + json_number(r.min_separation_m) +
+         ", \"min_separation_time_s\": " + json_number(r.min_separation_time_s) +
+         ", \"min_separation_to\": " + json_string(r.min_separation_to) +
+         ", \"min_obstacle_separation_m\": " + json_number(r.min_obstacle_separation_m) + "}";
+}
+
 std::string json_percentiles(const Percentiles& p) {
   return "{\"p50\": " + json_number(p.p50) + ", \"p75\": " + json_number(p.p75) +
          ", \"p99\": " + json_number(p.p99) + ", \"max\": " + json_number(p.max) +
@@ -77,6 +98,7 @@ Summary summarise(const std::string& scenario, const std::vector<RunResult>& run
   s.scenario = scenario;
   s.runs = static_cast<int>(runs.size());
   s.min_separation_m = runs.empty() ? kNaN : 1e9;
+  s.min_obstacle_separation_m = runs.empty() ? kNaN : 1e9;
   s.min_wall_clearance_m = runs.empty() ? kNaN : 1e9;
   std::vector<double> separations, detect, mpc;
   std::vector<const std::vector<double>*> pos_err, vel_err, coast_pos, coast_vel;
@@ -88,12 +110,27 @@ Summary summarise(const std::string& scenario, const std::vector<RunResult>& run
     if (r.goal_reached) ++s.goal_reached, time_sum += r.time_to_goal_s;
     if (r.collision || !r.goal_reached) {
       std::ostringstream why;
-      why << r.seed << ": " << (r.collision ? "collision" : r.end_reason)
-          << ", min separation " << std::fixed << std::setprecision(3) << r.min_separation_m
-          << " m at " << std::setprecision(2) << r.min_separation_time_s << " s";
+      why << r.seed << ": ";
+      if (r.collision) {
+        why << "collision with";
+        for (std::size_t i = 0; i < r.collided_with.size(); ++i)
+          why << (i ? ", " : " ") << r.collided_with[i];
+      } else {
+        why << r.end_reason;
+      }
+      why << ", min separation " << std::fixed << std::setprecision(3) << r.min_separation_m
+          << " m to " << r.min_separation_to << " at " << std::setprecision(2) << r.min_separation_time_s
+          << " s";
       s.failed_runs.push_back(why.str());
     }
+    if (std::find(r.collided_with.begin(), r.collided_with.end(), separation_target_name(nullptr)) !=
+        r.collided_with.end())
+      ++s.wall_collisions;
+    s.run_lines.push_back(RunLine{r.seed, r.collision, r.goal_reached, r.end_reason, r.min_separation_m,
+                                  r.min_separation_time_s, r.min_separation_to,
+                                  r.min_obstacle_separation_m, r.collided_with});
     s.min_separation_m = std::min(s.min_separation_m, r.min_separation_m);
+    s.min_obstacle_separation_m = std::min(s.min_obstacle_separation_m, r.min_obstacle_separation_m);
     s.min_wall_clearance_m = std::min(s.min_wall_clearance_m, r.min_wall_clearance_m);
     s.max_speed_mps = std::max(s.max_speed_mps, r.max_speed_mps);
     plant_steps += r.plant_steps;
@@ -134,8 +171,13 @@ void write_summary_json(const std::string& path, const Summary& s) {
   port::AtomicFile f(path);
   std::ostream& o = f.stream();
   o << "{\n  \"scenario\": " << json_string(s.scenario) << ",\n  \"mav_radius_m\": " << json_number(s.mav_radius_m) << ",\n  \"runs\": " << s.runs
-    << ",\n  \"collisions\": " << s.collisions << ",\n  \"goal_reached\": " << s.goal_reached
+    << ",\n  \"known_workspace\": " << (s.known_workspace ? "true" : "false")
+    << ",\n  \"room\": " << json_box(s.room_min_w, s.room_max_w)
+    << ",\n  \"geofence\": " << (s.has_geofence ? json_box(s.geofence_min_w, s.geofence_max_w) : "null")
+    << ",\n  \"collisions\": " << s.collisions << ",\n  \"wall_collisions\": " << s.wall_collisions
+    << ",\n  \"goal_reached\": " << s.goal_reached
     << ",\n  \"min_separation_m\": " << json_number(s.min_separation_m)
+    << ",\n  \"min_obstacle_separation_m\": " << json_number(s.min_obstacle_separation_m)
     << ",\n  \"separation_p5_m\": " << json_number(s.separation_p5_m)
     << ",\n  \"mean_time_to_goal_s\": " << json_number(s.mean_time_to_goal_s)
     << ",\n  \"max_speed_mps\": " << json_number(s.max_speed_mps)
@@ -161,7 +203,10 @@ void write_summary_json(const std::string& path, const Summary& s) {
     << ",\n  \"failed_runs\": [";
   for (std::size_t i = 0; i < s.failed_runs.size(); ++i)
     o << (i ? ", " : "") << json_string(s.failed_runs[i]);
-  o << "]\n}\n";
+  o << "],\n  \"per_run\": [";
+  for (std::size_t i = 0; i < s.run_lines.size(); ++i)
+    o << (i ? ",\n    " : "\n    ") << json_run_line(s.run_lines[i]);
+  o << (s.run_lines.empty() ? "" : "\n  ") << "]\n}\n";
   f.commit();
 }
 
@@ -179,11 +224,14 @@ std::string format_summary_table(const Summary& s) {
   const auto pct = [&](const Percentiles& p) {
     return num(p.p50, 2) + " / " + num(p.p75, 2) + " / " + num(p.p99, 2) + " / " + num(p.max, 2);
   };
-  o << "scenario " << s.scenario << ": " << s.runs << " runs\n";
-  row("collisions", std::to_string(s.collisions) + " runs");
+  o << "scenario " << s.scenario << ": " << s.runs << " runs ("
+    << (s.known_workspace ? "walls known to the planner" : "walls unknown: flight envelope only") << ")\n";
+  row("collisions", std::to_string(s.collisions) + " runs (" + std::to_string(s.wall_collisions) +
+                        " with a wall)");
   row("goal reached", std::to_string(s.goal_reached) + " runs (" +
                           num(s.runs ? 100.0 * s.goal_reached / s.runs : 0.0, 1) + " %)");
-  row("min separation", num(s.min_separation_m, 3) + " m");
+  row("min separation", num(s.min_separation_m, 3) + " m (obstacles only " +
+                            num(s.min_obstacle_separation_m, 3) + " m)");
   row("separation p5", num(s.separation_p5_m, 3) + " m");
   row("mean time to goal", num(s.mean_time_to_goal_s, 2) + " s");
   row("max speed", num(s.max_speed_mps, 2) + " m/s (" + num(100.0 * s.over_speed_limit_fraction, 2) +

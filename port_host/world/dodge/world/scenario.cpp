@@ -22,6 +22,15 @@ void read_world(MapReader r, Scenario& s) {
   r.finish();
 }
 
+void read_geofence(MapReader r, Scenario& s) {
+  Geofence& g = s.geofence;
+  g.enabled = true;
+  g.min_w = r.vec3("min");
+  g.max_w = r.vec3("max");
+  r.require((g.max_w.array() > g.min_w.array()).all(), "max", "must be greater than min on every axis");
+  r.finish();
+}
+
 void read_mav(MapReader r, Scenario& s) {
   MavSpec& m = s.mav;
   m.start = r.vec3("start");
@@ -32,6 +41,10 @@ void read_mav(MapReader r, Scenario& s) {
   m.goal_tolerance_m = r.number("goal_tolerance_m", m.goal_tolerance_m);
   r.require(inside(m.start, s.bounds_min, s.bounds_max), "start", "must lie inside the world bounds");
   r.require(inside(m.goal, s.bounds_min, s.bounds_max), "goal", "must lie inside the world bounds");
+  if (s.geofence.enabled) {
+    r.require(inside(m.start, s.geofence.min_w, s.geofence.max_w), "start", "must lie inside the geofence");
+    r.require(inside(m.goal, s.geofence.min_w, s.geofence.max_w), "goal", "must lie inside the geofence");
+  }
   r.require(m.max_speed_mps > 0.0, "max_speed_mps", "must be > 0");
   r.require(m.radius_m > 0.0, "radius_m", "must be > 0");
   r.require(m.goal_tolerance_m > 0.0, "goal_tolerance_m", "must be > 0");
@@ -126,6 +139,7 @@ Scenario load_scenario(const std::string& path) {
   s.duration_s = root.number("duration_s");
   root.require(s.duration_s > 0.0, "duration_s", "must be > 0");
   read_world(root.map("world"), s);
+  if (root.has("geofence")) read_geofence(root.map("geofence"), s);
   read_mav(root.map("mav"), s);
   for (MapReader& r : root.map_list("static_obstacles")) s.static_obstacles.push_back(read_static(r));
   for (MapReader& r : root.map_list("walkers")) s.walkers.push_back(read_walker(r));

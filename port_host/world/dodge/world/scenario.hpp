@@ -44,12 +44,21 @@ struct SensorSpec {
   bool noise = true;
 };
 
+// A box the MAV's centre must stay in, as a pilot sets it on a real flight (the MPC's
+// workspace rows); the run is not ended by leaving it.
+struct Geofence {
+  bool enabled = false;
+  Vec3 min_w = Vec3::Zero();
+  Vec3 max_w = Vec3::Zero();
+};
+
 struct Scenario {
   std::string name;
   std::string source_file;
   double duration_s = 30.0;
   Vec3 bounds_min = Vec3::Zero();
   Vec3 bounds_max = Vec3::Zero();
+  Geofence geofence;  // optional
   MavSpec mav;
   std::vector<StaticObstacleSpec> static_obstacles;
   std::vector<WalkerSpec> walkers;

@@ -1,5 +1,5 @@
 // Walls count: with no walls handed to the planner the MAV may touch one, and the scorer must
-// say so. The separation is to the nearest surface of an obstacle, a side wall or the ceiling;
+// say so. The separation is to the nearest surface of an obstacle or a side wall;
 // what it was to is named in the run's result and in summary.json.
 #include <catch2/catch.hpp>
 
@@ -69,18 +69,20 @@ TEST_CASE("a side wall closer than the MAV radius is a collision with the wall",
   CHECK(r.min_obstacle_separation_m > 1.0);
 }
 
-TEST_CASE("the ceiling counts, the floor below the radius does not", "[unit]") {
+TEST_CASE("floor and ceiling closer than the radius are no collision", "[unit]") {
+  // The radius is the rotors' horizontal reach; the flight envelope lets the centre fly 0.3 m
+  // over the floor, and an altitude limit 0.4 m under the ceiling is overshot by centimetres.
   const World world(room_with_box());
   SECTION("0.3 m under the ceiling") {
     const RunResult r = hold_at(world, Vec3(2.0, 0.0, 2.7));
-    CHECK(r.collision);
-    CHECK(r.min_separation_to == "wall");
+    CHECK_FALSE(r.collision);
+    CHECK(r.min_wall_clearance_m == Approx(0.3));
   }
-  SECTION("0.3 m over the floor: where the flight envelope lets the MAV's centre go") {
+  SECTION("0.3 m over the floor") {
     const RunResult r = hold_at(world, Vec3(2.0, 0.0, 0.3));
     CHECK_FALSE(r.collision);
     CHECK(r.min_separation_m > 0.4);
-    CHECK(r.min_wall_clearance_m == Approx(0.3));  // the room box's clearance keeps the floor
+    CHECK(r.min_wall_clearance_m == Approx(0.3));  // the room box's clearance keeps both
   }
 }
 

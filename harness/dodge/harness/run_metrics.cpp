@@ -22,7 +22,7 @@ double RunMonitor::on_plant_step(double t_s, const Vec3& p_w, const Vec3& v_w) {
     const double d = world::World::separation(o, p_w);
     if (d < nearest_obstacle) nearest_obstacle = d, nearest_target = &o;
   }
-  const double wall = world_.wall_or_ceiling_clearance(p_w);
+  const double wall = world_.side_wall_clearance(p_w);
   // Ties go to the obstacle: a person against a wall is what the MAV came close to.
   const double nearest = std::min(nearest_obstacle, wall);
   if (wall < nearest_obstacle) nearest_target = nullptr;

@@ -31,8 +31,10 @@ struct RunResult {
   double end_time_s = 0.0;       // when the run stopped
   std::string end_reason;        // "goal", "timeout", "left_workspace", "error: ..."
 
-  // Separation, checked at every plant step: MAV centre to the nearest surface of an obstacle,
-  // a side wall or the ceiling (the floor is 0.3 m below the centre by design: not counted).
+  // Separation, checked at every plant step: MAV centre to the nearest surface of an obstacle
+  // or a side wall. Not the floor and the ceiling: the radius is the rotors' horizontal reach
+  // (the MAV is ~0.1 m tall), the flight envelope lets the centre come to 0.3 m of the floor,
+  // and leaving the room box ends the run (end_reason "left_workspace").
   double min_separation_m = 1e9;        // over all obstacles, walls and steps
   double min_separation_time_s = 0.0;
   std::string min_separation_to;        // what it was to: separation_target_name()
@@ -69,7 +71,7 @@ struct RunResult {
 };
 
 // "walker 3" / "static 0" (the obstacle's id, as in obstacles_truth.csv: static objects first,
-// in scenario order), or "wall" (a side wall or the ceiling).
+// in scenario order), or "wall" (a side wall).
 std::string separation_target_name(const world::ObstacleState* obstacle);
 
 // Scores one frame's tracks against the true obstacles at that time (see RunMonitor::on_tracks).

@@ -45,7 +45,7 @@ struct Summary {
   double min_separation_m = 0.0;  // over all runs and plant steps, to obstacles and walls
   double min_obstacle_separation_m = 0.0;  // the same to obstacles only
   double separation_p5_m = 0.0;   // of the nearest-surface separation samples of all runs
-  int wall_collisions = 0;        // runs that touched a wall or the ceiling
+  int wall_collisions = 0;        // runs that touched a side wall
   double mean_time_to_goal_s = 0.0;  // over runs that reached the goal (NaN if none did)
   double max_speed_mps = 0.0;
   // Share of plant steps over 1.05 x the horizontal speed limit (RunResult::over_speed_limit_steps).

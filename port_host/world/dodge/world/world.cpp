@@ -69,9 +69,9 @@ double World::wall_clearance(const Vec3& p_w) const {
   return std::min(lo.minCoeff(), hi.minCoeff());
 }
 
-double World::wall_or_ceiling_clearance(const Vec3& p_w) const {
+double World::side_wall_clearance(const Vec3& p_w) const {
   const Vec3 lo = p_w - scenario_.bounds_min, hi = scenario_.bounds_max - p_w;
-  return std::min(lo.head<2>().minCoeff(), hi.minCoeff());
+  return std::min(lo.head<2>().minCoeff(), hi.head<2>().minCoeff());
 }
 
 }  // namespace dodge::world

@@ -39,9 +39,8 @@ class World {
   static double separation(const ObstacleState& obstacle, const Vec3& p_w);
   // Distance from p_w to the nearest face of the workspace box (negative outside it).
   double wall_clearance(const Vec3& p_w) const;
-  // The same to the four side walls and the ceiling only: the surfaces the MAV's body can hit
-  // (its centre flies 0.3 m above the floor, closer than its radius).
-  double wall_or_ceiling_clearance(const Vec3& p_w) const;
+  // Horizontal distance from p_w to the nearest of the four side walls (negative outside).
+  double side_wall_clearance(const Vec3& p_w) const;
 
  private:
   Scenario scenario_;

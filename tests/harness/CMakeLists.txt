@@ -7,6 +7,7 @@ if(TARGET dodge_world)
       test_separation.cpp
       test_walker_estimator.cpp
       test_scenario.cpp
+      test_scenario_reachability.cpp
     LIBS dodge_world
     LABELS unit property)
 endif()

@@ -7,6 +7,7 @@ if(TARGET dodge_world)
       test_separation.cpp
       test_walker_estimator.cpp
       test_scenario.cpp
+      test_scenario_reachability.cpp
     LIBS dodge_world
     LABELS unit property)
 endif()
@@ -22,7 +23,7 @@ if(TARGET dodge_port_host AND DODGE_BUILD_HOST_TOOLS)
 endif()
 if(TARGET dodge_harness)
   dodge_add_catch_test(NAME test_harness
-    SOURCES test_summary.cpp
+    SOURCES test_summary.cpp test_wall_collisions.cpp
     LIBS dodge_harness
     LABELS unit)
 endif()

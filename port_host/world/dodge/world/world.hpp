@@ -39,6 +39,8 @@ class World {
   static double separation(const ObstacleState& obstacle, const Vec3& p_w);
   // Distance from p_w to the nearest face of the workspace box (negative outside it).
   double wall_clearance(const Vec3& p_w) const;
+  // Horizontal distance from p_w to the nearest of the four side walls (negative outside).
+  double side_wall_clearance(const Vec3& p_w) const;
 
  private:
   Scenario scenario_;

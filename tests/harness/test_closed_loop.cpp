@@ -135,6 +135,12 @@ TEST_CASE("the parameters file round-trips and names its mistakes", "[params]") 
   p.mpc.workspace.min_w = Vec3(-1, -2, 0.3);
   p.mpc.limits.max_vxy_mps = 2.4;
   p.mpc.yaw_look_at_max_offset_rad = 0.5;
+  p.mpc.static_obstacles.enabled = false;
+  p.mpc.static_obstacles.faces_per_stage = 6;
+  p.mpc.static_obstacles.margin_m = 0.15;
+  p.mpc.static_obstacles.search_radius_m = 2.5;
+  p.mpc.static_obstacles.slack_l1 = 5e3;
+  p.mpc.static_obstacles.slack_quadratic = 250.0;
   params::write_pipeline_params(dir.file("p.yaml"), p);
   const PipelineParams q = params::read_pipeline_params(dir.file("p.yaml"));
   CHECK(q.detector.obstacle_height_threshold_m == 0.45);
@@ -151,6 +157,12 @@ TEST_CASE("the parameters file round-trips and names its mistakes", "[params]") 
   CHECK(q.mpc.yaw_look_at_max_offset_rad == 0.5);
   CHECK(q.mpc.yaw_look_at_far_m == p.mpc.yaw_look_at_far_m);
   CHECK(q.mpc.fov.half_angle_vertical_rad == p.mpc.fov.half_angle_vertical_rad);
+  CHECK_FALSE(q.mpc.static_obstacles.enabled);
+  CHECK(q.mpc.static_obstacles.faces_per_stage == 6);
+  CHECK(q.mpc.static_obstacles.margin_m == 0.15);
+  CHECK(q.mpc.static_obstacles.search_radius_m == 2.5);
+  CHECK(q.mpc.static_obstacles.slack_l1 == 5e3);
+  CHECK(q.mpc.static_obstacles.slack_quadratic == 250.0);
   CHECK(q.intrinsics.fx == p.intrinsics.fx);
 
   const auto error_of = [&](const std::string& text) -> std::string {

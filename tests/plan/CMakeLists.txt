@@ -3,6 +3,7 @@ dodge_add_catch_test(NAME test_plan
     plan_test_support.cpp
     test_discretization.cpp
     test_chance_constraint.cpp
+    test_static_constraint.cpp
     test_braking_constraint.cpp
     test_condensing.cpp
     test_cc_mpc.cpp

@@ -167,9 +167,9 @@ TEST_CASE("the braking rows cost one slack per obstacle and one row per obstacle
           "[plan]") {
   MpcParams p;
   const int n = p.num_stages;
-  const QpLayout off = make_layout(p, n, 2);
+  const QpLayout off = make_layout(p, n, 2, 0);
   p.braking.enabled = true;
-  const QpLayout on = make_layout(p, n, 2);
+  const QpLayout on = make_layout(p, n, 2, 0);
   REQUIRE(off.num_braking == 0);
   REQUIRE(on.num_braking == 2);
   REQUIRE(on.num_vars == off.num_vars + 2);

@@ -88,7 +88,7 @@ class MpcNlp : public Ipopt::TNLP {
       }
     // State limits (vertical speed, workspace box, speed polygon) as the step holds them: the
     // limits, or wider where the free response at the measured state already broke them.
-    const QpLayout layout = make_layout(p_, n_, k_);
+    const QpLayout layout = make_layout(p_, n_, k_, 0);
     auto finite = [inf](double v) { return std::isfinite(v) ? v : (v > 0 ? inf : -inf); };
     for (int k = 1; k <= n_; ++k)
       for (int s = kSpeedPolygonRows; s < layout.state_rows_per_stage; ++s) {  // after the polygon

@@ -4,6 +4,7 @@ target_sources(dodge_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/chance_constraint.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/braking_constraint.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/fov.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/static_constraint.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/uncertainty.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/stage_cost.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/yaw_reference.cpp

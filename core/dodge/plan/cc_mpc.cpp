@@ -95,6 +95,11 @@ Status validate(const MpcParams& p) {
   if (!positive_finite(b.deceleration_fraction) || !nonnegative_finite(b.reaction_time_s) ||
       !nonnegative_finite(b.margin_m) || !(std::isfinite(b.gate_miss_q) && b.gate_miss_q >= 1.0))
     return Status::InvalidInput;
+  const StaticObstacleParams& st = p.static_obstacles;
+  if (st.faces_per_stage < 1 || st.faces_per_stage > kMaxStaticFacesPerStage ||
+      !nonnegative_finite(st.margin_m) || !positive_finite(st.search_radius_m) ||
+      !nonnegative_finite(st.slack_l1) || !positive_finite(st.slack_quadratic))
+    return Status::InvalidInput;
   if (p.max_sqp_iterations < 1 || !nonnegative_finite(p.sqp_step_tolerance) ||
       p.qp_max_iterations < 1)
     return Status::InvalidInput;
@@ -113,6 +118,13 @@ Status validate_obstacles(const PredictedObstacleList& obstacles, const MpcParam
     for (int k = 0; k <= n; ++k)
       if (!all_finite(o.p_w[k]) || !is_covariance(o.sigma_p_w[k])) return Status::InvalidInput;
   }
+  return Status::Ok;
+}
+
+Status validate_static_boxes(const StaticBoxList& boxes) {
+  for (const StaticBox& b : boxes)
+    if (!all_finite(b.min_w) || !all_finite(b.max_w) || !(b.min_w.array() <= b.max_w.array()).all())
+      return Status::InvalidInput;
   return Status::Ok;
 }
 
@@ -143,8 +155,26 @@ void CcMpc::reset() {
   info_ = MpcInfo{};
 }
 
+void CcMpc::setup_static_faces(const StaticBoxList& statics) {
+  MpcProblem& pb = problem_;
+  const StaticObstacleParams& st = params_.static_obstacles;
+  pb.num_static_boxes = statics.size();
+  pb.static_faces_per_stage = 0;
+  const bool active = st.enabled && !statics.empty();
+  const double clearance = params_.mav_radius_m + st.margin_m;
+  for (int k = 0; k <= pb.num_stages; ++k) {
+    StaticFaces& faces = pb.static_faces[k];
+    faces.count = 0;
+    if (!active || k == 0) continue;  // stage 0 is the measured state: no row
+    // About the linearisation point p_bar_k (the shifted last plan), fixed for the step.
+    faces = static_free_region(statics, lin_.x[k].segment<3>(kPx), pb.sigma_mav[k], pb.chance_c,
+                               clearance, st.search_radius_m, st.faces_per_stage);
+    if (faces.count > pb.static_faces_per_stage) pb.static_faces_per_stage = faces.count;
+  }
+}
+
 void CcMpc::setup_problem(const MavState& latest, const Goal& goal,
-                          const PredictedObstacleList& obstacles) {
+                          const PredictedObstacleList& obstacles, const StaticBoxList& statics) {
   const int n = params_.num_stages;
   MpcProblem& pb = problem_;
   pb.num_stages = n;
@@ -153,7 +183,7 @@ void CcMpc::setup_problem(const MavState& latest, const Goal& goal,
   pb.u_prev = u_applied_;
   pb.chance_c = chance_c_;
   pb.fov_enabled = params_.fov.enabled;
-  const QpLayout layout = make_layout(params_, n, pb.num_obstacles);
+  const QpLayout layout = make_layout(params_, n, pb.num_obstacles, 0);  // the state rows' bounds
   for (int k = 0; k <= n; ++k)
     for (int s = 0; s < layout.state_rows_per_stage; ++s) {
       pb.state_min[k][s] = layout.state_min[s];
@@ -191,6 +221,7 @@ void CcMpc::setup_problem(const MavState& latest, const Goal& goal,
     gamma = propagate_covariance(lin_.a[k], gamma, process_noise_);
     pb.sigma_mav[k + 1] = gamma.block<3, 3>(kPx, kPx);
   }
+  setup_static_faces(statics);
   // psi_bar (eq. 17, erratum 4) along the shifted last plan (yaw_reference.hpp).
   for (int k = 0; k <= n; ++k) {
     YawReferenceHistory history;
@@ -205,11 +236,17 @@ void CcMpc::setup_problem(const MavState& latest, const Goal& goal,
 
 Status CcMpc::prepare(const MavState& latest, const Goal& goal,
                       const PredictedObstacleList& obstacles) {
+  return prepare(latest, goal, obstacles, StaticBoxList{});
+}
+
+Status CcMpc::prepare(const MavState& latest, const Goal& goal,
+                      const PredictedObstacleList& obstacles, const StaticBoxList& statics) {
   prepared_ = false;
   if (plan_valid_ && ++plan_age_ >= params_.num_stages) plan_valid_ = false;
   if (params_status_ != Status::Ok) return prepare_status_ = params_status_;
   if (validate(latest) != Status::Ok || validate(goal) != Status::Ok ||
-      validate_obstacles(obstacles, params_) != Status::Ok)
+      validate_obstacles(obstacles, params_) != Status::Ok ||
+      validate_static_boxes(statics) != Status::Ok)
     return prepare_status_ = Status::InvalidInput;
 
   const int n = params_.num_stages;
@@ -223,7 +260,7 @@ Status CcMpc::prepare(const MavState& latest, const Goal& goal,
     lin_.x[0] = latest.x;
   }
   linearize(params_, &lin_);
-  setup_problem(latest, goal, obstacles);
+  setup_problem(latest, goal, obstacles, statics);
   condense(problem_, params_, lin_, &cqp_);
   shift_warm_start();
   // H and the bounds are final here (feedback changes g, l, u and the FOV rows only): the QP's
@@ -265,7 +302,19 @@ void CcMpc::shift_warm_start() {
     for (int s = 0; s < now.state_rows_per_stage; ++s)
       warm_.rows[now.state_row + k * now.state_rows_per_stage + s] =
           last_active_.rows[old.state_row + from_stage(k) * old.state_rows_per_stage + s];
-  if (now.num_rows > now.fov_row && old.num_rows > old.fov_row)
+  // Static faces: the same box at the same face slot of the shifted stage.
+  if (has_static_slack(now) && has_static_slack(old)) {
+    warm_.bounds[now.slack_static] = last_active_.bounds[old.slack_static];
+    for (int k = 0; k < n; ++k) {
+      const StaticFaces& faces = problem_.static_faces[k + 1];
+      const int from = from_stage(k);
+      for (int j = 0; j < faces.count && j < last_static_count_[from + 1]; ++j)
+        if (last_static_ids_[from + 1][j] == faces.face[j].box_id)
+          warm_.rows[now.static_row + k * now.num_static_faces + j] =
+              last_active_.rows[old.static_row + from * old.num_static_faces + j];
+    }
+  }
+  if (now.static_row > now.fov_row && old.static_row > old.fov_row)
     for (int k = 0; k < n; ++k)
       for (int j = 0; j < kNumFovPlanes; ++j)
         warm_.rows[now.fov_row + k * kNumFovPlanes + j] =
@@ -358,10 +407,11 @@ bool CcMpc::line_search(const MavState& state, bool first) {
   // and -nu V (the linearised state rows hold after the step).
   double slope = -merit_penalty_ * now.state_violation;
   for (int i = 0; i < layout.num_inputs; ++i) slope += cqp_.qp.g(i) * z(i);
-  const MpcWeights& w = params_.weights;
-  for (int s = 0; s < num_slacks(layout); ++s)
-    slope += (w.slack_l1 + 2.0 * w.slack_quadratic * now.slacks[s]) *
+  for (int s = 0; s < num_slacks(layout); ++s) {
+    const SlackPenalty penalty = slack_penalty(layout, params_, s);
+    slope += (penalty.l1 + 2.0 * penalty.quadratic * now.slacks[s]) *
              (std::fmax(0.0, z(layout.slack_obstacle + s)) - now.slacks[s]);
+  }
   trial_.num_stages = n;
   trial_.dt_s = params_.dt_s;
   trial_.t0_s = state.t_s;
@@ -410,8 +460,7 @@ void CcMpc::finish_success(const MavState& state) {
   info_.fallback_kind = FallbackKind::None;
   info_.plan_age = 0;
   info_.relaxed_state_rows = cqp_.relaxed_state_rows;
-  info_.objective = mpc_objective(problem_, params_, plan_.x, plan_.u, candidate_slack_,
-                                  num_slacks(layout));
+  info_.objective = layout_objective(problem_, params_, layout, plan_.x, plan_.u, candidate_slack_);
   info_.max_obstacle_slack = 0.0;
   for (int o = 0; o < layout.num_obstacles; ++o)
     info_.max_obstacle_slack = std::fmax(info_.max_obstacle_slack, candidate_slack_[o]);
@@ -420,8 +469,15 @@ void CcMpc::finish_success(const MavState& state) {
   for (int o = 0; o < layout.num_braking; ++o)
     info_.max_braking_slack =
         std::fmax(info_.max_braking_slack, candidate_slack_[layout.num_obstacles + 1 + o]);
+  info_.static_slack =
+      has_static_slack(layout) ? candidate_slack_[layout.slack_static - layout.slack_obstacle] : 0.0;
+  for (int k = 0; k <= n; ++k) {
+    last_static_count_[k] = problem_.static_faces[k].count;
+    for (int j = 0; j < problem_.static_faces[k].count; ++j)
+      last_static_ids_[k][j] = problem_.static_faces[k].face[j].box_id;
+  }
   // Margins of the nonlinear constraints along the plan actually returned.
-  double chance = INFINITY, fov = INFINITY, state_violation = 0.0;
+  double chance = INFINITY, fov = INFINITY, statics = INFINITY, state_violation = 0.0;
   for (int k = 1; k <= n; ++k) {
     const Vec3 p = plan_.x[k].segment<3>(kPx);
     for (int o = 0; o < layout.num_obstacles; ++o) {
@@ -432,6 +488,7 @@ void CcMpc::finish_success(const MavState& state) {
                                      .g);
     }
     if (problem_.fov_enabled) fov = std::fmin(fov, fov_margin(problem_.fov, p));
+    statics = std::fmin(statics, static_faces_margin(problem_.static_faces[k], p));
     for (int s = 0; s < layout.state_rows_per_stage; ++s) {
       // Against the true limits, not the relaxed ones: a relaxation shows here.
       const double v = state_row_value(layout, s, plan_.x[k]);
@@ -441,6 +498,7 @@ void CcMpc::finish_success(const MavState& state) {
   }
   info_.min_chance_margin = layout.num_obstacles > 0 ? chance : INFINITY;
   info_.min_fov_margin = fov;
+  info_.min_static_margin = statics;
   info_.max_state_violation = state_violation;
   (void)state;
 }
@@ -448,6 +506,9 @@ void CcMpc::finish_success(const MavState& state) {
 Status CcMpc::feedback(const MavState& state, InputVector* command) {
   info_ = MpcInfo{};
   info_.num_obstacles = problem_.num_obstacles;
+  info_.num_static_boxes = problem_.num_static_boxes;
+  for (int k = 1; k <= problem_.num_stages; ++k)
+    info_.num_static_faces += problem_.static_faces[k].count;
   const bool state_ok = validate(state) == Status::Ok;
   if (!prepared_ || !state_ok) {
     const Status s = !state_ok ? Status::InvalidInput
@@ -493,7 +554,13 @@ Status CcMpc::feedback(const MavState& state, InputVector* command) {
 
 Status CcMpc::step(const MavState& state, const Goal& goal,
                    const PredictedObstacleList& obstacles, InputVector* command) {
-  prepare(state, goal, obstacles);
+  return step(state, goal, obstacles, StaticBoxList{}, command);
+}
+
+Status CcMpc::step(const MavState& state, const Goal& goal,
+                   const PredictedObstacleList& obstacles, const StaticBoxList& statics,
+                   InputVector* command) {
+  prepare(state, goal, obstacles, statics);
   return feedback(state, command);
 }
 

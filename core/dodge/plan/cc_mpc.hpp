@@ -2,13 +2,16 @@
 // CcMpc: the chance-constrained MPC of the paper's §IV solved by a real-time-iteration SQP
 // (Gauss-Newton, condensed, one active-set QP per iteration).
 //
-//   prepare(latest, goal, obstacles)  before the state arrives: shift the last plan, linearise
+//   prepare(latest, goal, obstacles[, statics])
+//                                     before the state arrives: shift the last plan, linearise
 //                                     the dynamics and constraints along it, propagate Gamma
-//                                     (eq. 18), fix psi_bar, condense.
+//                                     (eq. 18), fix psi_bar and the static obstacles' faces
+//                                     (static_constraint.hpp), condense.
 //   feedback(state, &u)               when it arrives: embed x0, build the FOV rows from the
 //                                     pose, solve the warm-started QP, output u0 (and run the
 //                                     optional extra SQP iterations).
-//   step(state, goal, obstacles, &u)  both, for callers that have everything at once.
+//   step(state, goal, obstacles[, statics], &u)
+//                                     both, for callers that have everything at once.
 //
 // Every call reports status, QP iterations, slacks, constraint margins and whether a fallback
 // was used (info()). Commands are always finite and inside the input bounds: when the QP fails
@@ -21,6 +24,7 @@
 #include "dodge/plan/mpc_problem.hpp"
 #include "dodge/plan/mpc_qp_solver.hpp"
 #include "dodge/prediction.hpp"
+#include "dodge/static_obstacle.hpp"
 #include "dodge/status.hpp"
 #include "dodge/types.hpp"
 
@@ -58,8 +62,13 @@ struct MpcInfo {
   double max_obstacle_slack = 0.0;  // slack used by the chance rows (q-space units)
   double fov_slack = 0.0;           // slack used by the FOV rows, metres
   double max_braking_slack = 0.0;   // slack used by the braking rows, metres
+  double static_slack = 0.0;        // slack used by the static-obstacle faces, metres
   double min_chance_margin = 0.0;   // min over obstacles and stages of g (erratum 3) on the plan
   double min_fov_margin = 0.0;      // min over stages of the FOV margin on the plan, metres
+  // min over stages and faces of the static faces' margin on the plan, metres (+inf: no faces)
+  double min_static_margin = 0.0;
+  int num_static_boxes = 0;         // boxes handed to prepare()
+  int num_static_faces = 0;         // faces built, summed over the stages
   double max_state_violation = 0.0; // of the velocity / workspace bounds on the plan
   int relaxed_state_rows = 0;       // state rows widened for x0 (condensing.hpp, relaxation)
   // The braking envelope's widening left the QP infeasible and the step widened the state
@@ -74,6 +83,8 @@ struct MpcInfo {
 Status validate(const MpcParams& params);
 // Finite values, num_stages >= N and dt equal to the MPC's, positive semi-axes, SPD covariances.
 Status validate_obstacles(const PredictedObstacleList& obstacles, const MpcParams& params);
+// Finite corners with min_w <= max_w in every axis.
+Status validate_static_boxes(const StaticBoxList& boxes);
 
 // Called by feedback() after each SQP iterate (iteration 1 = the first QP's), with the iterate
 // and the step's info so far (merit_penalty, step_length, step_inf_norm of that iterate): for
@@ -93,10 +104,17 @@ class CcMpc {
   Status init_status() const { return params_status_; }
   const MpcParams& params() const { return params_; }
 
+  // Without statics: no static obstacles (an empty list).
   Status prepare(const MavState& latest, const Goal& goal, const PredictedObstacleList& obstacles);
+  // statics: nearest first (static_obstacle.hpp); only the per-stage faces are kept, so the
+  // caller's list may change after the call.
+  Status prepare(const MavState& latest, const Goal& goal, const PredictedObstacleList& obstacles,
+                 const StaticBoxList& statics);
   Status feedback(const MavState& state, InputVector* command);
   Status step(const MavState& state, const Goal& goal, const PredictedObstacleList& obstacles,
               InputVector* command);
+  Status step(const MavState& state, const Goal& goal, const PredictedObstacleList& obstacles,
+              const StaticBoxList& statics, InputVector* command);
 
   // Forgets the plan, the warm start and the last command (e.g. after landing).
   void reset();
@@ -116,7 +134,8 @@ class CcMpc {
 
  private:
   void setup_problem(const MavState& latest, const Goal& goal,
-                     const PredictedObstacleList& obstacles);
+                     const PredictedObstacleList& obstacles, const StaticBoxList& statics);
+  void setup_static_faces(const StaticBoxList& statics);
   void shift_warm_start();
   bool solve_iteration(const MavState& state, bool first, bool globalise);
   bool line_search(const MavState& state, bool first);
@@ -138,13 +157,16 @@ class CcMpc {
   QpLayout last_layout_;
   int last_obstacle_ids_[kMaxMpcObstacles] = {};
   int obstacle_ids_[kMaxMpcObstacles] = {};
+  // The static faces' box ids per stage of the last solved QP (warm start matching).
+  int last_static_ids_[kMaxHorizon + 1][kMaxStaticFacesPerStage] = {};
+  int last_static_count_[kMaxHorizon + 1] = {};
 
   MpcPlan plan_;
   MpcPlan candidate_;          // the SQP's iterate
   MpcPlan trial_;              // the line search's trial point
   StateVector braking_flight_[kMaxHorizon + 1];  // braking_command flown from x0 (state rows)
   double merit_penalty_ = 0.0; // nu of merit.hpp, non-decreasing within a step
-  double candidate_slack_[kMaxSlacks] = {};  // chance, FOV, braking (QpLayout order)
+  double candidate_slack_[kMaxSlacks] = {};  // chance, FOV, braking, static (QpLayout order)
   bool plan_valid_ = false;
   int plan_age_ = 0;
   double psi_bar_prev_[kMaxHorizon + 1] = {};

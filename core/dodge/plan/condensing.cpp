@@ -15,7 +15,16 @@ constexpr double kInfinity = INFINITY;
 constexpr double kNoWall = 1e8;
 }  // namespace
 
-QpLayout make_layout(const MpcParams& params, int num_stages, int num_obstacles) {
+SlackPenalty slack_penalty(const QpLayout& layout, const MpcParams& params, int s) {
+  SlackPenalty p;
+  const bool is_static = has_static_slack(layout) && layout.slack_obstacle + s == layout.slack_static;
+  p.l1 = is_static ? params.static_obstacles.slack_l1 : params.weights.slack_l1;
+  p.quadratic = is_static ? params.static_obstacles.slack_quadratic : params.weights.slack_quadratic;
+  return p;
+}
+
+QpLayout make_layout(const MpcParams& params, int num_stages, int num_obstacles,
+                     int static_faces_per_stage) {
   QpLayout l;
   l.num_stages = num_stages;
   l.num_obstacles = num_obstacles;
@@ -24,7 +33,9 @@ QpLayout make_layout(const MpcParams& params, int num_stages, int num_obstacles)
   l.slack_fov = l.num_inputs + num_obstacles;
   l.slack_braking = l.slack_fov + 1;
   l.num_braking = params.braking.enabled ? num_obstacles : 0;
-  l.num_vars = l.slack_braking + l.num_braking;
+  l.slack_static = l.slack_braking + l.num_braking;
+  l.num_static_faces = static_faces_per_stage;
+  l.num_vars = l.slack_static + (static_faces_per_stage > 0 ? 1 : 0);
   int s = 0;
   auto single = [&l](int row, int index, double lo, double hi) {
     l.state_index[row] = index;
@@ -57,13 +68,15 @@ QpLayout make_layout(const MpcParams& params, int num_stages, int num_obstacles)
   l.state_row = num_obstacles * num_stages;
   l.braking_row = l.state_row + s * num_stages;
   l.fov_row = l.braking_row + l.num_braking * num_stages;
-  l.num_rows = l.fov_row + (params.fov.enabled ? kNumFovPlanes * num_stages : 0);
+  l.static_row = l.fov_row + (params.fov.enabled ? kNumFovPlanes * num_stages : 0);
+  l.num_rows = l.static_row + static_faces_per_stage * num_stages;
   return l;
 }
 
 void condense(const MpcProblem& problem, const MpcParams& params, const Linearization& lin,
               CondensedQp* out) {
-  const QpLayout layout = make_layout(params, problem.num_stages, problem.num_obstacles);
+  const QpLayout layout = make_layout(params, problem.num_stages, problem.num_obstacles,
+                                     problem.static_faces_per_stage);
   out->layout = layout;
   const int n_stages = layout.num_stages;
   const int nv = layout.num_vars;
@@ -134,8 +147,9 @@ void condense(const MpcProblem& problem, const MpcParams& params, const Lineariz
     }
   // Slacks: rho_1 s + rho_2 s^2, s >= 0.
   for (int s = layout.slack_obstacle; s < nv; ++s) {
-    h(s, s) = 2.0 * params.weights.slack_quadratic;
-    g(s) = params.weights.slack_l1;
+    const SlackPenalty penalty = slack_penalty(layout, params, s - layout.slack_obstacle);
+    h(s, s) = 2.0 * penalty.quadratic;
+    g(s) = penalty.l1;
     qp.lb(s) = 0.0;
     qp.ub(s) = kInfinity;
   }
@@ -196,6 +210,27 @@ void condense(const MpcProblem& problem, const MpcParams& params, const Lineariz
       out->l_base(r) = -bc.h;
     }
   }
+  // Static rows (static_constraint.hpp), linear in p_k:
+  //   n^T (p_k + dp_k/dU dU + dp_k/dx0 dx0) - s_static <= offset; free where a stage has fewer faces.
+  for (int k = 1; k <= n_stages; ++k) {
+    const int cols = kInputDim * k;
+    const Vec3 p = lin.x[k].segment<3>(kPx);
+    const StaticFaces& faces = problem.static_faces[k];
+    for (int j = 0; j < layout.num_static_faces; ++j) {
+      const int r = layout.static_row + (k - 1) * layout.num_static_faces + j;
+      auto row = qp.C.row(r);
+      row.head(nv).setZero();
+      out->row_dx0.row(r).setZero();
+      out->l_base(r) = -kInfinity;
+      out->u_base(r) = kInfinity;
+      if (j >= faces.count) continue;
+      const StaticHalfSpace& face = faces.face[j];
+      row.head(cols).noalias() = face.normal_w.transpose() * lin.dx_du[k].topRows<3>().leftCols(cols);
+      row(layout.slack_static) = -1.0;
+      out->row_dx0.row(r).noalias() = face.normal_w.transpose() * lin.dx_dx0[k].topRows<3>();
+      out->u_base(r) = static_face_margin(face, p);
+    }
+  }
   // State rows: speed polygon, vertical speed, altitude and the workspace box, l <= a·x_k <= u.
   for (int k = 1; k <= n_stages; ++k) {
     const int cols = kInputDim * k;
@@ -233,16 +268,16 @@ void embed_initial_state(MpcProblem* problem_io, const Linearization& lin,
   const int nv = layout.num_vars;
   MpcQpData& qp = out->qp;
   qp.g.head(nv).noalias() = out->g_base.head(nv) + out->g_dx0.topRows(nv) * dx0;
-  const int n_lin_rows = layout.fov_row;  // chance, state and braking rows
-  if (n_lin_rows > 0) {
-    Eigen::Matrix<double, kMaxQpRows, 1>& l = qp.l;
-    Eigen::Matrix<double, kMaxQpRows, 1>& u = qp.u;
-    for (int r = 0; r < n_lin_rows; ++r) {
+  // The rows condense() built: chance, state and braking, then static (after the FOV rows).
+  auto shift_rows = [&](int begin, int end) {
+    for (int r = begin; r < end; ++r) {
       const double shift = out->row_dx0.row(r).dot(dx0);
-      l(r) = out->l_base(r) - shift;
-      u(r) = out->u_base(r) - shift;
+      qp.l(r) = out->l_base(r) - shift;
+      qp.u(r) = out->u_base(r) - shift;
     }
-  }
+  };
+  shift_rows(0, layout.fov_row);
+  shift_rows(layout.static_row, layout.num_rows);
   if (relaxation != StateBoundRelaxation::Keep) {
     const bool envelope = relaxation == StateBoundRelaxation::BrakingEnvelope;
     int relaxed = 0;
@@ -265,7 +300,7 @@ void embed_initial_state(MpcProblem* problem_io, const Linearization& lin,
     }
     out->relaxed_state_rows = relaxed;
   }
-  if (layout.num_rows == layout.fov_row) return;
+  if (layout.static_row == layout.fov_row) return;
   // FOV rows (eq. 16): n_j^T (p_k + dp_k/dU dU + dp_k/dx0 dx0) - s_fov <= m_j.
   for (int k = 1; k <= layout.num_stages; ++k) {
     const int cols = kInputDim * k;

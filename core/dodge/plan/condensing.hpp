@@ -5,12 +5,15 @@
 // state (preparation); embed_initial_state() adds the state's deviation dx0 from the
 // linearisation point and builds the FOV rows from the pose (feedback).
 //
-// Variables z = [du_0 .. du_{N-1} | s_1 .. s_K | s_fov | b_1 .. b_K]: one chance slack per
-// obstacle, one for the FOV and one braking slack per obstacle, each shared by all stages
-// (erratum 7: L1 + small quadratic penalty).
+// Variables z = [du_0 .. du_{N-1} | s_1 .. s_K | s_fov | b_1 .. b_K | s_static]: one chance slack
+// per obstacle, one for the FOV, one braking slack per obstacle and one for the static faces
+// (only with static rows), each shared by all stages (erratum 7: L1 + small quadratic penalty;
+// the static slack at StaticObstacleParams' weights).
 // Rows, grouped: chance (stage-major, K per stage), state (horizontal speed polygon, vertical
 // speed, then the finite sides of the workspace box, per stage), braking (stage-major, K per
-// stage; free rows where braking_constraint.hpp's gate is 0), FOV (5 per stage).
+// stage; free rows where braking_constraint.hpp's gate is 0), FOV (5 per stage), static
+// (stage-major, MpcProblem::static_faces_per_stage per stage; free rows for the faces a stage
+// does not have).
 #include <Eigen/Core>
 
 #include "dodge/plan/linearization.hpp"
@@ -26,12 +29,14 @@ struct QpLayout {
   int num_stages = 0;
   int num_obstacles = 0;
   int num_inputs = 0;      // 4N
-  int num_vars = 0;        // 4N + K + 1 + num_braking
+  int num_vars = 0;        // 4N + K + 1 + num_braking (+ 1 with static rows)
   int slack_obstacle = 0;  // index of s_1
   int slack_fov = 0;
   int slack_braking = 0;   // index of b_1
   int num_braking = 0;     // K with the braking rows enabled, else 0 (no variables, no rows)
-  int chance_row = 0, state_row = 0, braking_row = 0, fov_row = 0, num_rows = 0;
+  int slack_static = 0;    // index of s_static (a variable only when num_static_faces > 0)
+  int num_static_faces = 0;  // static rows per stage (0: none and no slack)
+  int chance_row = 0, state_row = 0, braking_row = 0, fov_row = 0, static_row = 0, num_rows = 0;
   int state_rows_per_stage = 0;
   // State row s bounds state_weight[s] · x[state_index[s]] + state_weight_b[s] · x[state_index_b[s]]
   // (the second term only in the horizontal speed rows; weight 0 elsewhere).
@@ -43,8 +48,16 @@ struct QpLayout {
   double state_max[kStateRowsPerStage] = {};
 };
 
-// The QP's slack variables, from slack_obstacle on: K chance, 1 FOV, K braking.
+// The QP's slack variables, from slack_obstacle on: K chance, 1 FOV, K braking, 1 static.
 inline int num_slacks(const QpLayout& layout) { return layout.num_vars - layout.slack_obstacle; }
+inline bool has_static_slack(const QpLayout& layout) { return layout.num_static_faces > 0; }
+
+// The penalty rho_1 s + rho_2 s^2 of slack s (counted from slack_obstacle).
+struct SlackPenalty {
+  double l1 = 0.0;
+  double quadratic = 0.0;
+};
+SlackPenalty slack_penalty(const QpLayout& layout, const MpcParams& params, int s);
 
 // The quantity state row s of layout bounds, at state x.
 inline double state_row_value(const QpLayout& layout, int s, const StateVector& x) {
@@ -52,7 +65,9 @@ inline double state_row_value(const QpLayout& layout, int s, const StateVector& 
          layout.state_weight_b[s] * x[layout.state_index_b[s]];
 }
 
-QpLayout make_layout(const MpcParams& params, int num_stages, int num_obstacles);
+// static_faces_per_stage: MpcProblem::static_faces_per_stage (0 without static obstacles).
+QpLayout make_layout(const MpcParams& params, int num_stages, int num_obstacles,
+                     int static_faces_per_stage);
 
 struct CondensedQp {
   QpLayout layout;
@@ -67,7 +82,7 @@ struct CondensedQp {
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kStateDim, kMaxInputVars> y, t;
 };
 
-// Preparation: cost (Gauss-Newton), input bounds, chance and state rows about lin.
+// Preparation: cost (Gauss-Newton), input bounds, chance, state, braking and static rows about lin.
 void condense(const MpcProblem& problem, const MpcParams& params, const Linearization& lin,
               CondensedQp* out);
 
@@ -91,7 +106,8 @@ enum class StateBoundRelaxation : unsigned char {
 // After embed_initial_state(): whether the free response (dU = 0) violates any state row.
 bool free_response_violates_state_rows(const CondensedQp& qp);
 
-// Feedback: dx0 = x0 - lin.x[0] (yaw wrapped); the FOV rows from the half-spaces in problem.
+// Feedback: dx0 = x0 - lin.x[0] (yaw wrapped) shifts the bounds of the rows condense() built;
+// the FOV rows from the half-spaces in problem.
 // With a relaxation other than Keep, the state bounds start from the layout's true limits and
 // the widened ones are written to problem->state_min / state_max (the merit function and later
 // SQP iterations of the step use them). braking[0..N] is the braking flight from x0, needed for

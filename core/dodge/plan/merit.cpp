@@ -5,9 +5,19 @@
 #include "dodge/plan/braking_constraint.hpp"
 #include "dodge/plan/chance_constraint.hpp"
 #include "dodge/plan/fov.hpp"
+#include "dodge/plan/static_constraint.hpp"
 #include "dodge/plan/stage_cost.hpp"
 
 namespace dodge::plan {
+
+double layout_objective(const MpcProblem& problem, const MpcParams& params,
+                        const QpLayout& layout, const StateVector* x, const InputVector* u,
+                        const double* slacks) {
+  if (!has_static_slack(layout))
+    return mpc_objective(problem, params, x, u, slacks, num_slacks(layout));
+  const int static_index = layout.slack_static - layout.slack_obstacle;
+  return mpc_objective(problem, params, x, u, slacks, static_index, slacks[static_index]);
+}
 
 MeritValue evaluate_merit(const MpcProblem& problem, const MpcParams& params,
                           const QpLayout& layout, const StateVector* x, const InputVector* u,
@@ -35,6 +45,10 @@ MeritValue evaluate_merit(const MpcProblem& problem, const MpcParams& params,
         b = std::fmax(b, -bc.h);
       }
     }
+    if (has_static_slack(layout)) {
+      double& st = out.slacks[layout.slack_static - layout.slack_obstacle];
+      st = std::fmax(st, -static_faces_margin(problem.static_faces[k], p));
+    }
     if (problem.fov_enabled)
       out.slacks[layout.num_obstacles] =
           std::fmax(out.slacks[layout.num_obstacles], -fov_margin(problem.fov, p));
@@ -44,7 +58,7 @@ MeritValue evaluate_merit(const MpcProblem& problem, const MpcParams& params,
                              std::fmax(0.0, v - problem.state_max[k][s]);
     }
   }
-  out.objective = mpc_objective(problem, params, x, u, out.slacks, slack_count);
+  out.objective = layout_objective(problem, params, layout, x, u, out.slacks);
   out.merit = out.objective + state_penalty * out.state_violation;
   return out;
 }

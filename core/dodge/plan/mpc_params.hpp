@@ -10,18 +10,21 @@
 namespace dodge::plan {
 
 // Condensed QP sizes. Variables: N x 4 input corrections, one slack per obstacle (shared by the
-// stages), one FOV slack (shared), one braking slack per obstacle (shared). Rows per stage:
-// 5 FOV planes, 1 chance row and 1 braking row (braking_constraint.hpp) per obstacle, 4
-// horizontal speed rows (speed_polygon.hpp), 1 vertical speed row and 3 position (altitude /
-// workspace box) rows.
+// stages), one FOV slack (shared), one braking slack per obstacle (shared), one static-obstacle
+// slack (shared). Rows per stage: 5 FOV planes, 1 chance row and 1 braking row
+// (braking_constraint.hpp) per obstacle, 4 horizontal speed rows (speed_polygon.hpp), 1 vertical
+// speed row, 3 position (altitude / workspace box) rows and up to 6 static-obstacle faces
+// (static_constraint.hpp).
 inline constexpr int kNumFovPlanes = 5;
 inline constexpr int kStateRowsPerStage = 8;
+inline constexpr int kMaxStaticFacesPerStage = 6;
 inline constexpr int kMaxInputVars = kMaxHorizon * kInputDim;                  // 100
-inline constexpr int kMaxQpVars = kMaxInputVars + 2 * kMaxMpcObstacles + 1;    // 117
-// Slacks: K chance, 1 FOV, K braking.
-inline constexpr int kMaxSlacks = 2 * kMaxMpcObstacles + 1;
+inline constexpr int kMaxQpVars = kMaxInputVars + 2 * kMaxMpcObstacles + 2;    // 118
+// Slacks: K chance, 1 FOV, K braking, 1 static.
+inline constexpr int kMaxSlacks = 2 * kMaxMpcObstacles + 2;
 inline constexpr int kMaxQpRows =
-    kMaxHorizon * (kNumFovPlanes + 2 * kMaxMpcObstacles + kStateRowsPerStage); // 725
+    kMaxHorizon * (kNumFovPlanes + 2 * kMaxMpcObstacles + kStateRowsPerStage +
+                   kMaxStaticFacesPerStage);                                   // 875
 
 // Cost weights. Every cost term is a weighted square of a residual: J = w r^2.
 struct MpcWeights {
@@ -92,6 +95,18 @@ struct BrakingParams {
   bool skip_coasting = true;
 };
 
+// Static obstacles (static_obstacle.hpp): the separating half-spaces of static_constraint.hpp,
+// one shared slack with its own exact penalty, larger than the chance / FOV slacks' because a
+// wall, unlike a walker's prediction, is where the map says it is.
+struct StaticObstacleParams {
+  bool enabled = true;
+  int faces_per_stage = 4;        // F <= kMaxStaticFacesPerStage: faces of each stage's region
+  double margin_m = 0.1;          // kept beyond the MAV radius r
+  double search_radius_m = 3.0;   // boxes farther from p_bar_k than this give no face
+  double slack_l1 = 1e4;          // exact penalty on the static slack, 1/m
+  double slack_quadratic = 1e3;   // its quadratic term, 1/m^2
+};
+
 struct MpcParams {
   int num_stages = kMaxHorizon;   // N <= kMaxHorizon
   double dt_s = 0.06;             // stage spacing
@@ -104,6 +119,7 @@ struct MpcParams {
   FovParams fov{};
   MpcWeights weights{};
   BrakingParams braking{};
+  StaticObstacleParams static_obstacles{};
   // Process noise W per stage (eq. 18), as standard deviations.
   double process_noise_p_m = 0.005;
   double process_noise_v_mps = 0.03;

@@ -2,10 +2,12 @@
 // The data one MPC step holds fixed while it iterates (paper §IV): the goal, the obstacles'
 // inflated ellipsoids and covariances per stage, the MAV's propagated position covariance
 // Sigma^k (eq. 18), the yaw reference psi_bar^k (eq. 17, erratum 4), the FOV half-spaces
-// (eq. 16) and the previous command (input-rate cost). The SQP linearises around a trajectory
+// (eq. 16), the static obstacles' faces per stage (static_constraint.hpp) and the previous
+// command (input-rate cost). The SQP linearises around a trajectory
 // and these stay constant, so the step solves one well-defined NLP.
 #include "dodge/plan/fov.hpp"
 #include "dodge/plan/mpc_params.hpp"
+#include "dodge/plan/static_constraint.hpp"
 #include "dodge/types.hpp"
 
 namespace dodge::plan {
@@ -33,6 +35,12 @@ struct MpcProblem {
   bool fov_enabled = false;
   FovHalfSpaces fov{};
   double chance_c = 0.0;             // erfinv(1 - 2 delta)
+  // Static obstacles: the boxes handed to prepare(), and per stage 1..N the faces of the free
+  // region about the linearisation point (static_constraint.hpp). The QP has
+  // static_faces_per_stage rows per stage: the most faces any stage has (0: no rows, no slack).
+  int num_static_boxes = 0;
+  int static_faces_per_stage = 0;
+  StaticFaces static_faces[kMaxHorizon + 1];
   // Velocity / workspace bounds per stage and state row (QpLayout::state_index), absolute. The
   // limits, except where the free response at the measured state already violates them: there
   // the first SQP iteration of the step widens them to it, and they stay so for the step.

@@ -88,4 +88,12 @@ double mpc_objective(const MpcProblem& problem, const MpcParams& params, const S
   return cost;
 }
 
+double mpc_objective(const MpcProblem& problem, const MpcParams& params, const StateVector* x,
+                     const InputVector* u, const double* slacks, int num_slacks,
+                     double static_slack) {
+  const StaticObstacleParams& st = params.static_obstacles;
+  return mpc_objective(problem, params, x, u, slacks, num_slacks) + st.slack_l1 * static_slack +
+         st.slack_quadratic * static_slack * static_slack;
+}
+
 }  // namespace dodge::plan

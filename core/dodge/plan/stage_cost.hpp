@@ -31,8 +31,13 @@ double stage_state_cost(const MpcProblem& problem, const MpcParams& params, int 
 InputVector input_weights(const MpcWeights& w);
 InputVector input_rate_weights(const MpcWeights& w);
 
-// The whole objective along a trajectory x[0..N] with inputs u[0..N-1] and slacks.
+// The whole objective along a trajectory x[0..N] with inputs u[0..N-1] and slacks (the chance,
+// FOV and braking slacks, at MpcWeights' slack weights).
 double mpc_objective(const MpcProblem& problem, const MpcParams& params, const StateVector* x,
                      const InputVector* u, const double* slacks, int num_slacks);
+// The same plus the static obstacles' slack at StaticObstacleParams' weights.
+double mpc_objective(const MpcProblem& problem, const MpcParams& params, const StateVector* x,
+                     const InputVector* u, const double* slacks, int num_slacks,
+                     double static_slack);
 
 }  // namespace dodge::plan

@@ -156,6 +156,15 @@ template <class V> void visit(V& v, plan::BrakingParams& b) {
   v("skip_coasting", b.skip_coasting);
 }
 
+template <class V> void visit(V& v, plan::StaticObstacleParams& s) {
+  v("enabled", s.enabled);
+  v("faces_per_stage", s.faces_per_stage);
+  v("margin_m", s.margin_m);
+  v("search_radius_m", s.search_radius_m);
+  v("slack_l1", s.slack_l1);
+  v("slack_quadratic", s.slack_quadratic);
+}
+
 template <class V> void visit(V& v, plan::MpcParams& p) {
   v("num_stages", p.num_stages);
   v("dt_s", p.dt_s);
@@ -178,6 +187,7 @@ template <class V> void visit(V& v, plan::MpcParams& p) {
   v.section("weights", p.weights);
   v.section("fov", p.fov);
   v.section("braking", p.braking);
+  v.section("static_obstacles", p.static_obstacles);
   v.section("limits", p.limits);
   v.section("model", p.model);
   v.section("workspace", p.workspace);

@@ -1,0 +1,103 @@
+#include "dodge/plan/static_constraint.hpp"
+
+#include <cmath>
+
+namespace dodge::plan {
+
+namespace {
+// Boxes touching the separating plane within this (round-off of n^T x) count as beyond it.
+constexpr double kPlaneTolerance_m = 1e-9;
+}  // namespace
+
+BoxClosestPoint box_closest_point(const StaticBox& box, const Vec3& p_w) {
+  BoxClosestPoint out;
+  const Vec3 q = p_w.cwiseMax(box.min_w).cwiseMin(box.max_w);
+  const Vec3 d = p_w - q;
+  const double distance = d.norm();
+  if (distance > 0.0) {
+    out.point_w = q;
+    out.outward_normal_w = d / distance;
+    out.distance_m = distance;
+    return out;
+  }
+  // Inside or on the surface: the nearest face, by depth below it (faces -x, +x, -y, +y, -z, +z).
+  int best_axis = 0;
+  bool best_upper = false;
+  double best_depth = INFINITY;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double below_lower = p_w[axis] - box.min_w[axis];
+    const double below_upper = box.max_w[axis] - p_w[axis];
+    if (below_lower < best_depth) {
+      best_depth = below_lower;
+      best_axis = axis;
+      best_upper = false;
+    }
+    if (below_upper < best_depth) {
+      best_depth = below_upper;
+      best_axis = axis;
+      best_upper = true;
+    }
+  }
+  out.point_w = p_w;
+  out.point_w[best_axis] = best_upper ? box.max_w[best_axis] : box.min_w[best_axis];
+  out.outward_normal_w = Vec3::Zero();
+  out.outward_normal_w[best_axis] = best_upper ? 1.0 : -1.0;
+  out.distance_m = -best_depth;
+  return out;
+}
+
+double static_faces_margin(const StaticFaces& faces, const Vec3& p_w) {
+  double margin = INFINITY;
+  for (int j = 0; j < faces.count; ++j)
+    margin = std::fmin(margin, static_face_margin(faces.face[j], p_w));
+  return margin;
+}
+
+bool box_beyond_plane(const StaticBox& box, const Vec3& normal_w, double threshold) {
+  // The box's lowest point along n is its corner with min where n > 0, max where n < 0.
+  double lowest = 0.0;
+  for (int i = 0; i < 3; ++i)
+    lowest += normal_w[i] * (normal_w[i] >= 0.0 ? box.min_w[i] : box.max_w[i]);
+  return lowest >= threshold - kPlaneTolerance_m;
+}
+
+StaticHalfSpace static_half_space(const BoxClosestPoint& closest, const Mat3& sigma_p_w,
+                                  double chance_c, double clearance_m) {
+  StaticHalfSpace face;
+  face.normal_w = -closest.outward_normal_w;
+  const double spread = std::sqrt(std::fmax(0.0, 2.0 * face.normal_w.dot(sigma_p_w * face.normal_w)));
+  face.offset_m = face.normal_w.dot(closest.point_w) - clearance_m - chance_c * spread;
+  return face;
+}
+
+StaticFaces static_free_region(const StaticBoxList& boxes, const Vec3& p_bar_w,
+                               const Mat3& sigma_p_w, double chance_c, double clearance_m,
+                               double search_radius_m, int max_faces) {
+  StaticFaces out;
+  const int n = boxes.size();
+  bool excluded[kMaxStaticBoxes];
+  double distance[kMaxStaticBoxes];
+  for (int i = 0; i < n; ++i) {
+    distance[i] = box_closest_point(boxes[i], p_bar_w).distance_m;
+    excluded[i] = !(distance[i] <= search_radius_m);
+  }
+  const int faces = max_faces < kMaxStaticFacesPerStage ? max_faces : kMaxStaticFacesPerStage;
+  while (out.count < faces) {
+    int nearest = -1;
+    for (int i = 0; i < n; ++i)
+      if (!excluded[i] && (nearest < 0 || distance[i] < distance[nearest])) nearest = i;
+    if (nearest < 0) break;
+    const BoxClosestPoint closest = box_closest_point(boxes[nearest], p_bar_w);
+    StaticHalfSpace face = static_half_space(closest, sigma_p_w, chance_c, clearance_m);
+    face.box_index = nearest;
+    face.box_id = boxes[nearest].id;
+    out.face[out.count++] = face;
+    excluded[nearest] = true;
+    const double threshold = face.normal_w.dot(closest.point_w);
+    for (int i = 0; i < n; ++i)
+      if (!excluded[i] && box_beyond_plane(boxes[i], face.normal_w, threshold)) excluded[i] = true;
+  }
+  return out;
+}
+
+}  // namespace dodge::plan

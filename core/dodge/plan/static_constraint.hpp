@@ -1,0 +1,71 @@
+#pragma once
+// Static obstacles (axis-aligned boxes in W, static_obstacle.hpp) as linear MPC rows: per stage k
+// a small convex free region around the linearisation point p_bar_k, in the style of the safe
+// flight corridors of Liu et al. 2017 ("Planning dynamically feasible trajectories for
+// quadrotors using safe flight corridors", decomp_util), bounded by separating half-spaces.
+//
+// One face: the box B nearest to p_bar, q its closest point to p_bar and n the unit direction
+// from p_bar toward B (q - p_bar normalised; p_bar inside or on B: minus the outward normal of
+// B's nearest face). B is convex and q its closest point, so all of B lies in n^T x >= n^T q.
+// The face keeps the MAV's ball of radius r (plus a margin) on the near side, with the MAV's
+// Gaussian position uncertainty Sigma_k handled as the moving obstacles' chance rows are:
+//   n^T p <= n^T q - (r + margin) - c sqrt(2 n^T Sigma_k n),   c = erfinv(1 - 2 delta)
+// which for a half-space is exact: P(n^T p > n^T q - (r + margin)) <= delta. p_bar itself
+// satisfies it whenever B is farther than (r + margin) plus the chance term, so a clear plan is
+// not cut. Every other box lying entirely in n^T x >= n^T q is separated by the same face and
+// excluded; the next face comes from the nearest box left, up to faces_per_stage faces.
+#include "dodge/plan/mpc_params.hpp"
+#include "dodge/static_obstacle.hpp"
+#include "dodge/types.hpp"
+
+namespace dodge::plan {
+
+struct BoxClosestPoint {
+  Vec3 point_w = Vec3::Zero();           // q: the point of the box nearest to p
+  // The box's outward unit normal at q toward p: (p - q)/|p - q| outside; inside or on the
+  // surface the outward normal of the nearest face (ties: the first of -x, +x, -y, +y, -z, +z).
+  Vec3 outward_normal_w = Vec3::UnitX();
+  double distance_m = 0.0;               // |p - q| outside, minus the depth below q inside
+};
+
+// Closest point of box to p_w (its surface point when p_w is inside).
+BoxClosestPoint box_closest_point(const StaticBox& box, const Vec3& p_w);
+
+// A half-space normal_w^T p <= offset_m.
+struct StaticHalfSpace {
+  Vec3 normal_w = Vec3::UnitX();
+  double offset_m = 0.0;
+  int box_index = -1;  // the box of the list the face was taken from
+  int box_id = -1;     // its StaticBox::id (warm start matching, logs)
+};
+
+// The faces of one stage's free region, in the order they were found (nearest box first).
+struct StaticFaces {
+  int count = 0;
+  StaticHalfSpace face[kMaxStaticFacesPerStage];
+};
+
+// offset_m - normal_w^T p: >= 0 on the free side.
+inline double static_face_margin(const StaticHalfSpace& face, const Vec3& p_w) {
+  return face.offset_m - face.normal_w.dot(p_w);
+}
+
+// min over the faces of static_face_margin (+infinity without faces).
+double static_faces_margin(const StaticFaces& faces, const Vec3& p_w);
+
+// True when every point of box lies in normal_w^T x >= threshold (up to 1e-9 m of round-off).
+bool box_beyond_plane(const StaticBox& box, const Vec3& normal_w, double threshold);
+
+// The face toward one box from the point closest was taken at (see the top of this file):
+// n = -closest.outward_normal_w, clearance_m = r + margin,
+// sigma_p_w the MAV's position covariance at the stage, chance_c = erfinv(1 - 2 delta).
+StaticHalfSpace static_half_space(const BoxClosestPoint& closest, const Mat3& sigma_p_w,
+                                  double chance_c, double clearance_m);
+
+// The free region around p_bar_w: up to max_faces faces, each from the nearest box (signed
+// distance, ties: the lower index) not yet excluded and within search_radius_m.
+StaticFaces static_free_region(const StaticBoxList& boxes, const Vec3& p_bar_w,
+                               const Mat3& sigma_p_w, double chance_c, double clearance_m,
+                               double search_radius_m, int max_faces);
+
+}  // namespace dodge::plan

@@ -1,0 +1,199 @@
+// Static obstacles as MPC faces (static_constraint.hpp): the closest point of a box, the
+// half-space toward it with the chance term, and the free region of several boxes.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+
+#include "dodge/math/erfinv.hpp"
+#include "dodge/plan/static_constraint.hpp"
+#include "plan_test_support.hpp"
+
+using namespace dodge;
+using namespace dodge::plan;
+
+namespace {
+StaticBox make_box(const Vec3& min_w, const Vec3& max_w, int id = 0) {
+  StaticBox b;
+  b.min_w = min_w;
+  b.max_w = max_w;
+  b.id = id;
+  return b;
+}
+// The box of the analytic cases: [0, 1] x [0, 2] x [0, 3].
+const StaticBox kBox = make_box(Vec3(0, 0, 0), Vec3(1, 2, 3));
+
+void check_closest(const Vec3& p, const Vec3& q, const Vec3& outward, double distance) {
+  const BoxClosestPoint c = box_closest_point(kBox, p);
+  CHECK(c.point_w.isApprox(q, 1e-15));
+  CHECK(c.outward_normal_w.isApprox(outward, 1e-15));
+  CHECK(c.distance_m == Approx(distance).margin(1e-15));
+}
+
+double chance_spread(const Vec3& n, const Mat3& sigma) { return std::sqrt(2.0 * n.dot(sigma * n)); }
+}  // namespace
+
+TEST_CASE("the closest point of a box, its outward normal and the signed distance", "[unit]") {
+  SECTION("beside each of the six faces") {
+    check_closest(Vec3(-0.5, 1.0, 1.5), Vec3(0.0, 1.0, 1.5), Vec3(-1, 0, 0), 0.5);
+    check_closest(Vec3(1.7, 1.0, 1.5), Vec3(1.0, 1.0, 1.5), Vec3(1, 0, 0), 0.7);
+    check_closest(Vec3(0.5, -0.25, 1.5), Vec3(0.5, 0.0, 1.5), Vec3(0, -1, 0), 0.25);
+    check_closest(Vec3(0.5, 3.0, 1.5), Vec3(0.5, 2.0, 1.5), Vec3(0, 1, 0), 1.0);
+    check_closest(Vec3(0.5, 1.0, -2.0), Vec3(0.5, 1.0, 0.0), Vec3(0, 0, -1), 2.0);
+    check_closest(Vec3(0.5, 1.0, 3.125), Vec3(0.5, 1.0, 3.0), Vec3(0, 0, 1), 0.125);
+  }
+  SECTION("at an edge: the direction from the edge") {
+    check_closest(Vec3(-0.3, -0.4, 1.5), Vec3(0.0, 0.0, 1.5), Vec3(-0.6, -0.8, 0.0), 0.5);
+  }
+  SECTION("at a corner: the direction from the corner") {
+    check_closest(Vec3(2.0, 4.0, 5.0), Vec3(1.0, 2.0, 3.0), Vec3(1.0, 2.0, 2.0) / 3.0, 3.0);
+  }
+  SECTION("inside: the nearest face, distance minus the depth") {
+    check_closest(Vec3(0.2, 1.0, 1.5), Vec3(0.0, 1.0, 1.5), Vec3(-1, 0, 0), -0.2);
+    check_closest(Vec3(0.5, 1.9, 1.5), Vec3(0.5, 2.0, 1.5), Vec3(0, 1, 0), -0.1);
+    check_closest(Vec3(0.5, 1.0, 2.75), Vec3(0.5, 1.0, 3.0), Vec3(0, 0, 1), -0.25);
+    // The centre of a cube face-ties: the first of -x, +x, -y, +y, -z, +z.
+    const StaticBox cube = make_box(Vec3(0, 0, 0), Vec3(2, 2, 2));
+    const BoxClosestPoint c = box_closest_point(cube, Vec3(1, 1, 1));
+    CHECK(c.outward_normal_w == Vec3(-1, 0, 0));
+    CHECK(c.point_w == Vec3(0, 1, 1));
+    CHECK(c.distance_m == -1.0);
+  }
+  SECTION("on the surface: distance 0 and the face's normal") {
+    check_closest(Vec3(1.0, 1.0, 1.5), Vec3(1.0, 1.0, 1.5), Vec3(1, 0, 0), 0.0);
+    check_closest(Vec3(0.5, 1.0, 0.0), Vec3(0.5, 1.0, 0.0), Vec3(0, 0, -1), 0.0);
+  }
+}
+
+TEST_CASE("the half-space toward one box: analytic values", "[unit]") {
+  // A wall 2 m ahead of p_bar, the MAV's position standard deviation 0.1 m in every axis.
+  const StaticBox wall = make_box(Vec3(2.0, -5.0, 0.0), Vec3(2.2, 5.0, 3.0), 7);
+  const Vec3 p_bar(0.0, 0.0, 1.5);
+  const Mat3 sigma = Mat3::Identity() * 0.01;
+  const double c = erfinv(1.0 - 2.0 * 0.03);
+  const double clearance = 0.4 + 0.1;
+  const StaticHalfSpace face =
+      static_half_space(box_closest_point(wall, p_bar), sigma, c, clearance);
+  const double offset = 2.0 - clearance - c * std::sqrt(2.0 * 0.01);
+  CHECK(face.normal_w == Vec3(1, 0, 0));
+  CHECK(face.offset_m == Approx(offset).epsilon(1e-15));
+  CHECK(static_face_margin(face, p_bar) == Approx(offset).epsilon(1e-15));
+  CHECK(static_face_margin(face, Vec3(1.4, 3.0, 0.2)) == Approx(offset - 1.4).epsilon(1e-14));
+
+  SECTION("the free region of a plan's stage: one face per separating plane") {
+    // A second wall segment behind the first (separated by its plane) and a pillar to the left.
+    StaticBoxList boxes;
+    boxes.push_back(wall);
+    boxes.push_back(make_box(Vec3(2.5, -1.0, 0.0), Vec3(3.0, 1.0, 3.0), 8));
+    boxes.push_back(make_box(Vec3(0.5, 1.0, 0.0), Vec3(1.0, 1.5, 3.0), 9));
+    boxes.push_back(make_box(Vec3(-9.0, 0.0, 0.0), Vec3(-8.0, 1.0, 3.0), 10));  // beyond 3 m
+    const StaticFaces region = static_free_region(boxes, p_bar, sigma, c, clearance, 3.0, 4);
+    REQUIRE(region.count == 2);
+    // Nearest first: the pillar (1.0 m to the left, its corner at (0.5, 1)), then the wall.
+    CHECK(region.face[0].box_id == 9);
+    CHECK(region.face[0].box_index == 2);
+    CHECK(region.face[0].normal_w.isApprox(Vec3(0.5, 1.0, 0.0).normalized(), 1e-15));
+    CHECK(region.face[1].box_id == 7);
+    CHECK(region.face[1].offset_m == Approx(offset).epsilon(1e-15));
+    CHECK(static_faces_margin(region, p_bar) ==
+          Approx(std::sqrt(1.25) - clearance - c * std::sqrt(0.02)).epsilon(1e-14));
+    SECTION("one face at most") {
+      const StaticFaces one = static_free_region(boxes, p_bar, sigma, c, clearance, 3.0, 1);
+      REQUIRE(one.count == 1);
+      CHECK(one.face[0].box_id == 9);
+    }
+    SECTION("no box within the search radius") {
+      CHECK(static_free_region(boxes, Vec3(0.0, 20.0, 1.5), sigma, c, clearance, 3.0, 4).count ==
+            0);
+    }
+  }
+}
+
+TEST_CASE("static faces keep the inflated boxes out and a clear p_bar in", "[property]") {
+  const int seed = GENERATE(range(1, 41));
+  std::mt19937_64 rng(static_cast<unsigned>(seed));
+  std::uniform_real_distribution<double> centre(-3.0, 3.0), size(0.05, 1.5), unit(0.0, 1.0);
+  std::uniform_int_distribution<int> box_count(1, 10), face_count(1, kMaxStaticFacesPerStage);
+  StaticBoxList boxes;
+  const int nb = box_count(rng);
+  for (int i = 0; i < nb; ++i) {
+    const Vec3 c(centre(rng), centre(rng), centre(rng));
+    const Vec3 h(size(rng), size(rng), size(rng));
+    boxes.push_back(make_box(c - h, c + h, 100 + i));
+  }
+  const Vec3 p_bar(centre(rng), centre(rng), centre(rng));
+  const Mat3 sigma = test::random_covariance(rng, 0.0, 0.2);
+  const double c = erfinv(1.0 - 2.0 * 0.03);
+  const double clearance = 0.5;
+  const double search = 3.0;
+  const int max_faces = face_count(rng);
+  const StaticFaces region = static_free_region(boxes, p_bar, sigma, c, clearance, search, max_faces);
+  REQUIRE(region.count <= max_faces);
+
+  // The separating plane of a face: n^T x = offset + clearance + c sqrt(2 n^T Sigma n).
+  auto plane = [&](const StaticHalfSpace& f) {
+    return f.offset_m + clearance + c * chance_spread(f.normal_w, sigma);
+  };
+  for (int j = 0; j < region.count; ++j) {
+    const StaticHalfSpace& f = region.face[j];
+    const StaticBox& b = boxes[f.box_index];
+    REQUIRE(f.normal_w.norm() == Approx(1.0).epsilon(1e-12));
+    // p_bar's margin is its distance less the clearance and the chance term.
+    const double d = box_closest_point(b, p_bar).distance_m;
+    REQUIRE(static_face_margin(f, p_bar) ==
+            Approx(d - clearance - c * chance_spread(f.normal_w, sigma)).margin(1e-12));
+    // Every point of the box inflated by the clearance is infeasible: sampled box points moved
+    // by anything shorter than the clearance, and the lowest corner moved straight toward p_bar.
+    for (int t = 0; t < 200; ++t) {
+      const Vec3 x = b.min_w + (b.max_w - b.min_w).cwiseProduct(Vec3(unit(rng), unit(rng), unit(rng)));
+      Vec3 v(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5);
+      v *= 0.999999 * clearance * unit(rng) / v.norm();
+      REQUIRE(static_face_margin(f, x + v) < 0.0);
+    }
+    const Vec3 lowest = box_closest_point(b, p_bar).point_w - 0.999999 * clearance * f.normal_w;
+    REQUIRE(static_face_margin(f, lowest) < 0.0);
+  }
+  // A box that gave no face was excluded by one: it lies beyond that face's plane. With fewer
+  // faces than allowed, every box within the search radius was either a face's or excluded.
+  if (region.count < max_faces)
+    for (int i = 0; i < boxes.size(); ++i) {
+      if (!(box_closest_point(boxes[i], p_bar).distance_m <= search)) continue;
+      bool separated = false;
+      for (int j = 0; j < region.count; ++j)
+        separated = separated || box_beyond_plane(boxes[i], region.face[j].normal_w, plane(region.face[j]));
+      REQUIRE(separated);
+    }
+  // A p_bar clear of every box by more than the clearance and the largest chance term is
+  // feasible for every face (no needless cut).
+  const double worst_spread = std::sqrt(2.0 * Eigen::SelfAdjointEigenSolver<Mat3>(sigma).eigenvalues().maxCoeff());
+  double nearest = INFINITY;
+  for (const StaticBox& b : boxes) nearest = std::fmin(nearest, box_closest_point(b, p_bar).distance_m);
+  if (nearest > clearance + c * worst_spread) REQUIRE(static_faces_margin(region, p_bar) > 0.0);
+}
+
+TEST_CASE("a clear p_bar is never cut: placed outside every inflated box", "[property]") {
+  const int seed = GENERATE(range(1, 21));
+  std::mt19937_64 rng(static_cast<unsigned>(1000 + seed));
+  std::uniform_real_distribution<double> centre(-4.0, 4.0), size(0.05, 1.0);
+  StaticBoxList boxes;
+  for (int i = 0; i < 12; ++i) {
+    const Vec3 c(centre(rng), centre(rng), 0.0);
+    const Vec3 h(size(rng), size(rng), 2.0);
+    boxes.push_back(make_box(c - h, c + h, i));
+  }
+  const Mat3 sigma = test::random_covariance(rng, 0.01, 0.1);
+  const double c = erfinv(1.0 - 2.0 * 0.03);
+  const double needed = 0.5 + c * std::sqrt(2.0 * Eigen::SelfAdjointEigenSolver<Mat3>(sigma).eigenvalues().maxCoeff());
+  // The first sampled point that is clear by more than needed (there is room at |x| <= 6).
+  std::uniform_real_distribution<double> where(-6.0, 6.0);
+  Vec3 p_bar = Vec3::Zero();
+  bool found = false;
+  for (int t = 0; t < 10000 && !found; ++t) {
+    p_bar = Vec3(where(rng), where(rng), 0.0);
+    double nearest = INFINITY;
+    for (const StaticBox& b : boxes) nearest = std::fmin(nearest, box_closest_point(b, p_bar).distance_m);
+    found = nearest > needed;
+  }
+  REQUIRE(found);
+  const StaticFaces region = static_free_region(boxes, p_bar, sigma, c, 0.5, 3.0, kMaxStaticFacesPerStage);
+  REQUIRE(static_faces_margin(region, p_bar) > 0.0);
+}

@@ -1,6 +1,7 @@
 // BM_MpcStep (preparation + feedback) and BM_MpcFeedback (feedback alone) with 0, 2 and 8
 // obstacles, replaying the inputs of an avoidance manoeuvre so the active set changes from step
-// to step (issue 6). Each benchmark replays the recorded sequence from a reset MPC, times every
+// to step (issue 6); BM_MpcStepStatic with 2 walkers and 6 static boxes (walls along the path,
+// a cabinet and a pillar in it: static_constraint.hpp's faces, issue 18). Each benchmark replays the recorded sequence from a reset MPC, times every
 // step (manual time) and reports the median, p99 and max per step and the mean QP iterations.
 #include <benchmark/benchmark.h>
 
@@ -12,6 +13,7 @@
 
 #include "dodge/plan/cc_mpc.hpp"
 #include "dodge/plan/discretization.hpp"
+#include "dodge/static_obstacle.hpp"
 
 namespace {
 
@@ -22,7 +24,29 @@ struct Recording {
   Goal goal;
   std::vector<MavState> states;
   std::vector<PredictedObstacleList> obstacles;
+  StaticBoxList statics;  // the same every step
 };
+
+StaticBox box(const Vec3& min_w, const Vec3& max_w, int id) {
+  StaticBox b;
+  b.min_w = min_w;
+  b.max_w = max_w;
+  b.id = id;
+  return b;
+}
+
+// A 4.4 m wide corridor along the path in two segments per side, a cabinet on the left at 3 m
+// and a pillar on the right at 6 m.
+StaticBoxList corridor_boxes() {
+  StaticBoxList boxes;
+  boxes.push_back(box(Vec3(3.0, 1.2, 0.0), Vec3(3.6, 2.0, 1.2), 0));
+  boxes.push_back(box(Vec3(6.0, -2.2, 0.0), Vec3(6.4, -1.6, 3.0), 1));
+  boxes.push_back(box(Vec3(-1.0, 2.0, 0.0), Vec3(4.0, 2.2, 3.0), 2));
+  boxes.push_back(box(Vec3(4.0, 2.0, 0.0), Vec3(10.0, 2.2, 3.0), 3));
+  boxes.push_back(box(Vec3(-1.0, -2.4, 0.0), Vec3(4.0, -2.2, 3.0), 4));
+  boxes.push_back(box(Vec3(4.0, -2.4, 0.0), Vec3(10.0, -2.2, 3.0), 5));
+  return boxes;
+}
 
 PredictedObstacle walker(int id, const Vec3& p, const Vec3& v, int n, double dt) {
   PredictedObstacle o;
@@ -42,10 +66,11 @@ PredictedObstacle walker(int id, const Vec3& p, const Vec3& v, int n, double dt)
 // Flies 8 m ahead past `count` walkers crossing the path (the first two cross at 1.2 m/s and
 // head-on; more are spread along the path) and records each step's inputs. The plant is the
 // model integrated at 1 kHz.
-Recording record(int count) {
+Recording record(int count, bool statics) {
   const MpcParams params;
   auto mpc = std::make_unique<CcMpc>(params);
   Recording rec;
+  if (statics) rec.statics = corridor_boxes();
   rec.goal.p_w = Vec3(8.0, 0.0, 1.5);
   const Vec3 p0[8] = {Vec3(4.0, -4.0, 0.85), Vec3(9.0, 0.1, 0.85), Vec3(2.5, 3.0, 0.85),
                       Vec3(6.0, -2.5, 0.85), Vec3(5.0, 2.0, 0.85),  Vec3(7.0, 3.5, 0.85),
@@ -65,14 +90,16 @@ Recording record(int count) {
     rec.states.push_back(s);
     rec.obstacles.push_back(obs);
     InputVector u;
-    mpc->step(s, rec.goal, obs, &u);
+    mpc->step(s, rec.goal, obs, rec.statics, &u);
     s.x = rk4_step(s.x, u, params.dt_s, 60, params.model);
   }
   return rec;
 }
 
-const Recording& recording(int count) {
-  static const Recording r0 = record(0), r2 = record(2), r8 = record(8);
+const Recording& recording(int count, bool statics) {
+  static const Recording r0 = record(0, false), r2 = record(2, false), r8 = record(8, false),
+                         r2s = record(2, true);
+  if (statics) return r2s;
   return count == 0 ? r0 : count == 2 ? r2 : r8;
 }
 
@@ -85,10 +112,10 @@ void report(benchmark::State& state, std::vector<double>& us, double qp_iteratio
   state.counters["qp_iter_mean"] = qp_iterations / static_cast<double>(steps);
 }
 
-template <bool kFeedbackOnly>
+template <bool kFeedbackOnly, bool kStatics = false>
 void run(benchmark::State& state) {
   const int count = static_cast<int>(state.range(0));
-  const Recording& rec = recording(count);
+  const Recording& rec = recording(count, kStatics);
   auto mpc = std::make_unique<CcMpc>(MpcParams{});
   std::vector<double> us;
   us.reserve(1 << 16);
@@ -103,7 +130,7 @@ void run(benchmark::State& state) {
     }
     const auto start = std::chrono::steady_clock::now();
     if (kFeedbackOnly) {
-      mpc->prepare(rec.states[i], rec.goal, rec.obstacles[i]);
+      mpc->prepare(rec.states[i], rec.goal, rec.obstacles[i], rec.statics);
       const auto fb = std::chrono::steady_clock::now();
       mpc->feedback(rec.states[i], &u);
       const auto end = std::chrono::steady_clock::now();
@@ -112,7 +139,7 @@ void run(benchmark::State& state) {
       us.push_back(1e6 * s);
       (void)start;
     } else {
-      mpc->step(rec.states[i], rec.goal, rec.obstacles[i], &u);
+      mpc->step(rec.states[i], rec.goal, rec.obstacles[i], rec.statics, &u);
       const auto end = std::chrono::steady_clock::now();
       const double s = std::chrono::duration<double>(end - start).count();
       state.SetIterationTime(s);
@@ -128,8 +155,10 @@ void run(benchmark::State& state) {
 
 void BM_MpcStep(benchmark::State& state) { run<false>(state); }
 void BM_MpcFeedback(benchmark::State& state) { run<true>(state); }
+void BM_MpcStepStatic(benchmark::State& state) { run<false, true>(state); }
 
 BENCHMARK(BM_MpcStep)->Arg(0)->Arg(2)->Arg(8)->UseManualTime()->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_MpcFeedback)->Arg(0)->Arg(2)->Arg(8)->UseManualTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MpcStepStatic)->Arg(2)->UseManualTime()->Unit(benchmark::kMicrosecond);
 
 }  // namespace

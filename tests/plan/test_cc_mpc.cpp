@@ -13,6 +13,7 @@
 #include "dodge/plan/fov.hpp"
 #include "dodge/plan/merit.hpp"
 #include "dodge/plan/stage_cost.hpp"
+#include "dodge/plan/static_constraint.hpp"
 #include "dodge/plan/speed_polygon.hpp"
 #include "plan_test_support.hpp"
 #include "support/allocation_counter.hpp"
@@ -406,4 +407,159 @@ TEST_CASE("the merit is the objective at the smallest feasible slacks plus nu ti
   CHECK(m.state_violation == Approx(violation).epsilon(1e-9));
   CHECK(m.objective == Approx(mpc_objective(pb, p, x, us, m.slacks, 2)).epsilon(1e-14));
   CHECK(m.merit == Approx(m.objective + nu * violation).epsilon(1e-14));
+}
+
+namespace {
+// A goal 8 m ahead and 2 m to the right, and a wall across the straight path to it (x 3 to
+// 3.3 m, y -1 to 3 m, floor to above the ceiling): the way is around the wall's y = -1 end.
+Goal goal_beyond_wall() {
+  Goal g;
+  g.p_w = Vec3(8.0, -2.0, 1.5);
+  return g;
+}
+StaticBoxList wall_across_path() {
+  StaticBox wall;
+  wall.min_w = Vec3(3.0, -1.0, 0.0);
+  wall.max_w = Vec3(3.3, 3.0, 3.5);
+  wall.id = 42;
+  StaticBoxList boxes;
+  boxes.push_back(wall);
+  return boxes;
+}
+// Flies `steps` steps from hover at (0, 0, 1.5) toward goal_beyond_wall() with statics and no
+// moving obstacles; calls check(step, mpc, state) after each.
+template <typename Check>
+void fly_with_statics(CcMpc& mpc, const StaticBoxList& statics, int steps, Check&& check) {
+  const MpcParams& p = mpc.params();
+  MavState s = test::hover_state(Vec3(0.0, 0.0, 1.5));
+  for (int i = 0; i < steps; ++i) {
+    s.t_s = i * p.dt_s;
+    InputVector u;
+    mpc.step(s, goal_beyond_wall(), {}, statics, &u);
+    check(i, mpc, s);
+    s.x = rk4_step(s.x, u, p.dt_s, 6, p.model);
+  }
+}
+}  // namespace
+
+TEST_CASE("a wall between start and goal: every planned ball stays out of it", "[plan]") {
+  auto mpc = std::make_unique<CcMpc>();
+  const MpcParams& p = mpc->params();
+  const StaticBoxList statics = wall_across_path();
+  const double r = p.mav_radius_m;
+  double closest_flown = INFINITY, worst_static_slack = 0.0;
+  MavState last;
+  fly_with_statics(*mpc, statics, 250, [&](int, const CcMpc& m, const MavState& s) {
+    const MpcInfo& info = m.info();
+    REQUIRE(info.status == Status::Ok);
+    REQUIRE(info.num_static_boxes == 1);
+    REQUIRE(info.qp_variables == 4 * 25 + 1 + (info.num_static_faces > 0 ? 1 : 0));  // FOV, static
+    REQUIRE(info.static_slack >= 0.0);
+    worst_static_slack = std::fmax(worst_static_slack, info.static_slack);
+    // One box: each stage's face is its separating plane, so the ball's distance to the wall is
+    // at least r + margin plus the face margin on the plan (min_static_margin, which the
+    // linearisation of the dynamics and the slack may make negative).
+    for (int k = 1; k <= m.plan().num_stages; ++k) {
+      const double d = box_closest_point(statics[0], m.plan().x[k].segment<3>(kPx)).distance_m;
+      if (m.problem().static_faces[k].count > 0)
+        REQUIRE(d >= r + p.static_obstacles.margin_m + std::fmin(0.0, info.min_static_margin) - 1e-9);
+    }
+    REQUIRE(info.min_static_margin >= -0.05);
+    closest_flown = std::fmin(closest_flown, box_closest_point(statics[0], s.x.segment<3>(kPx)).distance_m);
+    last = s;
+  });
+  // The flown MAV kept its ball out of the wall and got past it toward the goal.
+  CHECK(closest_flown >= r);
+  CHECK(last.x[kPx] > 3.3 + r);
+  CHECK((last.x.segment<3>(kPx) - goal_beyond_wall().p_w).norm() < 1.0);
+  CHECK(worst_static_slack < 0.05);
+}
+
+TEST_CASE("without static faces the MPC is bit-identical to the one without statics", "[plan]") {
+  MpcParams params;
+  StaticBoxList statics;
+  SECTION("static obstacles disabled, a wall in the way") {
+    params.static_obstacles.enabled = false;
+    statics = wall_across_path();
+  }
+  SECTION("every box beyond the search radius of every stage") {
+    StaticBox far;
+    far.min_w = Vec3(4.0, 6.0, 0.0);
+    far.max_w = Vec3(5.0, 7.0, 3.0);
+    statics.push_back(far);
+  }
+  auto with = std::make_unique<CcMpc>(params);
+  auto without = std::make_unique<CcMpc>(params);
+  MavState s = test::hover_state(Vec3(0.0, 0.0, 1.5));
+  for (int i = 0; i < 60; ++i) {
+    s.t_s = i * params.dt_s;
+    const PredictedObstacleList obs = crossing_walker(params, s.t_s);
+    InputVector u_with, u_without;
+    REQUIRE(with->step(s, goal_ahead(), obs, statics, &u_with) == Status::Ok);
+    REQUIRE(without->step(s, goal_ahead(), obs, &u_without) == Status::Ok);
+    REQUIRE(with->info().num_static_faces == 0);
+    REQUIRE(with->info().qp_rows == without->info().qp_rows);
+    REQUIRE(u_with == u_without);
+    for (int k = 0; k <= params.num_stages; ++k) REQUIRE(with->plan().x[k] == without->plan().x[k]);
+    REQUIRE(with->info().objective == without->info().objective);
+    s.x = rk4_step(s.x, u_with, params.dt_s, 6, params.model);
+  }
+}
+
+TEST_CASE("static faces: no allocation, invalid boxes rejected with no change", "[plan]") {
+  auto mpc = std::make_unique<CcMpc>();
+  const MpcParams& p = mpc->params();
+  StaticBoxList statics = wall_across_path();
+  StaticBox cabinet;
+  cabinet.min_w = Vec3(1.0, 1.2, 0.0);
+  cabinet.max_w = Vec3(1.6, 1.8, 1.2);
+  statics.push_back(cabinet);
+  const Goal g = goal_ahead();
+  MavState s = test::hover_state(Vec3(0.0, 0.0, 1.5));
+  int failures = 0;
+  REQUIRE_NO_ALLOCATIONS({
+    for (int i = 0; i < 100; ++i) {
+      s.t_s = i * p.dt_s;
+      InputVector u;
+      if (mpc->prepare(s, g, {}, statics) != Status::Ok) ++failures;
+      if (mpc->feedback(s, &u) != Status::Ok) ++failures;
+      s.x = rk4_step(s.x, u, p.dt_s, 6, p.model);
+    }
+  });
+  REQUIRE(failures == 0);
+  REQUIRE(mpc->info().num_static_faces > 0);
+
+  const MpcPlan plan = mpc->plan();
+  const MpcProblem problem = mpc->problem();
+  StaticBoxList bad = statics;
+  SECTION("a NaN corner") { bad[1].max_w.y() = std::numeric_limits<double>::quiet_NaN(); }
+  SECTION("an infinite corner") { bad[0].min_w.x() = -std::numeric_limits<double>::infinity(); }
+  SECTION("min above max") { bad[1].min_w.z() = 1.3; }
+  REQUIRE(validate_static_boxes(bad) == Status::InvalidInput);
+  REQUIRE(mpc->prepare(s, g, {}, bad) == Status::InvalidInput);
+  for (int k = 0; k <= p.num_stages; ++k) {
+    REQUIRE(mpc->plan().x[k] == plan.x[k]);
+    REQUIRE(mpc->problem().static_faces[k].count == problem.static_faces[k].count);
+    for (int j = 0; j < problem.static_faces[k].count; ++j)
+      REQUIRE(mpc->problem().static_faces[k].face[j].offset_m ==
+              problem.static_faces[k].face[j].offset_m);
+  }
+  InputVector u;
+  REQUIRE(mpc->feedback(s, &u) == Status::InvalidInput);
+  REQUIRE(mpc->info().fallback_kind == FallbackKind::ShiftedPlan);
+  REQUIRE(command_within_bounds(u, p.limits));
+}
+
+TEST_CASE("static obstacle parameters out of range are rejected", "[plan]") {
+  MpcParams p;
+  REQUIRE(validate(p) == Status::Ok);
+  SECTION("no faces") { p.static_obstacles.faces_per_stage = 0; }
+  SECTION("more faces than the capacity") {
+    p.static_obstacles.faces_per_stage = kMaxStaticFacesPerStage + 1;
+  }
+  SECTION("a negative margin") { p.static_obstacles.margin_m = -0.1; }
+  SECTION("a zero search radius") { p.static_obstacles.search_radius_m = 0.0; }
+  SECTION("a NaN L1 weight") { p.static_obstacles.slack_l1 = std::nan(""); }
+  SECTION("a zero quadratic weight") { p.static_obstacles.slack_quadratic = 0.0; }
+  REQUIRE(validate(p) == Status::InvalidInput);
 }

@@ -1,5 +1,6 @@
 // Static obstacles as MPC faces (static_constraint.hpp): the closest point of a box, the
 // half-space toward it with the chance term, and the free region of several boxes.
+#include <Eigen/Eigenvalues>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>

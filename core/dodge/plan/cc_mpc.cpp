@@ -28,6 +28,9 @@ const char* to_string(FallbackKind kind) {
 }
 
 namespace {
+// The statics of the overloads without them, built once rather than 14 kB per call.
+const StaticBoxList kNoStaticBoxes{};
+
 bool positive_finite(double v) { return std::isfinite(v) && v > 0.0; }
 bool nonnegative_finite(double v) { return std::isfinite(v) && v >= 0.0; }
 
@@ -236,7 +239,7 @@ void CcMpc::setup_problem(const MavState& latest, const Goal& goal,
 
 Status CcMpc::prepare(const MavState& latest, const Goal& goal,
                       const PredictedObstacleList& obstacles) {
-  return prepare(latest, goal, obstacles, StaticBoxList{});
+  return prepare(latest, goal, obstacles, kNoStaticBoxes);
 }
 
 Status CcMpc::prepare(const MavState& latest, const Goal& goal,
@@ -554,7 +557,7 @@ Status CcMpc::feedback(const MavState& state, InputVector* command) {
 
 Status CcMpc::step(const MavState& state, const Goal& goal,
                    const PredictedObstacleList& obstacles, InputVector* command) {
-  return step(state, goal, obstacles, StaticBoxList{}, command);
+  return step(state, goal, obstacles, kNoStaticBoxes, command);
 }
 
 Status CcMpc::step(const MavState& state, const Goal& goal,

@@ -103,13 +103,15 @@ const Recording& recording(int count, bool statics) {
   return count == 0 ? r0 : count == 2 ? r2 : r8;
 }
 
-void report(benchmark::State& state, std::vector<double>& us, double qp_iterations, long steps) {
+void report(benchmark::State& state, std::vector<double>& us, double qp_iterations,
+            double static_faces, long steps) {
   std::sort(us.begin(), us.end());
   if (us.empty()) return;
   state.counters["median_us"] = us[us.size() / 2];
   state.counters["p99_us"] = us[std::min(us.size() - 1, static_cast<std::size_t>(0.99 * us.size()))];
   state.counters["max_us"] = us.back();
   state.counters["qp_iter_mean"] = qp_iterations / static_cast<double>(steps);
+  if (static_faces > 0.0) state.counters["static_faces_mean"] = static_faces / static_cast<double>(steps);
 }
 
 template <bool kFeedbackOnly, bool kStatics = false>
@@ -119,7 +121,7 @@ void run(benchmark::State& state) {
   auto mpc = std::make_unique<CcMpc>(MpcParams{});
   std::vector<double> us;
   us.reserve(1 << 16);
-  double qp_iterations = 0.0;
+  double qp_iterations = 0.0, static_faces = 0.0;
   long steps = 0;
   std::size_t i = 0;
   InputVector u;
@@ -147,10 +149,11 @@ void run(benchmark::State& state) {
     }
     benchmark::DoNotOptimize(u);
     qp_iterations += mpc->info().qp_iterations;
+    static_faces += mpc->info().num_static_faces;
     ++steps;
     ++i;
   }
-  report(state, us, qp_iterations, steps);
+  report(state, us, qp_iterations, static_faces, steps);
 }
 
 void BM_MpcStep(benchmark::State& state) { run<false>(state); }

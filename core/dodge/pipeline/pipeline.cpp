@@ -127,8 +127,11 @@ Status Pipeline::on_control(double t_s, const MavState& state, const Goal& goal,
   } else {
     mav_path_.push_back(all_finite(state.x) ? Vec3(state.x.segment<3>(kPx)) : Vec3::Zero());
   }
+  // With the map on, static tracks reach the MPC as its boxes: the K slots go to the movers.
+  const RelevantTracks which =
+      params_.map.enabled ? RelevantTracks::DynamicOnly : RelevantTracks::All;
   info_.select_status = tracker_.select_relevant(t_s, mp.num_stages, mp.dt_s, mav_path_,
-                                                 params_.tracker.num_relevant, obstacles_);
+                                                 params_.tracker.num_relevant, obstacles_, which);
   if (info_.select_status != Status::Ok) obstacles_.clear();
   info_.num_obstacles = obstacles_.size();
   if (params_.map.enabled) {
@@ -138,7 +141,7 @@ Status Pipeline::on_control(double t_s, const MavState& state, const Goal& goal,
     if (info_.statics_status == Status::InvalidInput) statics_.clear();
     info_.num_static_boxes = statics_.size();
   }
-  const Status s = mpc_.step(state, goal, obstacles_, &command_);
+  const Status s = mpc_.step(state, goal, obstacles_, statics_, &command_);
   *command = command_;
   return info_.control_status = s;
 }

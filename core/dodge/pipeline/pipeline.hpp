@@ -9,8 +9,9 @@
 // on_depth: detections (UDepthDetector::detect) and tracks (Tracker::update) from one frame and
 // the camera pose it was taken at, then the static map (StaticMap::update: structure
 // footprints from the U-map and the static tracks) when params().map.enabled. on_control: the K most relevant tracks predicted over the
-// horizon from time t (Tracker::select_relevant, ranked against the last plan), the map's boxes
-// within map.query_radius_m of the MAV (StaticMap::boxes_near), one MPC step,
+// horizon from time t (Tracker::select_relevant, ranked against the last plan; only the
+// Dynamic ones when the map is enabled, the static ones being in it), the map's boxes within
+// map.query_radius_m of the MAV (StaticMap::boxes_near), one MPC step avoiding both,
 // the command and the plan. No clocks, threads or allocation; identical calls give
 // bit-identical results. The command is always finite and within the input bounds, whatever
 // the status.

@@ -127,11 +127,13 @@ Status Pipeline::on_control(double t_s, const MavState& state, const Goal& goal,
   } else {
     mav_path_.push_back(all_finite(state.x) ? Vec3(state.x.segment<3>(kPx)) : Vec3::Zero());
   }
-  // With the map on, static tracks reach the MPC as its boxes: the K slots go to the movers.
+  // With the map on, settled static tracks reach the MPC as its boxes: the K slots go to the
+  // movers (and to static tracks too young for the map).
   const RelevantTracks which =
       params_.map.enabled ? RelevantTracks::DynamicOnly : RelevantTracks::All;
   info_.select_status = tracker_.select_relevant(t_s, mp.num_stages, mp.dt_s, mav_path_,
-                                                 params_.tracker.num_relevant, obstacles_, which);
+                                                 params_.tracker.num_relevant, obstacles_, which,
+                                                 params_.map.track_min_static_age_s);
   if (info_.select_status != Status::Ok) obstacles_.clear();
   info_.num_obstacles = obstacles_.size();
   if (params_.map.enabled) {

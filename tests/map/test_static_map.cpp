@@ -99,7 +99,7 @@ TEST_CASE("static map: a cell is reported after min_hits frames and merges its z
   REQUIRE(boxes.size() == 1);
   CHECK(boxes[0].min_w.x() <= 2.0);
   CHECK(boxes[0].max_w.x() > 2.0);
-  CHECK(boxes[0].max_w.x() - boxes[0].min_w.x() == Approx(0.15));
+  CHECK(boxes[0].max_w.x() - boxes[0].min_w.x() == Approx(rig.map->params().cell_size_m));
   CHECK(boxes[0].min_w.z() == Approx(0.2));
   CHECK(boxes[0].max_w.z() == Approx(1.6));
 
@@ -139,9 +139,10 @@ TEST_CASE("static map: a static track's yawed footprint is rasterised by cell ce
     CHECK(c.z_min_m == Approx(0.0));
     CHECK(c.z_max_m == Approx(1.0));
   }
-  // 0.36 m² of footprint in 0.0225 m² cells: about 16.
-  CHECK(cells >= 10);
-  CHECK(cells <= 24);
+  // 0.36 m² of footprint: about 0.36 / s² cells, give or take the cells the edge cuts.
+  const double expected = 0.36 / (s * s);
+  CHECK(cells >= 0.6 * expected);
+  CHECK(cells <= 1.5 * expected);
   CHECK(map.info().num_track_cells == cells);
 }
 

@@ -65,6 +65,43 @@ StaticBox StaticMap::box_of(const StaticCell& cell, int slot) const {
   return box;
 }
 
+int StaticMap::slab_of(double z_m) const {
+  const double k = std::floor((z_m - params_.slab_floor_m) / params_.slab_height_m);
+  if (!(k > 0.0)) return 0;
+  return k >= kStaticMapSlabs - 1 ? kStaticMapSlabs - 1 : static_cast<int>(k);
+}
+
+std::uint16_t StaticMap::slab_mask(double z_lo_m, double z_hi_m) const {
+  const int lo = slab_of(std::fmin(z_lo_m, z_hi_m)), hi = slab_of(std::fmax(z_lo_m, z_hi_m));
+  std::uint16_t mask = 0;
+  for (int k = lo; k <= hi; ++k) mask = static_cast<std::uint16_t>(mask | (1u << k));
+  return mask;
+}
+
+int StaticMap::slab_boxes_of(const StaticCell& cell, int slot, StaticBox* out,
+                             int max_boxes) const {
+  int count = 0;
+  const double h = params_.slab_height_m, floor_m = params_.slab_floor_m;
+  for (int k = 0; k < kStaticMapSlabs && count < max_boxes;) {
+    if (!(cell.slabs & (1u << k))) {
+      ++k;
+      continue;
+    }
+    int end = k;
+    while (end + 1 < kStaticMapSlabs && (cell.slabs & (1u << (end + 1)))) ++end;
+    StaticBox box = box_of(cell, slot);
+    // The run's heights; the first and last slab reach as low / high as the cell was seen.
+    const double run_lo = k == 0 ? cell.z_min_m : floor_m + k * h;
+    const double run_hi = end == kStaticMapSlabs - 1 ? cell.z_max_m : floor_m + (end + 1) * h;
+    box.min_w.z() = std::fmax(cell.z_min_m, run_lo);
+    box.max_w.z() = std::fmin(cell.z_max_m, run_hi);
+    if (box.max_w.z() < box.min_w.z()) box.max_w.z() = box.min_w.z();
+    out[count++] = box;
+    k = end + 1;
+  }
+  return count;
+}
+
 double StaticMap::centre_distance_m(std::int32_t ix, std::int32_t iy, const Vec3& p_w) const {
   const double s = params_.cell_size_m;
   return std::hypot((ix + 0.5) * s - p_w.x(), (iy + 0.5) * s - p_w.y());
@@ -112,9 +149,8 @@ Status StaticMap::update(const DepthImageView& frame, const CameraIntrinsics& in
   t_s_ = pose.t_s;
   ++frame_;
 
-  find_returns(u_map);
   forget_and_clear(frame, intrinsics, u_map, bins, pose);
-  insert_structures(intrinsics, u_map, bins, detections, pose);
+  insert_structures(intrinsics, frame.height, u_map, bins, detections, pose);
   insert_static_tracks(tracks, pose);
 
   for (int i = 0; i < slot_count(); ++i) {
@@ -123,17 +159,6 @@ Status StaticMap::update(const DepthImageView& frame, const CameraIntrinsics& in
     if (reported(cells_[i])) ++info_.num_reported;
   }
   return info_.status = info_.num_rejected > 0 ? Status::CapacityExceeded : Status::Ok;
-}
-
-void StaticMap::find_returns(const UDepthMap& u_map) {
-  for (int c = 0; c < u_map.columns(); ++c) {
-    nearest_return_bin_[c] = -1;
-    for (int b = 0; b < u_map.bins(); ++b)
-      if (u_map.count(c, b) >= params_.min_return_pixels) {
-        nearest_return_bin_[c] = b;
-        break;
-      }
-  }
 }
 
 bool StaticMap::seen_through(const StaticCell& cell, const DepthImageView& frame,
@@ -148,11 +173,6 @@ bool StaticMap::seen_through(const StaticCell& cell, const DepthImageView& frame
   const long u_px = std::lround(u);
   if (!(u_px >= 0 && u_px < frame.width)) return false;  // outside the image's columns
   const int col = static_cast<int>(u_px) / u_map.column_group();
-  const int nearest = nearest_return_bin_[col];
-  if (nearest < 0) return false;  // no data is not free space
-  // The cell's far side (its half diagonal beyond the centre) in front of the return.
-  const double far_side_m = mid_b.x() + 0.5 * std::sqrt(2.0) * s;
-  if (!(far_side_m + params_.clear_margin_m < bins.lower_m(nearest))) return false;
   // The cell's rows of this column: its top and bottom through the camera.
   const Vec3 top_b = r_bw * (Vec3(x_w, y_w, cell.z_max_m) - pose.p_w);
   const Vec3 bottom_b = r_bw * (Vec3(x_w, y_w, cell.z_min_m) - pose.p_w);
@@ -163,17 +183,29 @@ bool StaticMap::seen_through(const StaticCell& cell, const DepthImageView& frame
   if (!(v_hi >= -0.5 && v_lo <= frame.height - 0.5)) return false;  // above or below the view
   const int row_first = std::max(0, static_cast<int>(std::lround(v_lo)));
   const int row_last = std::min(frame.height - 1, static_cast<int>(std::lround(v_hi)));
-  // Pixels with a bin in those rows lie beyond the return, hence beyond the cell: it was seen
-  // through at its own height, not only above or below it.
+  // Seen through at its own height: in those rows of the column, pixels with data beyond the
+  // cell's far side (its half diagonal beyond the centre) by clear_margin_m, also beyond the
+  // detector's range (they still prove the ray free), and no obstacle pixel (one the U-map
+  // counted: in range, not ground) at or before it. No data is not free space.
+  const double far_side_m = mid_b.x() + 0.5 * std::sqrt(2.0) * s + params_.clear_margin_m;
+  const double limit_mm = far_side_m * 1000.0;
   const int u_first = u_map.first_u(col), u_last = u_map.last_u(col);
   const int no_bin = u_map.bins();
-  int through = 0;
+  int beyond = 0, nearer = 0;
   for (int v = row_first; v <= row_last; ++v) {
-    const std::uint8_t* row = u_map.pixel_bins_row(v);
-    for (int uu = u_first; uu <= u_last; ++uu)
-      if (row[uu] < no_bin && ++through >= params_.min_return_pixels) return true;
+    const std::uint16_t* row = frame.data + static_cast<long>(v) * frame.stride;
+    const std::uint8_t* row_bins = u_map.pixel_bins_row(v);
+    for (int uu = u_first; uu <= u_last; ++uu) {
+      const std::uint16_t d = row[uu];
+      if (d == 0) continue;
+      if (d > limit_mm) {
+        ++beyond;
+      } else if (row_bins[uu] < no_bin && ++nearer >= params_.min_return_pixels) {
+        return false;
+      }
+    }
   }
-  return false;
+  return beyond >= params_.min_return_pixels;
 }
 
 void StaticMap::forget_and_clear(const DepthImageView& frame, const CameraIntrinsics& k,
@@ -192,7 +224,7 @@ void StaticMap::forget_and_clear(const DepthImageView& frame, const CameraIntrin
 }
 
 void StaticMap::observe(double x_w, double y_w, double z_lo_m, double z_hi_m,
-                        const Vec3& mav_p_w) {
+                        std::uint16_t slabs, const Vec3& mav_p_w) {
   const double s = params_.cell_size_m;
   const auto ix = static_cast<std::int32_t>(std::floor(x_w / s));
   const auto iy = static_cast<std::int32_t>(std::floor(y_w / s));
@@ -212,10 +244,12 @@ void StaticMap::observe(double x_w, double y_w, double z_lo_m, double z_hi_m,
     cell.iy = iy;
     cell.z_min_m = z_lo_m;
     cell.z_max_m = z_hi_m;
+    cell.slabs = slabs;
     ++info_.num_new;
   } else {
     cell.z_min_m = std::fmin(cell.z_min_m, z_lo_m);
     cell.z_max_m = std::fmax(cell.z_max_m, z_hi_m);
+    cell.slabs = static_cast<std::uint16_t>(cell.slabs | slabs);
   }
   cell.last_seen_t_s = t_s_;
   if (cell.last_hit_frame != frame_) {
@@ -224,7 +258,8 @@ void StaticMap::observe(double x_w, double y_w, double z_lo_m, double z_hi_m,
   }
 }
 
-void StaticMap::insert_structures(const CameraIntrinsics& k, const UDepthMap& u_map,
+void StaticMap::insert_structures(const CameraIntrinsics& k, int image_height,
+                                  const UDepthMap& u_map,
                                   const DepthBins& bins, const DetectionList& detections,
                                   const PoseEstimate& pose) {
   const Mat3 r_wb = pose.q_wb.toRotationMatrix();
@@ -237,16 +272,66 @@ void StaticMap::insert_structures(const CameraIntrinsics& k, const UDepthMap& u_
     const int col_last = std::min(u_map.columns() - 1, d.u_right / group);
     for (int c = col_first; c <= col_last; ++c) {
       const double u_centre = 0.5 * (u_map.first_u(c) + u_map.last_u(c));
+      bool slabs_counted = false;
       for (int b = 0; b < u_map.bins(); ++b) {
         const double depth_m = bins.center_m(b);
         if (depth_m < d.d_top_m || depth_m > d.d_bottom_m || !u_map.is_poi(c, b)) continue;
+        if (!slabs_counted) {
+          column_bin_slabs(u_map, bins, k, pose, c, image_height);
+          slabs_counted = true;
+        }
         // y_B = -(u - cx) d / fx; the height of the detection's centre (the footprint only
         // needs x, y; z moves them only through roll and pitch).
         const Vec3 p_b(depth_m, -(u_centre - k.cx) * depth_m / k.fx, d.p_b.z());
         const Vec3 p_w = pose.p_w + r_wb * p_b;
-        observe(p_w.x(), p_w.y(), z_lo, z_hi, pose.p_w);
+        // The cell's own heights: the slabs this column's pixels of this bin fell in, so a
+        // lintel over a door or a shelf's top does not close the space below it. The
+        // detection's box where no slab has enough pixels.
+        std::uint16_t slabs = 0;
+        int lo = kStaticMapSlabs, hi = -1;
+        for (int s = 0; s < kStaticMapSlabs; ++s)
+          if (bin_slab_pixels_[b][s] >= params_.min_slab_pixels) {
+            slabs = static_cast<std::uint16_t>(slabs | (1u << s));
+            lo = std::min(lo, s);
+            hi = std::max(hi, s);
+          }
+        double cell_lo = z_lo, cell_hi = z_hi;
+        if (slabs == 0) {
+          slabs = slab_mask(z_lo, z_hi);
+        } else {
+          // The slabs' own extent: a structure's box height is no better than its slabs.
+          const double h = params_.slab_height_m, floor_m = params_.slab_floor_m;
+          cell_lo = floor_m + lo * h;
+          cell_hi = floor_m + (hi + 1) * h;
+        }
+        observe(p_w.x(), p_w.y(), cell_lo, cell_hi, slabs, pose.p_w);
         ++info_.num_structure_points;
       }
+    }
+  }
+}
+
+void StaticMap::column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
+                                 const CameraIntrinsics& k, const PoseEstimate& pose, int col,
+                                 int image_height) {
+  const int n_bins = u_map.bins();
+  for (int b = 0; b < n_bins; ++b)
+    for (int s = 0; s < kStaticMapSlabs; ++s) bin_slab_pixels_[b][s] = 0;
+  // z_W of a pixel at row v and depth d: p_z + R_20 d + R_21 y_B + R_22 z_B with
+  // z_B = -(v - cy) d / fy (eq. 3), y_B at the column's centre.
+  const Mat3 r_wb = pose.q_wb.toRotationMatrix();
+  const int u_first = u_map.first_u(col), u_last = u_map.last_u(col);
+  const double u_centre = 0.5 * (u_first + u_last);
+  for (int v = 0; v < image_height; ++v) {
+    const std::uint8_t* row = u_map.pixel_bins_row(v);
+    for (int u = u_first; u <= u_last; ++u) {
+      const int b = row[u];
+      if (b >= n_bins) continue;
+      const double d = bins.center_m(b);
+      const double y_b = -(u_centre - k.cx) * d / k.fx, z_b = -(v - k.cy) * d / k.fy;
+      const double z_w = pose.p_w.z() + r_wb(2, 0) * d + r_wb(2, 1) * y_b + r_wb(2, 2) * z_b;
+      std::uint16_t& n = bin_slab_pixels_[b][slab_of(z_w)];
+      if (n < 0xffff) ++n;
     }
   }
 }
@@ -269,6 +354,7 @@ void StaticMap::insert_static_tracks(const TrackList& tracks, const PoseEstimate
                             static_cast<int>(std::floor((p.x() + reach_x) / s) - ix0) + 1);
     const int ny = std::min(kMaxTrackFootprintCells,
                             static_cast<int>(std::floor((p.y() + reach_y) / s) - iy0) + 1);
+    const std::uint16_t slabs = slab_mask(p.z() - half_h, p.z() + half_h);
     bool any = false;
     for (int jy = 0; jy < ny; ++jy)
       for (int jx = 0; jx < nx; ++jx) {
@@ -277,13 +363,13 @@ void StaticMap::insert_static_tracks(const TrackList& tracks, const PoseEstimate
         const double along = c * (x - p.x()) + sn * (y - p.y());
         const double across = -sn * (x - p.x()) + c * (y - p.y());
         if (std::fabs(along) > half_l || std::fabs(across) > half_w) continue;
-        observe(x, y, p.z() - half_h, p.z() + half_h, pose.p_w);
+        observe(x, y, p.z() - half_h, p.z() + half_h, slabs, pose.p_w);
         ++info_.num_track_cells;
         any = true;
       }
     // A footprint smaller than a cell still occupies the cell of its centre.
     if (!any) {
-      observe(p.x(), p.y(), p.z() - half_h, p.z() + half_h, pose.p_w);
+      observe(p.x(), p.y(), p.z() - half_h, p.z() + half_h, slabs, pose.p_w);
       ++info_.num_track_cells;
     }
   }
@@ -318,8 +404,14 @@ Status StaticMap::boxes_near(const Vec3& p_w, double radius_m, StaticBoxList* ou
     }
   }
   std::sort_heap(heap, heap + kept, nearer);
+  // One box per run of occupied slabs, nearest cells first, while the list has room.
   out->clear();
-  for (int j = 0; j < kept; ++j) out->push_back(box_of(cells_[heap[j].slot], heap[j].slot));
+  StaticBox runs[kStaticMapSlabs];
+  for (int j = 0; j < kept; ++j) {
+    const int n = slab_boxes_of(cells_[heap[j].slot], heap[j].slot, runs, kStaticMapSlabs);
+    for (int r = 0; r < n; ++r)
+      if (!out->push_back(runs[r])) overflow = true;
+  }
   return overflow ? Status::CapacityExceeded : Status::Ok;
 }
 

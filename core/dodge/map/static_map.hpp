@@ -19,17 +19,19 @@
 //
 // One update(), at the pose's time t:
 //  1. forget: cells not seen occupied for keep_time_s are dropped;
-//  2. clear: a cell whose centre projects into a U-map column whose nearest return (the first
-//     depth bin with min_return_pixels pixels; no-data, ground and out-of-range pixels do not
-//     count) lies more than clear_margin_m beyond the cell's far side, and whose own rows of
-//     that column hold at least min_return_pixels pixels with data, was seen through and is
-//     dropped. Out of view, nearer than the bins, or in a column without a return: kept;
+//  2. clear: a cell whose centre projects into a U-map column, and whose own rows of that
+//     column hold min_return_pixels pixels with data more than clear_margin_m beyond the cell's
+//     far side (beyond the detector's range too: they prove the ray free) and fewer such
+//     pixels at or before it, was seen through and is dropped. Out of view, nearer than the
+//     bins, or without data in its rows: kept;
 //  3. insert: every POI cell of the U-map inside the column and depth range of a structure
-//     detection (its column's centre at its bin's centre depth, through the pose into W), z
-//     from that detection's box; every Confirmed (matched this frame) Static track's footprint
+//     detection (its column's centre at its bin's centre depth, through the pose into W), its
+//     height slabs those with min_slab_pixels of that column's pixels in that bin (the
+//     detection's box when none has); every Confirmed (matched this frame) Static track's footprint
 //     (its yawed box) rasterised by cell centre, z from its box. A cell seen again widens its
 //     z range (min / max), counts one hit per frame and takes the frame time.
 // Cells with min_hits hits are reported (boxes_near, num_reported); fewer are noise until then.
+// Each cell keeps a mask of occupied height slabs: boxes_near gives one box per run of them.
 //
 // Validation: InvalidInput with nothing changed for invalid params, frame, intrinsics or pose,
 // a pose farther than kMaxStaticMapCoordinateM from the origin, a U-map or bins that do not
@@ -56,7 +58,8 @@ inline constexpr double kMaxStaticMapCoordinateM = 1.0e5;
 struct StaticCell {
   bool occupied = false;
   std::int32_t ix = 0, iy = 0;  // key: the cell spans [ix, ix + 1) x [iy, iy + 1) cells in W
-  double z_min_m = 0.0, z_max_m = 0.0;
+  double z_min_m = 0.0, z_max_m = 0.0;  // extent of what was seen (merged min / max)
+  std::uint16_t slabs = 0;      // occupied height slabs (StaticMapParams::slab_height_m)
   double last_seen_t_s = 0.0;   // latest frame that saw it occupied
   long last_hit_frame = -1;     // the map's frame counter at that frame (one hit per frame)
   int hits = 0;                 // frames that saw it occupied
@@ -110,27 +113,38 @@ class StaticMap {
   bool reported(const StaticCell& cell) const {
     return cell.occupied && cell.hits >= params_.min_hits;
   }
-  // The slot of key (ix, iy), and the cell's square in W.
+  // The slot of key (ix, iy), and the cell's square in W over its whole z extent.
   int slot_of(std::int32_t ix, std::int32_t iy) const;
   StaticBox box_of(const StaticCell& cell, int slot) const;
+  // The cell's square over each run of occupied slabs (within its z extent), up to max_boxes
+  // into out; returns how many.
+  int slab_boxes_of(const StaticCell& cell, int slot, StaticBox* out, int max_boxes) const;
+  // The slabs that heights [z_lo_m, z_hi_m] touch.
+  std::uint16_t slab_mask(double z_lo_m, double z_hi_m) const;
 
  private:
   Status validate_frame(const DepthImageView& frame, const CameraIntrinsics& intrinsics,
                         const UDepthMap& u_map, const DepthBins& bins,
                         const DetectionList& detections, const TrackList& tracks,
                         const PoseEstimate& pose) const;
-  void find_returns(const UDepthMap& u_map);
   bool seen_through(const StaticCell& cell, const DepthImageView& frame,
                     const CameraIntrinsics& intrinsics, const UDepthMap& u_map,
                     const DepthBins& bins, const PoseEstimate& pose) const;
   void forget_and_clear(const DepthImageView& frame, const CameraIntrinsics& intrinsics,
                         const UDepthMap& u_map, const DepthBins& bins, const PoseEstimate& pose);
-  void insert_structures(const CameraIntrinsics& intrinsics, const UDepthMap& u_map,
+  void insert_structures(const CameraIntrinsics& intrinsics, int image_height, const UDepthMap& u_map,
                          const DepthBins& bins, const DetectionList& detections,
                          const PoseEstimate& pose);
   void insert_static_tracks(const TrackList& tracks, const PoseEstimate& pose);
+  // For U-map column col: per depth bin, the pixels in each height slab (at the bin's depth,
+  // through the pose).
+  void column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
+                        const CameraIntrinsics& intrinsics, const PoseEstimate& pose, int col,
+                        int image_height);
   // One observation of the cell holding point (x, y) with heights [z_lo, z_hi].
-  void observe(double x_w, double y_w, double z_lo_m, double z_hi_m, const Vec3& mav_p_w);
+  void observe(double x_w, double y_w, double z_lo_m, double z_hi_m, std::uint16_t slabs,
+               const Vec3& mav_p_w);
+  int slab_of(double z_m) const;
   double centre_distance_m(std::int32_t ix, std::int32_t iy, const Vec3& p_w) const;
 
   StaticMapParams params_;
@@ -141,7 +155,7 @@ class StaticMap {
   double t_s_ = 0.0;
   long frame_ = 0;
   StaticCell cells_[kMaxStaticMapSlots]{};
-  int nearest_return_bin_[kMaxUMapColumns]{};  // per U-map column, -1: no return
+  std::uint16_t bin_slab_pixels_[kMaxDepthBins][kStaticMapSlabs]{};  // column_bin_slabs'
 };
 
 }  // namespace dodge

@@ -11,13 +11,17 @@ inline constexpr int kMaxStaticMapSide = 128;
 // accepts (static_map.hpp), and a cell stays smaller than the obstacles it stands for.
 inline constexpr double kMinStaticMapCellM = 0.02;
 inline constexpr double kMaxStaticMapCellM = 2.0;
+// Height slabs per cell (a bit mask): a lintel over a door, a shelf or a table top occupies
+// only its own slabs, so the space under or over it stays free.
+inline constexpr int kStaticMapSlabs = 16;
 
 struct StaticMapParams {
   // Off: the pipeline neither fills nor queries the map, and static tracks keep competing
   // for the MPC's obstacle slots as they did without one.
   bool enabled = true;
-  // Edge of a square cell in W's x-y plane. 128 cells of 0.15 m: a 19.2 m window.
-  double cell_size_m = 0.15;
+  // Edge of a square cell in W's x-y plane: a 1.2 m door keeps about 1 m free between its
+  // mapped jambs. 128 cells of 0.1 m: a 12.8 m window.
+  double cell_size_m = 0.1;
   // Slots per side (1..kMaxStaticMapSide). Cells 'side' apart share a slot; the one nearer the
   // MAV keeps it.
   int window_side_cells = kMaxStaticMapSide;
@@ -38,6 +42,13 @@ struct StaticMapParams {
   // A static track enters the map once settled_static (track.hpp) for this long since birth;
   // until then it stays with the moving obstacles (the pipeline ranks it for the MPC).
   double track_min_static_age_s = 1.5;
+  // Slab k spans [slab_floor_m + k h, slab_floor_m + (k + 1) h) in W's z, h = slab_height_m;
+  // heights below the first or above the last fall in it. 16 x 0.2 m from the floor: 3.2 m.
+  double slab_height_m = 0.2;
+  double slab_floor_m = 0.0;
+  // Pixels of a cell's column and depth bin a slab needs to count as occupied (depth noise
+  // scatters single pixels over the heights).
+  int min_slab_pixels = 3;
 };
 
 // Cell size in [kMinStaticMapCellM, kMaxStaticMapCellM]; finite positive keep time and radius;

@@ -39,7 +39,7 @@ Status validate(const PipelineParams& p) {
         p.intrinsics.cy > -0.5 && p.intrinsics.cy < p.image_height - 0.5))
     return Status::InvalidInput;
   if (validate(p.detector) != Status::Ok || validate(p.tracker) != Status::Ok ||
-      validate(p.map) != Status::Ok)
+      validate(p.map) != Status::Ok || validate(p.route) != Status::Ok)
     return Status::InvalidInput;
   return plan::validate(with_camera_fov(p).mpc);
 }
@@ -50,15 +50,18 @@ Pipeline::Pipeline(const PipelineParams& params)
       detector_(params_.detector),
       tracker_(params_.tracker),
       map_(params_.map),
+      route_(params_.route),
       mpc_(params_.mpc) {
   if (detector_.configuration_status() != Status::Ok || tracker_.init_status() != Status::Ok ||
-      map_.init_status() != Status::Ok || mpc_.init_status() != Status::Ok)
+      map_.init_status() != Status::Ok || route_.init_status() != Status::Ok ||
+      mpc_.init_status() != Status::Ok)
     init_status_ = Status::InvalidInput;
 }
 
 void Pipeline::reset() {
   tracker_.reset();
   map_.reset();
+  route_.reset();
   mpc_.reset();
   detections_.clear();
   obstacles_.clear();
@@ -143,7 +146,20 @@ Status Pipeline::on_control(double t_s, const MavState& state, const Goal& goal,
     if (info_.statics_status == Status::InvalidInput) statics_.clear();
     info_.num_static_boxes = statics_.size();
   }
-  const Status s = mpc_.step(state, goal, obstacles_, statics_, &command_);
+  // The MPC flies toward the route's waypoint; an invalid state or goal goes to the MPC as it
+  // is (its validation answers it).
+  Goal target = goal;
+  if (params_.map.enabled && params_.route.enabled && all_finite(state.x) &&
+      all_finite(goal.p_w)) {
+    Vec3 waypoint = goal.p_w;
+    info_.route_status = route_.plan(map_, state.x.segment<3>(kPx), goal.p_w, &waypoint);
+    if (info_.route_status == Status::Ok && waypoint != goal.p_w) {
+      target.p_w = waypoint;
+      target.has_yaw = false;  // the goal's yaw is for the goal, not for a waypoint
+    }
+  }
+  info_.waypoint_w = target.p_w;
+  const Status s = mpc_.step(state, target, obstacles_, statics_, &command_);
   *command = command_;
   return info_.control_status = s;
 }

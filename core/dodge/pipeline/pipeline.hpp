@@ -11,7 +11,8 @@
 // footprints from the U-map and the static tracks) when params().map.enabled. on_control: the K most relevant tracks predicted over the
 // horizon from time t (Tracker::select_relevant, ranked against the last plan; only the
 // Dynamic ones when the map is enabled, the static ones being in it), the map's boxes within
-// map.query_radius_m of the MAV (StaticMap::boxes_near), one MPC step avoiding both,
+// map.query_radius_m of the MAV (StaticMap::boxes_near), the MPC's waypoint toward the goal
+// round the mapped obstacles (RoutePlanner, when route.enabled), one MPC step avoiding both,
 // the command and the plan. No clocks, threads or allocation; identical calls give
 // bit-identical results. The command is always finite and within the input bounds, whatever
 // the status.
@@ -20,6 +21,7 @@
 #include "dodge/detect/u_depth_detector.hpp"
 #include "dodge/map/static_map.hpp"
 #include "dodge/map/static_map_params.hpp"
+#include "dodge/map/route_planner.hpp"
 #include "dodge/plan/cc_mpc.hpp"
 #include "dodge/plan/mpc_params.hpp"
 #include "dodge/prediction.hpp"
@@ -34,6 +36,7 @@ struct PipelineParams {
   DetectorParams detector{};
   TrackerParams tracker{};   // tracker.num_relevant is K, the obstacles fed to the MPC
   StaticMapParams map{};     // structure and static tracks kept for the MPC's static boxes
+  RouteParams route{};       // the waypoint round the map's obstacles (with map.enabled only)
   plan::MpcParams mpc{};     // its FOV angles are replaced by those derived from the camera
   CameraIntrinsics intrinsics{424.0 / 0.9490, 240.0 / 0.5543, 423.5, 239.5};  // D435 848x480
   int image_width = 848;
@@ -62,6 +65,8 @@ struct PipelineInfo {
   int num_obstacles = 0;  // fed to the MPC in the last on_control
   int num_static_cells = 0;  // reported cells of the static map after the last frame
   int num_static_boxes = 0;  // static boxes near the MAV in the last on_control
+  Status route_status = Status::NotReady;   // of the last RoutePlanner::plan
+  Vec3 waypoint_w = Vec3::Zero();  // the goal the MPC was given in the last on_control
 };
 
 class Pipeline {
@@ -93,6 +98,7 @@ class Pipeline {
   const PredictedObstacleList& obstacles() const { return obstacles_; }
   const StaticBoxList& static_boxes() const { return statics_; }
   const StaticMap& static_map() const { return map_; }
+  const RoutePlanner& route() const { return route_; }
   const plan::MpcPlan& plan() const { return mpc_.plan(); }
   const plan::MpcInfo& mpc_info() const { return mpc_.info(); }
   const PipelineInfo& info() const { return info_; }
@@ -107,6 +113,7 @@ class Pipeline {
   UDepthDetector detector_;
   Tracker tracker_;
   StaticMap map_;
+  RoutePlanner route_;
   plan::CcMpc mpc_;
   DetectionList detections_;
   PredictedObstacleList obstacles_;

@@ -101,7 +101,9 @@ struct BrakingParams {
 struct StaticObstacleParams {
   bool enabled = true;
   int faces_per_stage = 4;        // F <= kMaxStaticFacesPerStage: faces of each stage's region
-  double margin_m = 0.1;          // kept beyond the MAV radius r
+  // Kept beyond the MAV radius r and the chance term c sqrt(2 n^T Sigma n). The map's cells
+  // already cover their whole square, so 0 leaves a 1.2 m door passable.
+  double margin_m = 0.0;
   double search_radius_m = 3.0;   // boxes farther from p_bar_k than this give no face
   double slack_l1 = 1e4;          // exact penalty on the static slack, 1/m
   double slack_quadratic = 1e3;   // its quadratic term, 1/m^2

@@ -103,7 +103,22 @@ template <class V> void visit(V& v, StaticMapParams& p) {
   v("clear_margin_m", p.clear_margin_m);
   v("min_return_pixels", p.min_return_pixels);
   v("track_min_static_age_s", p.track_min_static_age_s);
+  v("slab_height_m", p.slab_height_m);
+  v("slab_floor_m", p.slab_floor_m);
+  v("min_slab_pixels", p.min_slab_pixels);
   v("query_radius_m", p.query_radius_m);
+}
+
+template <class V> void visit(V& v, RouteParams& p) {
+  v("enabled", p.enabled);
+  v("window_side_cells", p.window_side_cells);
+  v("blocked_clearance_m", p.blocked_clearance_m);
+  v("blocked_cost", p.blocked_cost);
+  v("proximity_m", p.proximity_m);
+  v("proximity_cost", p.proximity_cost);
+  v("height_band_m", p.height_band_m);
+  v("lookahead_m", p.lookahead_m);
+  v("hysteresis", p.hysteresis);
 }
 
 template <class V> void visit(V& v, plan::MpcWeights& w) {
@@ -306,6 +321,7 @@ PipelineParams read_pipeline_params(const std::string& path,
   root.section("detector", p.detector);
   root.section("tracker", p.tracker);
   root.section("map", p.map);
+  root.section("route", p.route);
   root.section("mpc", p.mpc);
   CameraSection camera{&p.intrinsics, &p.image_width, &p.image_height};
   root.section("camera", camera);
@@ -313,6 +329,7 @@ PipelineParams read_pipeline_params(const std::string& path,
   check(validate(p.detector), root.map(), "detector");
   check(validate(p.tracker), root.map(), "tracker");
   check(validate(p.map), root.map(), "map");
+  check(validate(p.route), root.map(), "route");
   check(plan::validate(p.mpc), root.map(), "mpc");
   check(validate(p), root.map(), "camera");
   return p;
@@ -322,12 +339,13 @@ void write_pipeline_params(const std::string& path, const PipelineParams& params
   PipelineParams p = params;
   std::ostringstream text;
   text << "# dodge pipeline parameters: every field of DetectorParams, TrackerParams,\n"
-          "# StaticMapParams, MpcParams and the camera; absent keys take the defaults documented\n"
+          "# StaticMapParams, RouteParams, MpcParams and the camera; absent keys take the defaults documented\n"
           "# in core/dodge/*/*params*.hpp\n";
   Writer w(text, 0);
   w.section("detector", p.detector);
   w.section("tracker", p.tracker);
   w.section("map", p.map);
+  w.section("route", p.route);
   w.section("mpc", p.mpc);
   CameraSection camera{&p.intrinsics, &p.image_width, &p.image_height};
   w.section("camera", camera);

@@ -68,7 +68,7 @@ endfunction()
 
 add_subdirectory(core)
 # Each component's suite, as it lands.
-foreach(area detect track map qp plan pipeline sim png16 harness jetson golden bench)
+foreach(area detect track map qp plan pipeline sim png16 harness jetson golden bench docs)
   if(area STREQUAL "jetson" AND NOT DODGE_BUILD_JETSON_PORT)
     continue()  # its suites test port_jetson's targets
   endif()

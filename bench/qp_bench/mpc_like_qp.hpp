@@ -1,6 +1,6 @@
 #pragma once
 // MPC-shaped QPs for the QP solver's tests and benchmarks (host code, not core): the condensed
-// QP of a linearised Bebop 2 model (DESIGN.md "MAV model", about hover) over N = 25 stages of
+// QP of a linearised Bebop 2 model (docs/design.md "Bebop model", about hover) over N = 25 stages of
 // 60 ms, with decision variables U = [u_0 .. u_24] (4 each) and 7 slacks (6 obstacles, 1 FOV):
 //   n = 107, rows per stage: |vx|,|vy| <= 3, |vz| <= 1, |phi|,|theta| <= 12 deg (two-sided),
 //   6 obstacle half-planes and 5 FOV planes (one-sided, softened by a slack) -> m = 400.

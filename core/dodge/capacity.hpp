@@ -1,5 +1,5 @@
 #pragma once
-// Compile-time capacities of the core (DESIGN.md, "Static allocation"). Every buffer in core is
+// Compile-time capacities of the core (docs/design.md "Static allocation"). Every buffer in core is
 // sized from these; inputs beyond them are rejected with Status::InvalidInput or reported as
 // Status::CapacityExceeded, never silently truncated.
 #include <cstddef>

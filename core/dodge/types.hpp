@@ -1,6 +1,6 @@
 #pragma once
 // The vocabulary of the core's inputs: depth frames, camera intrinsics, pose and state
-// estimates and the goal. Frames and units follow DESIGN.md "Conventions":
+// estimates and the goal. Frames and units follow docs/design.md "Conventions":
 // world W = x forward, y left, z up; body B = camera (x optical axis, y left, z up);
 // pixels (u right, v down) from the top-left corner; depth in millimetres, 0 = no data.
 #include <Eigen/Core>

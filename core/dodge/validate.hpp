@@ -1,5 +1,5 @@
 #pragma once
-// Validation of everything that crosses into the core (DESIGN.md "Status, not exceptions").
+// Validation of everything that crosses into the core (docs/design.md "Status, not exceptions").
 // Each entry point calls these first and returns Status::InvalidInput, changing nothing, when
 // one fails.
 #include "dodge/status.hpp"

@@ -2,7 +2,7 @@
 // The synthetic depth camera: renders a Scene into a uint16 depth image in millimetres (0 = no
 // data), as the RealSense D435 delivers it, for given pinhole intrinsics and camera pose.
 //
-// Frames (DESIGN.md): the camera is the body frame of PoseEstimate (p_w, q_wb): x along the
+// Frames (docs/design.md "Conventions"): the camera is the body frame of PoseEstimate (p_w, q_wb): x along the
 // optical axis, y left, z up. Pixel (u, v), u right and v down, looks along
 // R_WB (1, -(u - cx) / fx, -(v - cy) / fy); the reported depth is the hit's distance along the
 // optical axis. Without noise a pixel holds that depth rounded to the millimetre (0 where the

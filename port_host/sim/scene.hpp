@@ -1,6 +1,6 @@
 #pragma once
 // A scene for the synthetic depth renderer: planes (floor, walls, ceiling), yawed boxes, yawed
-// ellipsoids and vertical cylinders, all in the world frame W of DESIGN.md (x forward, y left,
+// ellipsoids and vertical cylinders, all in the world frame W of docs/design.md "Conventions" (x forward, y left,
 // z up, metres). Each primitive gets an id (its index, in insertion order) that the renderer
 // can write into a label image, so tests and the simulator know which object a pixel shows.
 //

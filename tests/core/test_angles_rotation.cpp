@@ -32,7 +32,7 @@ TEST_CASE("angle_difference is the shortest signed turn") {
   REQUIRE(angle_difference(0.3, 0.1) == Approx(0.2));
 }
 
-TEST_CASE("Euler angles follow the sign conventions of DESIGN.md") {
+TEST_CASE("Euler angles follow the sign conventions of docs/design.md") {
   SECTION("roll > 0 puts the right side (-y) down") {
     const Eigen::Matrix3d r = rotation_from_euler({deg_to_rad(10.0), 0.0, 0.0});
     const Eigen::Vector3d right_w = r * Eigen::Vector3d(0, -1, 0);

@@ -105,7 +105,7 @@ TEST_CASE("a person who leaves the view is kept for the planner until the MAV ca
   REQUIRE(s < 1.0);
 }
 
-TEST_CASE("field of view: inside the pyramid and the range, in the conventions of DESIGN.md") {
+TEST_CASE("field of view: inside the pyramid and the range, in the conventions of docs/design.md") {
   TrackerParams params;
   const CameraView view = make_camera_view(camera_pose(0.0), d435_intrinsics(), kWidth, kHeight);
   REQUIRE(in_field_of_view(Vec3(3.0, 0.0, 1.0), view, params));

@@ -22,9 +22,8 @@ Mat3 position_covariance_b(const Vec3& p_b, const CameraIntrinsics& intrinsics,
 
 // Added to Sigma_o^B for a box cut by the top or bottom image border: diag(0, 0, s^2),
 // s = cut_position_sigma_m (zero when not cut). Boxes cut at the left or right keep their
-// lateral sigma: the tracker needs their lateral motion as a person walks into view (in the
-// harness, inflating it too gave 4 collisions in 10 lab runs instead of 1, and a larger
-// position error).
+// lateral sigma: the tracker needs their lateral motion as a person walks into view
+// (docs/tuning.md "2026-12-14: cut position sigma 0.5 m").
 Mat3 cut_box_covariance_b(bool cut_vertical, const DetectorParams& params);
 
 // Sigma_o,s^B = diag(sigma_l^2, sigma_w^2, sigma_h^2): the thickness comes from depths

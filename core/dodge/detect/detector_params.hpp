@@ -91,8 +91,8 @@ struct DetectorParams {
   // A box cut by the top or bottom image border is centred on its visible rows, not on the
   // obstacle (a person near the camera shows no feet: its centre reads ~0.35 m high): this
   // sigma is added to its vertical position, so the tracker leans on its motion model there
-  // (harness, lab_two_walkers: track position RMSE 0.51 -> 0.39 m with it; the tracks' z had
-  // followed the cut and grown a z velocity their coasting extrapolated).
+  // instead of following the cut with a z velocity. Metres.
+  // docs/tuning.md "2026-12-14: cut position sigma 0.5 m"
   double cut_position_sigma_m = 0.5;
 };
 

@@ -65,7 +65,7 @@ VerticalExtent vertical_extent(const DepthImageView& image, const UDepthMap& map
                                const double* scales, const DetectorParams& params,
                                std::uint16_t* window_mm, int* row_counts);
 
-// Eq. 3 with the pixel convention of DESIGN.md (erratum 5): z_B = -(v_c - cy) x / fy for the
+// Eq. 3 with the pixel convention of docs/design.md "Conventions" (erratum 5): z_B = -(v_c - cy) x / fy for the
 // centre row v_c at the centre's depth x, h_B = (v_b - v_t + 1) d_b / fy at the silhouette's
 // depth d_b.
 void vertical_box(const VerticalExtent& rows, double x_m, double d_bottom_m,

@@ -1,5 +1,5 @@
 #pragma once
-// Angle helpers. Angles compare only after wrapping (DESIGN.md erratum 4).
+// Angle helpers. Angles compare only after wrapping (erratum 4, docs/design.md).
 #include <cmath>
 
 namespace dodge {

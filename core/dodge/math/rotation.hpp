@@ -1,6 +1,6 @@
 #pragma once
 // Z-Y-X (yaw-pitch-roll) Euler angles <-> quaternions and rotation matrices, in the frames of
-// DESIGN.md: R_WB = Rz(psi) Ry(theta) Rx(phi). phi > 0: right side down; theta > 0: nose down;
+// docs/design.md "Conventions": R_WB = Rz(psi) Ry(theta) Rx(phi). phi > 0: right side down; theta > 0: nose down;
 // psi > 0: counter-clockwise seen from above.
 #include <Eigen/Core>
 #include <Eigen/Geometry>

@@ -1,5 +1,5 @@
 #pragma once
-// Pipeline: the one object a port or the harness calls (DESIGN.md "Data flow"). It owns the
+// Pipeline: the one object a port or the harness calls (docs/design.md "Data flow"). It owns the
 // U-depth detector, the tracker, the static map and the chance-constrained MPC.
 //
 //   Pipeline pipeline(params);                        // ~6 MB: static storage or the heap

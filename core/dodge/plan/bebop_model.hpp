@@ -1,5 +1,5 @@
 #pragma once
-// The Bebop 2 model of DESIGN.md (Zhu & Alonso-Mora 2019 identification): continuous-time
+// The Bebop 2 model of docs/design.md "Bebop model" (Zhu & Alonso-Mora 2019 identification): continuous-time
 // dynamics x' = f(x, u) with x = [p v phi theta psi], u = [phi_c theta_c vz_c psi_rate_c].
 // Shared, as equations only, by the MPC's discretisation and the simulator's plant.
 // Templated on the scalar so forward-mode automatic differentiation can run through it.
@@ -23,7 +23,7 @@ struct BebopModelParams {
   double tau_theta = 0.2318;  // s
 };
 
-// Command and state limits (DESIGN.md "bounds"). The tilt limit is configurable up to 30 deg.
+// Command and state limits (docs/design.md "Bounds"). The tilt limit is configurable up to 30 deg.
 struct BebopLimits {
   double max_tilt_rad = deg_to_rad(12.0);        // |phi_c|, |theta_c|
   double max_vz_cmd_mps = 1.0;                   // |vz_c|

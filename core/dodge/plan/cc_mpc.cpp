@@ -254,7 +254,7 @@ Status CcMpc::prepare(const MavState& latest, const Goal& goal,
 
   const int n = params_.num_stages;
   lin_.num_stages = n;
-  // Shift the last plan by its age (DESIGN.md warm start): repeat its last input at the end.
+  // Shift the last plan by its age (docs/design.md "Warm start"): repeat its last input at the end.
   if (plan_valid_) {
     for (int k = 0; k < n; ++k) lin_.u[k] = plan_.u[k + plan_age_ < n ? k + plan_age_ : n - 1];
     lin_.x[0] = plan_.x[plan_age_];

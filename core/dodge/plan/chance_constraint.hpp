@@ -1,5 +1,5 @@
 #pragma once
-// The collision chance constraint of eq. 12 in the corrected form of DESIGN.md erratum 3.
+// The collision chance constraint of eq. 12 in the corrected form of erratum 3 (docs/design.md).
 // Work in the space where the inflated ellipsoid is the unit sphere:
 //   q = Omega^{1/2} (p - p_o),  n = q / |q|,  Sigma_q = Omega^{1/2} (Sigma + Sigma_o) Omega^{1/2},
 //   g(p) = |q| - 1 - c sqrt(2 n^T Sigma_q n) >= 0,  c = erfinv(1 - 2 delta).

@@ -1,9 +1,10 @@
 #pragma once
 // Condensing: the QP of one SQP iteration in the input corrections dU and the slacks, with the
-// states eliminated through the sensitivities of linearization.hpp (DESIGN.md "MPC formulation
-// notes"). Split as RTI needs it: condense() does everything that does not need the measured
-// state (preparation); embed_initial_state() adds the state's deviation dx0 from the
-// linearisation point and builds the FOV rows from the pose (feedback).
+// states eliminated through the sensitivities of linearization.hpp
+// (docs/design.md "Decision variables and rows"). Split as RTI needs it: condense() does
+// everything that does not need the measured state (preparation); embed_initial_state() adds
+// the state's deviation dx0 from the linearisation point and builds the FOV rows from the pose
+// (feedback).
 //
 // Variables z = [du_0 .. du_{N-1} | s_1 .. s_K | s_fov | b_1 .. b_K | s_static]: one chance slack
 // per obstacle, one for the FOV, one braking slack per obstacle and one for the static faces

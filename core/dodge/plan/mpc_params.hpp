@@ -1,7 +1,8 @@
 #pragma once
-// Sizes and parameters of the chance-constrained MPC (paper §IV, DESIGN.md "MPC formulation
-// notes"). Defaults follow the paper's setup (N = 25, dt = 60 ms, r = 0.4 m, delta = 0.03,
-// 87 x 58 deg FOV with 5 m range) and Zhu & Alonso-Mora's Bebop tuning where the paper is silent.
+// Sizes and parameters of the chance-constrained MPC (paper §IV;
+// docs/design.md "MPC formulation"). Defaults follow the paper's setup (N = 25, dt = 60 ms,
+// r = 0.4 m, delta = 0.03, 87 x 58 deg FOV with 5 m range) and Zhu & Alonso-Mora's Bebop tuning
+// where the paper is silent.
 #include "dodge/capacity.hpp"
 #include "dodge/math/angles.hpp"
 #include "dodge/plan/bebop_model.hpp"
@@ -46,9 +47,8 @@ struct MpcWeights {
   // 2.2 m away sideways from a person 0.8 m wide. true (default): d scales the vertical offset
   // by (a_xy + r) / (a_z + r) and r_o = a_xy + r + margin, so the potential's level sets are
   // the inflated ellipsoid (erratum 3) grown by the margin, a_xy the larger horizontal
-  // semi-axis. Closed loop (seed 1, sphere -> ellipsoid; harness/README.md): lab 100 runs 10 ->
-  // 6 collisions, corridor 50 runs 0 -> 0, crowd_of_five 20 runs 9 -> 4, crossing / popout /
-  // head_on / overtake unchanged (0 / 3 / 0 / 0); every goal reached either way.
+  // semi-axis (docs/tuning.md "2026-12-14: ellipsoidal logistic potential"). false: the
+  // paper's sphere.
   bool collision_potential_ellipsoid = true;
   double slack_l1 = 2000.0;        // exact penalty on the chance / FOV slacks (erratum 7)
   double slack_quadratic = 200.0;  // small quadratic term keeps the QP strictly convex
@@ -75,11 +75,9 @@ struct WorkspaceBox {
 // Braking feasibility toward dynamic obstacles (braking_constraint.hpp): the closing speed is
 // bounded by what the MAV can still brake from before the inflated ellipsoid.
 //
-// Off by default: in the closed loop (dodge-sim, merged main 5a8981f) they made the corridor
-// worse, not better: the MAV answers a braking row it cannot meet by a hard swerve, at corridor
-// speed into a wall (workspace rows are hard but relaxed: left the workspace in 2-4 of 50 runs),
-// and the remaining collisions are a walker the MPC was not given (K = 2 relevant tracks) or
-// never saw (out of the FOV). Kept, tested, for the next try.
+// Off by default: the MAV answers a braking row it cannot meet by a hard swerve, at corridor
+// speed toward a wall (docs/tuning.md "2026-12-14: braking rows, off"). Kept, tested: a user
+// whose obstacles' predictions are poor (sharp turns in view) would turn it on.
 struct BrakingParams {
   bool enabled = false;
   // a = this x g tan(max tilt): 12 deg gives 2.09 m/s^2 at steady tilt; the fraction leaves
@@ -125,7 +123,7 @@ struct MpcParams {
   double process_noise_v_mps = 0.03;
   double process_noise_att_rad = deg_to_rad(0.5);
   // psi_bar follows the plan's velocity above this speed, else the bearing to the goal
-  // (DESIGN.md), else it keeps its previous value (erratum 4).
+  // (docs/design.md "Yaw reference"), else it keeps its previous value (erratum 4).
   double yaw_reference_min_speed_mps = 0.2;
   double yaw_reference_min_goal_distance_m = 0.5;
   // Within this horizontal distance of the goal psi_bar holds (the goal's yaw or the previous
@@ -135,13 +133,9 @@ struct MpcParams {
   // obstacle's predicted position, by at most this angle, so that a walker being sidestepped
   // stays in the camera's view rather than leaving it sideways and coasting. Full within
   // yaw_look_at_near_m (horizontal, stage by stage), fading to none at yaw_look_at_far_m.
-  // 0: off (eq. 17's direction of motion). Off because it did not help: closed loop (dodge-sim
-  // seed 1, main fdd549b, lab_two_walkers 100 runs, baseline 6 collisions): 15 deg -> 9, 30 deg
-  // -> 13, 30 deg within 1.5-2.5 m -> 17 (every goal reached). It fixes the baseline's six (the
-  // walker kept in view, updated-track samples 19 371 -> 31 822, RMSE 0.190 m / 0.529 m/s ->
-  // 0.166 / 0.493) but adds others, 9 of 13 at 30 deg the first walker at ~3 s: its track,
-  // coasting out of view on a velocity overestimated while it accelerated (1.8-1.95 m/s for
-  // 1.2), is lost, and the MAV, not climbing over it as it does with eq. 17, turns into it.
+  // 0: off (the default: eq. 17's direction of motion). It keeps walkers in view but turns
+  // the MAV toward walkers it would otherwise climb over. Radians.
+  // docs/tuning.md "2026-12-14: look-at yaw reference, off"
   double yaw_look_at_max_offset_rad = 0.0;
   double yaw_look_at_near_m = 2.5;
   double yaw_look_at_far_m = 4.0;

@@ -1,5 +1,5 @@
 #pragma once
-// The yaw reference psi_bar^k of eq. 17 (erratum 4, DESIGN.md "MPC formulation notes"), per stage
+// The yaw reference psi_bar^k of eq. 17 (erratum 4, docs/design.md "Yaw reference"), per stage
 // of the last plan.
 #include "dodge/plan/mpc_params.hpp"
 #include "dodge/prediction.hpp"
@@ -18,7 +18,7 @@ struct YawReferenceHistory {
 //  - within yaw_reference_hold_goal_distance_m of the goal (horizontally): the goal's yaw if it
 //    has one, else the previous reference. Close to the goal the plan's velocity is the arrival
 //    or an overshoot's correction, and its direction swings by up to 180 deg: following it spun
-//    the MAV beside the goal with its FOV rows (eq. 16) turned away from it (lab seeds 58, 67);
+//    the MAV beside the goal with its FOV rows (eq. 16) turned away from it;
 //  - else the plan's direction of motion when it is faster than yaw_reference_min_speed_mps;
 //  - else the bearing to the goal when it is further than yaw_reference_min_goal_distance_m (a
 //    goal behind the camera: turn toward it rather than deadlock against the FOV rows);

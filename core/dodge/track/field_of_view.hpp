@@ -18,7 +18,7 @@ CameraView make_camera_view(const PoseEstimate& pose, const CameraIntrinsics& in
                             int width, int height);
 
 // In front of the camera between fov_min_range_m and fov_max_range_m (along the optical
-// axis) and projecting at least fov_margin_px inside the image (DESIGN.md pixel convention:
+// axis) and projecting at least fov_margin_px inside the image (docs/design.md "Conventions", pixels:
 // u = cx − fx y_B / x_B, v = cy − fy z_B / x_B).
 bool in_field_of_view(const Vec3& p_w, const CameraView& view, const TrackerParams& params);
 

@@ -41,9 +41,9 @@ void correct_side_cut(const Detection& detection, const TrackerParams& params,
 // cut is the detector's Detection::cut. A box cut by the far range limit (cut.range_far: its
 // depth bins reach the U-depth map's last one) measures its thickness as
 // max(visible, track's thickness) and its centre is moved along the line of sight (yaw_w) to
-// its front + half that thickness: the front is the obstacle's, the back is the limit's (lab:
-// the far walker at ~5 m, whose visible slab's middle wandered by ±0.2 m with the noise at the
-// limit: 29 % of the updated samples, 39 % of the squared velocity error at 0.74 m/s RMSE).
+// its front + half that thickness: the front is the obstacle's, the back is the limit's, and
+// the visible slab's middle wanders with the noise at the limit
+// (docs/tuning.md "2026-12-14: far-cut measurement model, on").
 void bound_cut_sizes(const Detection& detection, const TrackerParams& params, const TrackVector& x,
                      MeasurementVector& z);
 

@@ -1,5 +1,5 @@
 #pragma once
-// The simulator's plant: the Bebop 2 model of DESIGN.md (bebop_dynamics, the shared equations)
+// The simulator's plant: the Bebop 2 model of docs/design.md "Bebop model" (bebop_dynamics, the shared equations)
 // integrated with its own classical RK4 at a fixed 1 kHz, with random gusts and zero-order-hold
 // commands. It deliberately shares nothing with the MPC's discretisation but the equations, so
 // the closed loop tests the MPC against a plant it did not build itself.

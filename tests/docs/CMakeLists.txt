@@ -1,0 +1,9 @@
+# Every reference in a comment resolves (check_references.py): docs/<file>.md "<section>"
+# headings, "erratum N" anchors in docs/design.md, and *.hpp / *.cpp / *.md file names. It reads
+# the source tree only, so it runs in every build (host, sanitizer, cross) the same way.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME docs.references
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_references.py ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docs.references PROPERTIES LABELS unit TIMEOUT 60)
+endif()

@@ -17,6 +17,7 @@ target_compile_options(dodge_harness PRIVATE -Wall -Wextra -Wpedantic -Werror)
 if(DODGE_HAVE_PIPELINE)
   target_sources(dodge_harness PRIVATE
     dodge/harness/run_logs.cpp
+    dodge/harness/static_map_log.cpp
     dodge/harness/closed_loop.cpp
     dodge/harness/batch.cpp
     dodge/harness/replay_viz.cpp

@@ -4,7 +4,9 @@
     python3 harness/report.py DIR
 
 top_view.png        the MAV's paths and the walkers' paths seen from above, with the room's walls, the
-                    static obstacles (boxes with their yaw, cylinders) and the geofence
+                    static obstacles (boxes with their yaw, cylinders), the geofence and the static
+                    map of run 1 (static_map.csv: light grey cells, the map at the run's end; paler,
+                    cells it reported earlier and had forgotten or seen through by then)
 separation.png      distance MAV centre -> each obstacle's surface over time, every run (paper Fig. 5a)
 separation_hist.png histogram of all those distances (Fig. 5b)
 runtimes.png        box plots of the pipeline's per-call runtimes (Fig. 5c)
@@ -22,6 +24,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.collections import PatchCollection  # noqa: E402
+from matplotlib.patches import Rectangle  # noqa: E402
 import numpy as np  # noqa: E402
 
 KIND_BOX, KIND_CYLINDER, KIND_WALKER = 0, 1, 2
@@ -82,6 +86,33 @@ def box_outline(ax, box, **style):
     ax.plot([x0, x1, x1, x0, x0], [y0, y0, y1, y1, y0], **style)
 
 
+def static_map_cells(run):
+    """(final, earlier): the x-y squares of static_map.csv's last snapshot, and those of earlier
+    snapshots that are not in it, each as (x_min, y_min, x_max, y_max). Empty without the file."""
+    path = os.path.join(run, "static_map.csv")
+    if not os.path.exists(path):
+        return [], []
+    cells = read_csv(path)
+    if not cells or not cells.get("frame"):
+        return [], []
+    last = max(cells["frame"])
+    final, earlier = {}, {}
+    for i, frame in enumerate(cells["frame"]):
+        key = (int(cells["ix"][i]), int(cells["iy"][i]))
+        square = (cells["x_min_m"][i], cells["y_min_m"][i], cells["x_max_m"][i], cells["y_max_m"][i])
+        (final if frame == last else earlier)[key] = square
+    return list(final.values()), [sq for key, sq in earlier.items() if key not in final]
+
+
+def draw_cells(ax, squares, grey, label):
+    if not squares:
+        return
+    patches = [Rectangle((x0, y0), x1 - x0, y1 - y0) for x0, y0, x1, y1 in squares]
+    # Above the true obstacles (patches, zorder 1), below the paths (lines, zorder 2).
+    ax.add_collection(PatchCollection(patches, facecolor=grey, edgecolor="none", alpha=0.7, zorder=1.5))
+    ax.plot([], [], "s", color=grey, ms=8, label=label)  # the collection has no legend entry
+
+
 def top_view(runs, radius, summary, path):
     fig, ax = plt.subplots(figsize=(9, 7))
     if summary.get("room"):
@@ -97,12 +128,20 @@ def top_view(runs, radius, summary, path):
             ax.plot(o["px"], o["py"], "--", lw=1.5, label=f"walker {oid} path (run 1)")
         elif kind == KIND_CYLINDER:
             ax.add_patch(plt.Circle((o["px"][0], o["py"][0]), o["ex"][0], color="0.4", alpha=0.6))
+            # The outline over the map's cells, which would hide the obstacle they cover.
+            ax.add_patch(plt.Circle((o["px"][0], o["py"][0]), o["ex"][0], fill=False, ec="0.1", lw=0.8,
+                                    zorder=2.2))
         else:
             c, s = np.cos(o["yaw"][0]), np.sin(o["yaw"][0])
             hx, hy = o["ex"][0] / 2, o["ey"][0] / 2
             corners = np.array([[-hx, -hy], [hx, -hy], [hx, hy], [-hx, hy], [-hx, -hy]])
             rot = corners @ np.array([[c, s], [-s, c]])
             ax.fill(rot[:, 0] + o["px"][0], rot[:, 1] + o["py"][0], color="0.4", alpha=0.6)
+            ax.plot(rot[:, 0] + o["px"][0], rot[:, 1] + o["py"][0], color="0.1", lw=0.8, zorder=2.2)
+    # What the MAV knew, over the truth: run 1's static map.
+    final, earlier = static_map_cells(runs[0])
+    draw_cells(ax, earlier, "0.9", "static map: cells dropped before the end (run 1)")
+    draw_cells(ax, final, "0.75", f"static map at the end of run 1 ({len(final)} cells)")
     for i, run in enumerate(runs):
         tr = read_csv(os.path.join(run, "trajectory.csv"))
         ax.plot(tr["px"], tr["py"], color="tab:blue", lw=0.8, alpha=max(0.15, 1.0 / max(1, len(runs)) ** 0.5),
@@ -114,7 +153,8 @@ def top_view(runs, radius, summary, path):
     ax.set_ylabel("y (m)")
     walls = "" if "known_workspace" not in summary else (
         ", walls known" if summary["known_workspace"] else ", walls unknown")
-    ax.set_title(f"{summary.get('scenario', '')}: top view, {len(runs)} runs{walls} (grey: static obstacles)")
+    ax.set_title(f"{summary.get('scenario', '')}: top view, {len(runs)} runs{walls}\n"
+                 "(dark grey, outlined: true static obstacles; light grey: the MAV's static map)")
     ax.grid(True, alpha=0.3)
     ax.legend(loc="best", fontsize=8)
     save(fig, path)

@@ -13,6 +13,7 @@
 #include "dodge/harness/replay_viz.hpp"
 #include "dodge/harness/run_logs.hpp"
 #include "dodge/harness/run_metrics.hpp"
+#include "dodge/harness/static_map_log.hpp"
 #include "dodge/harness/summary.hpp"
 #include "dodge/harness/truth_table.hpp"
 #include "dodge/params/pipeline_params_yaml.hpp"
@@ -73,17 +74,27 @@ int main(int argc, char** argv) {
     fs::create_directories(partial);
     if (args.has("--viz")) fs::create_directories(fs::path(partial) / "viz");
     harness::PerceptionLogs logs(partial);
+    harness::StaticMapLog static_map(partial);
     port::CsvWriter timing((fs::path(partial) / "timing.csv").string(),
-                           {"t_s", "frame", "depth_us", "mpc_us"});
-    std::unique_ptr<port::CsvWriter> errors, plans;
+                           {"t_s", "frame", "depth_us", "mpc_us", "static_cells"});
+    std::unique_ptr<port::CsvWriter> errors, plans, controls;
+    std::unique_ptr<harness::StaticBoxLog> static_boxes;
     if (with_truth)
       errors = std::make_unique<port::CsvWriter>((fs::path(partial) / "errors.csv").string(),
                                                  std::vector<std::string>{"t_s", "frame", "track_id", "obstacle_id", "pos_err_m", "vel_err_mps"});
     if (with_goal)
       plans = std::make_unique<port::CsvWriter>((fs::path(partial) / "plans.csv").string(),
                                                 std::vector<std::string>{"t_s", "stage", "t_stage_s", "px", "py", "pz", "vx", "vy", "vz", "status"});
+    if (with_goal) {
+      controls = std::make_unique<port::CsvWriter>(
+          (fs::path(partial) / "controls.csv").string(),
+          std::vector<std::string>{"t_s", "frame", "status", "obstacles", "qp_iterations", "fallback",
+                                   "static_boxes", "static_faces", "static_slack_m", "min_static_margin_m"});
+      static_boxes = std::make_unique<harness::StaticBoxLog>(partial);
+    }
 
     harness::RunResult scores;
+    harness::StaticUsage static_usage;
     std::vector<std::uint16_t> mm;
     std::vector<world::ObstacleState> obstacles;
     std::vector<harness::TrackSample> samples;
@@ -104,6 +115,7 @@ int main(int argc, char** argv) {
       depth_us.push_back(us);
       logs.detections(f.t_s, f.index, pipeline->detections());
       logs.tracks(f.t_s, f.index, pipeline->tracks());
+      static_map.frame(f.t_s, f.index, pipeline->static_map());
       double mpc_us = 0.0;
       if (with_goal && f.t_s + 1e-9 >= next_control_t) {
         next_control_t += kControlPeriodS;
@@ -112,14 +124,24 @@ int main(int argc, char** argv) {
         const Status cs = pipeline->on_control(f.t_s, port::state_from_poses(seq.poses(), f.t_s), goal, &u);
         mpc_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - s0).count();
         const plan::MpcPlan& p = pipeline->plan();
+        const plan::MpcInfo& info = pipeline->mpc_info();
+        const std::string outcome = info.fallback ? "fallback" : to_string(cs);
+        controls->row_text({port::format_number(f.t_s), std::to_string(f.index), outcome,
+                            std::to_string(info.num_obstacles), std::to_string(info.qp_iterations),
+                            info.fallback ? "1" : "0", std::to_string(info.num_static_boxes),
+                            std::to_string(info.num_static_faces), port::format_number(info.static_slack),
+                            port::format_number(info.min_static_margin)});
+        static_boxes->step(f.t_s, pipeline->static_boxes());
+        static_usage.add(info);
         for (int k = 0; k <= p.num_stages; ++k)
           plans->row_text({port::format_number(f.t_s), std::to_string(k), port::format_number(p.t0_s + k * p.dt_s),
                            port::format_number(p.x[k][kPx]), port::format_number(p.x[k][kPy]),
                            port::format_number(p.x[k][kPz]), port::format_number(p.x[k][kVx]),
                            port::format_number(p.x[k][kVy]), port::format_number(p.x[k][kVz]),
-                           pipeline->mpc_info().fallback ? "fallback" : to_string(cs)});
+                           outcome});
       }
-      timing.row({f.t_s, static_cast<double>(f.index), us, mpc_us});
+      timing.row({f.t_s, static_cast<double>(f.index), us, mpc_us,
+                  static_cast<double>(pipeline->info().num_static_cells)});
       if (with_truth && truth.at(f.t_s, obstacles)) {
         samples.clear();
         for (const Track& tr : pipeline->tracks())
@@ -140,15 +162,25 @@ int main(int argc, char** argv) {
     }
     if (n > 100) std::fputc('\n', stderr);
     logs.commit();
+    static_map.finish(pipeline->static_map());
     timing.commit();
     if (errors) errors->commit();
     if (plans) plans->commit();
+    if (controls) controls->commit();
+    if (static_boxes) static_boxes->commit();
     fs::remove_all(out);
     fs::rename(partial, out);
 
     const harness::Percentiles p = harness::percentiles(depth_us);
     std::printf("dodge-replay: %zu frames -> %s\n  on_depth us p50/p75/p99/max: %.0f / %.0f / %.0f / %.0f\n",
                 n, out.c_str(), p.p50, p.p75, p.p99, p.max);
+    std::printf("  static map: %d reported cells at the end, %ld snapshots in static_map.csv\n",
+                pipeline->static_map().info().num_reported, static_map.snapshots());
+    if (with_goal)
+      std::printf("  static boxes / faces per MPC step %.1f / %.1f, static slack max %.4f m "
+                  "(%ld of %ld steps > 1e-6 m)\n",
+                  static_usage.mean_boxes(), static_usage.mean_faces(), static_usage.max_slack_m,
+                  static_usage.slack_steps, static_usage.steps);
     if (with_truth) {
       const harness::Summary s = harness::summarise("replay", {scores});
       std::printf("  track position RMSE %.3f m, velocity RMSE %.3f m/s over %zu matched samples\n",

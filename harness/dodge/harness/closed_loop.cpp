@@ -148,9 +148,11 @@ RunResult run_closed_loop(const world::Scenario& scenario, const PipelineParams&
       const Status depth_status = pipeline->on_depth(view, est.pose);
       const double us = micros_since(start);
       result.detect_us.push_back(us);
-      logs.depth_call(t, us, depth_status, pipeline->detections().size(), pipeline->tracks().size());
+      logs.depth_call(t, us, depth_status, pipeline->detections().size(), pipeline->tracks().size(),
+                      pipeline->info().num_static_cells);
       logs.detections(t, frame_count, pipeline->detections());
       logs.tracks(t, frame_count, pipeline->tracks());
+      logs.static_map(t, frame_count, pipeline->static_map());
       track_samples.clear();
       for (const Track& tr : pipeline->tracks())
         track_samples.push_back(TrackSample{tr.id, tr.confirmed(), tr.p_w(), tr.v_w(),
@@ -174,6 +176,7 @@ RunResult run_closed_loop(const world::Scenario& scenario, const PipelineParams&
       const plan::MpcInfo& mpc = pipeline->mpc_info();
       if (mpc.relaxed_state_rows > 0) ++result.relaxed_state_row_steps;
       if (mpc.relaxed_to_free_response) ++result.free_response_relaxation_steps;
+      result.static_usage.add(mpc);
       plant.set_command(u);
       logs.control_call(t, us, outcome, mpc);
       logs.plan(t, outcome, pipeline->plan());
@@ -199,7 +202,7 @@ RunResult run_closed_loop(const world::Scenario& scenario, const PipelineParams&
   result.saturated_commands = plant.counters().saturated_commands;
   result.rejected_commands = plant.counters().rejected_commands;
   if (frames) frames->finish();
-  logs.commit();
+  logs.commit(pipeline->static_map());
   fs::remove_all(options.out_dir);
   fs::rename(partial, options.out_dir);
   if (timing) {

@@ -1,7 +1,8 @@
 #pragma once
 // dodge-replay --viz: per frame, the colour-mapped depth image with the detections' boxes and
 // the tracks' ids (projected into the image), beside the U-depth map with its POI cells and
-// regions. OpenCV drawing, PNG output.
+// regions and a top view of the static map around the camera (its cells, the boxes handed to
+// the MPC, the tracks). OpenCV drawing, PNG output.
 #include <string>
 
 #include "dodge/pipeline/pipeline.hpp"

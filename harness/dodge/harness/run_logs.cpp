@@ -63,7 +63,10 @@ RunLogs::RunLogs(const std::string& dir)
               "theta_c", "vz_c", "psi_rate_c"}),
       timing_(in(dir, "timing.csv"),
               {"t_s", "call", "duration_us", "status", "detections", "tracks", "obstacles",
-               "qp_iterations", "fallback", "relaxed_state_rows", "relaxed_to_free_response"}) {}
+               "qp_iterations", "fallback", "relaxed_state_rows", "relaxed_to_free_response",
+               "static_cells", "static_boxes", "static_faces", "static_slack_m",
+               "min_static_margin_m"}),
+      static_map_(dir) {}
 
 void RunLogs::trajectory(double t_s, const StateVector& x, const InputVector& u, double nearest_m) {
   trajectory_.row({t_s, x[kPx], x[kPy], x[kPz], x[kVx], x[kVy], x[kVz], x[kPhi], x[kTheta], x[kPsi],
@@ -81,9 +84,11 @@ void RunLogs::obstacles(double t_s, const std::vector<world::ObstacleState>& lis
                          format_number(world::World::separation(o, mav))});
 }
 
-void RunLogs::depth_call(double t_s, double us, Status status, int detections, int tracks) {
+void RunLogs::depth_call(double t_s, double us, Status status, int detections, int tracks,
+                         int static_cells) {
   timing_.row_text({format_number(t_s), "depth", format_number(us), to_string(status),
-                    std::to_string(detections), std::to_string(tracks), "", "", "", "", ""});
+                    std::to_string(detections), std::to_string(tracks), "", "", "", "", "",
+                    std::to_string(static_cells), "", "", "", ""});
 }
 
 void RunLogs::control_call(double t_s, double us, const std::string& outcome,
@@ -91,7 +96,9 @@ void RunLogs::control_call(double t_s, double us, const std::string& outcome,
   timing_.row_text({format_number(t_s), "mpc", format_number(us), outcome, "", "",
                     std::to_string(info.num_obstacles), std::to_string(info.qp_iterations),
                     info.fallback ? "1" : "0", std::to_string(info.relaxed_state_rows),
-                    info.relaxed_to_free_response ? "1" : "0"});
+                    info.relaxed_to_free_response ? "1" : "0", "",
+                    std::to_string(info.num_static_boxes), std::to_string(info.num_static_faces),
+                    format_number(info.static_slack), format_number(info.min_static_margin)});
 }
 
 void RunLogs::plan(double t_s, const std::string& outcome, const plan::MpcPlan& plan) {
@@ -106,7 +113,8 @@ void RunLogs::plan(double t_s, const std::string& outcome, const plan::MpcPlan& 
   }
 }
 
-void RunLogs::commit() {
+void RunLogs::commit(const StaticMap& final_map) {
+  static_map_.finish(final_map);
   trajectory_.commit();
   obstacles_.commit();
   perception_.commit();

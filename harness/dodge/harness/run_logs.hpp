@@ -1,11 +1,13 @@
 #pragma once
 // The per-run CSV logs of dodge-sim (columns documented in harness/README.md): trajectory.csv,
-// obstacles_truth.csv, detections.csv, tracks.csv, plans.csv, timing.csv. Each file appears
-// only on commit(). detections.csv and tracks.csv have the same columns as dodge-replay's.
+// obstacles_truth.csv, detections.csv, tracks.csv, plans.csv, timing.csv, static_map.csv
+// (static_map_log.hpp). Each file appears only on commit(). detections.csv, tracks.csv and
+// static_map.csv have the same columns as dodge-replay's.
 #include <string>
 #include <vector>
 
 #include "dodge/detect/detection.hpp"
+#include "dodge/harness/static_map_log.hpp"
 #include "dodge/plan/cc_mpc.hpp"
 #include "dodge/port/csv_writer.hpp"
 #include "dodge/status.hpp"
@@ -35,10 +37,14 @@ class RunLogs {
   void obstacles(double t_s, const std::vector<world::ObstacleState>& obstacles, const Vec3& mav_p_w);
   void detections(double t_s, long frame, const DetectionList& d) { perception_.detections(t_s, frame, d); }
   void tracks(double t_s, long frame, const TrackList& t) { perception_.tracks(t_s, frame, t); }
-  void depth_call(double t_s, double us, Status status, int detections, int tracks);
+  // static_cells: the map's reported cells after the frame (PipelineInfo::num_static_cells).
+  void depth_call(double t_s, double us, Status status, int detections, int tracks,
+                  int static_cells);
+  void static_map(double t_s, long frame, const StaticMap& map) { static_map_.frame(t_s, frame, map); }
   void control_call(double t_s, double us, const std::string& outcome, const plan::MpcInfo& info);
   void plan(double t_s, const std::string& outcome, const plan::MpcPlan& plan);
-  void commit();
+  // Writes the last frame's static map too (StaticMapLog::finish).
+  void commit(const StaticMap& final_map);
 
  private:
   port::CsvWriter trajectory_;
@@ -46,6 +52,7 @@ class RunLogs {
   PerceptionLogs perception_;
   port::CsvWriter plans_;
   port::CsvWriter timing_;
+  StaticMapLog static_map_;
 };
 
 }  // namespace dodge::harness

@@ -5,6 +5,38 @@
 
 namespace dodge::harness {
 
+void StaticUsage::add(const plan::MpcInfo& info) {
+  ++steps;
+  if (info.static_slack > kSlackUsedM) ++slack_steps;
+  max_slack_m = std::max(max_slack_m, info.static_slack);
+  boxes_sum += info.num_static_boxes;
+  faces_sum += info.num_static_faces;
+  if (info.num_static_faces > 0) {
+    min_margin_m = steps_with_faces == 0 ? info.min_static_margin
+                                         : std::min(min_margin_m, info.min_static_margin);
+    ++steps_with_faces;
+  }
+}
+
+void StaticUsage::merge(const StaticUsage& other) {
+  if (other.steps_with_faces > 0)
+    min_margin_m = steps_with_faces == 0 ? other.min_margin_m : std::min(min_margin_m, other.min_margin_m);
+  steps += other.steps;
+  slack_steps += other.slack_steps;
+  max_slack_m = std::max(max_slack_m, other.max_slack_m);
+  boxes_sum += other.boxes_sum;
+  faces_sum += other.faces_sum;
+  steps_with_faces += other.steps_with_faces;
+}
+
+double StaticUsage::mean_boxes() const {
+  return steps ? static_cast<double>(boxes_sum) / static_cast<double>(steps) : 0.0;
+}
+
+double StaticUsage::mean_faces() const {
+  return steps ? static_cast<double>(faces_sum) / static_cast<double>(steps) : 0.0;
+}
+
 RunMonitor::RunMonitor(const world::World& world, RunResult& result, double sample_period_s)
     : world_(world), result_(result), sample_period_s_(sample_period_s) {}
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "dodge/plan/cc_mpc.hpp"
 #include "dodge/types.hpp"
 #include "dodge/world/world.hpp"
 
@@ -22,6 +23,25 @@ struct TrackSample {
   // Updated by a detection in this frame (Track::last_matched_t_s is the frame time); false
   // for a track coasting on its prediction (out of view, occluded, missed).
   bool updated = true;
+};
+
+// How the MPC used the static map's boxes over control steps (MpcInfo's static fields), summed
+// so that runs add up: steps whose static faces needed slack, the largest slack, the mean boxes
+// and faces per step, and the smallest margin of the plan to a static face.
+struct StaticUsage {
+  static constexpr double kSlackUsedM = 1e-6;  // static_slack above this counts as used
+  long steps = 0;
+  long slack_steps = 0;       // steps with static_slack > kSlackUsedM
+  double max_slack_m = 0.0;
+  long boxes_sum = 0;         // num_static_boxes summed over the steps
+  long faces_sum = 0;         // num_static_faces summed over the steps
+  long steps_with_faces = 0;
+  double min_margin_m = 0.0;  // over steps with faces (meaningless while steps_with_faces is 0)
+
+  void add(const plan::MpcInfo& info);
+  void merge(const StaticUsage& other);
+  double mean_boxes() const;  // per step; 0 without steps
+  double mean_faces() const;
 };
 
 struct RunResult {
@@ -66,6 +86,7 @@ struct RunResult {
   // relaxed_state_rows > 0), and those that had to widen them to the free response.
   int relaxed_state_row_steps = 0;
   int free_response_relaxation_steps = 0;
+  StaticUsage static_usage;
   std::uint64_t saturated_commands = 0;
   std::uint64_t rejected_commands = 0;
 };

@@ -71,6 +71,17 @@ std::string json_percentiles(const Percentiles& p) {
          ", \"count\": " + std::to_string(p.count) + "}";
 }
 
+// The static map's use by the MPC: max slack, steps that used slack, mean boxes and faces per
+// step, the smallest plan margin to a static face (null: no step had faces).
+std::string json_static_usage(const StaticUsage& u) {
+  std::ostringstream o;
+  o << "{\"steps\": " << u.steps << ", \"max_slack_m\": " << json_number(u.max_slack_m)
+    << ", \"slack_steps\": " << u.slack_steps << ", \"mean_boxes\": " << json_number(u.mean_boxes())
+    << ", \"mean_faces\": " << json_number(u.mean_faces()) << ", \"min_margin_m\": "
+    << (u.steps_with_faces ? json_number(u.min_margin_m) : std::string("null")) << "}";
+  return o.str();
+}
+
 }  // namespace
 
 double percentile(std::vector<double> v, double q) {
@@ -137,6 +148,7 @@ Summary summarise(const std::string& scenario, const std::vector<RunResult>& run
     over_speed_steps += r.over_speed_limit_steps;
     s.relaxed_state_row_steps += r.relaxed_state_row_steps;
     s.free_response_relaxation_steps += r.free_response_relaxation_steps;
+    s.static_usage.merge(r.static_usage);
     separations.insert(separations.end(), r.separation_samples_m.begin(), r.separation_samples_m.end());
     pos_err.push_back(&r.track_pos_err_m);
     vel_err.push_back(&r.track_vel_err_mps);
@@ -198,6 +210,7 @@ void write_summary_json(const std::string& path, const Summary& s) {
   }
   o << "},\n  \"relaxed_state_row_steps\": " << s.relaxed_state_row_steps
     << ",\n  \"free_response_relaxation_steps\": " << s.free_response_relaxation_steps
+    << ",\n  \"static\": " << json_static_usage(s.static_usage)
     << ",\n  \"min_wall_clearance_m\": " << json_number(s.min_wall_clearance_m)
     << ",\n  \"real_time_factor\": " << json_number(s.real_time_factor)
     << ",\n  \"failed_runs\": [";
@@ -251,6 +264,12 @@ std::string format_summary_table(const Summary& s) {
   row("steps with state rows widened", std::to_string(s.relaxed_state_row_steps) + " (" +
                                            std::to_string(s.free_response_relaxation_steps) +
                                            " to the free response)");
+  const StaticUsage& st = s.static_usage;
+  row("static boxes / faces per step", num(st.mean_boxes(), 1) + " / " + num(st.mean_faces(), 1) +
+                                           " (mean over " + std::to_string(st.steps) + " steps)");
+  row("static slack", "max " + num(st.max_slack_m, 4) + " m, " + std::to_string(st.slack_steps) +
+                          " steps > 1e-6 m; min margin " +
+                          (st.steps_with_faces ? num(st.min_margin_m, 3) + " m" : std::string("n/a")));
   row("min wall clearance", num(s.min_wall_clearance_m, 3) + " m");
   for (const std::string& f : s.failed_runs) row("failed run", f);
   return o.str();

@@ -65,6 +65,8 @@ struct Summary {
   // (RunResult::relaxed_state_row_steps, free_response_relaxation_steps).
   int relaxed_state_row_steps = 0;
   int free_response_relaxation_steps = 0;
+  // The MPC's use of the static map's boxes over all runs' control steps.
+  StaticUsage static_usage;
   double min_wall_clearance_m = 0.0;
   double real_time_factor = 0.0;  // simulated / wall seconds per run on one core (set by the caller)
   std::vector<std::string> failed_runs;  // "seed: reason" for runs with a collision or no goal

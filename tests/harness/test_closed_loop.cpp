@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "dodge/harness/closed_loop.hpp"
@@ -101,6 +102,100 @@ TEST_CASE("sim --save-frames output replays to the same detections", "[closed_lo
   CHECK(sim.size() > 200);  // the crossing person is detected
   CHECK(sim == replay);
   CHECK(slurp(fs::path(dir.file("run")) / "tracks.csv") == slurp(fs::path(dir.file("replay")) / "tracks.csv"));
+}
+
+namespace {
+
+// short_crossing with a cabinet across the path 3.5 m ahead (2 m wide, 1 m high): the static
+// map has something to show from the first frames on.
+world::Scenario crossing_with_cabinet() {
+  world::Scenario s = short_crossing();
+  world::StaticObstacleSpec cabinet;
+  cabinet.center = Vec3(3.8, 0.0, 0.5);
+  cabinet.size = Vec3(0.6, 2.0, 1.0);
+  s.static_obstacles.push_back(cabinet);
+  return s;
+}
+
+// static_map.csv's rows grouped by frame.
+std::map<long, std::vector<std::vector<double>>> snapshots_of(const port::CsvTable& t) {
+  std::map<long, std::vector<std::vector<double>>> out;
+  for (const std::vector<double>& r : t.rows) out[static_cast<long>(r[0])].push_back(r);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("static_map.csv holds the map's reported cells every second and at the last frame",
+          "[closed_loop]") {
+  dodge::test::TempDir dir;
+  const world::Scenario s = crossing_with_cabinet();
+  run(s, 5, dir.file("run"), true);
+  const port::CsvTable t = port::read_csv((fs::path(dir.file("run")) / "static_map.csv").string());
+  REQUIRE(t.header == std::vector<std::string>{"frame", "t_s", "ix", "iy", "x_min_m", "y_min_m",
+                                               "x_max_m", "y_max_m", "z_min_m", "z_max_m", "hits",
+                                               "last_seen_t_s"});
+  const auto snapshots = snapshots_of(t);
+  // 90 frames at 60 Hz: snapshots at frames 0 (t = 0, an empty map: no rows), 60 (t = 1 s) and
+  // the last, 89.
+  std::vector<long> frames;
+  for (const auto& [frame, rows] : snapshots) frames.push_back(frame);
+  CHECK(frames == std::vector<long>{60, 89});
+  const double cell = StaticMapParams{}.cell_size_m;
+  int near_cabinet = 0;
+  for (const std::vector<double>& r : t.rows) {
+    INFO("row at frame " << r[0] << " cell " << r[2] << ", " << r[3]);
+    CHECK(r[4] == Approx(r[2] * cell).margin(1e-9));
+    CHECK(r[5] == Approx(r[3] * cell).margin(1e-9));
+    CHECK(r[6] - r[4] == Approx(cell));
+    CHECK(r[7] - r[5] == Approx(cell));
+    CHECK(r[8] <= r[9]);
+    CHECK(r[10] >= StaticMapParams{}.min_hits);  // reported cells only
+    CHECK(r[11] <= r[1] + 1e-12);                // seen at or before the snapshot
+    // Within a cell of the cabinet's footprint x [3.5, 4.1], y [-1, 1].
+    if (r[6] > 3.5 - cell && r[4] < 4.1 + cell && r[7] > -1.0 - cell && r[5] < 1.0 + cell) ++near_cabinet;
+  }
+  CHECK(near_cabinet > 10);
+  // The last snapshot is the map after the last frame: as many cells as timing.csv's last
+  // depth row reports (PipelineInfo::num_static_cells).
+  std::istringstream timing(slurp(fs::path(dir.file("run")) / "timing.csv"));
+  std::string line, last_depth;
+  std::getline(timing, line);
+  CHECK_THAT(line, Catch::EndsWith(",static_cells,static_boxes,static_faces,static_slack_m,min_static_margin_m"));
+  while (std::getline(timing, line))
+    if (line.find(",depth,") != std::string::npos) last_depth = line;
+  std::vector<std::string> depth_fields;
+  std::stringstream depth_row(last_depth);
+  for (std::string x; std::getline(depth_row, x, ',');) depth_fields.push_back(x);
+  REQUIRE(depth_fields.size() >= 12);
+  CHECK(std::stoul(depth_fields[11]) == snapshots.at(89).size());  // static_cells
+
+  // The replay of the recording builds the same map; with --goal it logs the MPC's static use.
+  const fs::path frames_dir = fs::path(dir.file("run")) / "frames";
+  const std::string cmd = std::string(DODGE_REPLAY_EXE) + " --input '" + frames_dir.string() +
+                          "' --out '" + dir.file("replay") + "' --goal 7,0,1.2 > /dev/null";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  CHECK(slurp(fs::path(dir.file("replay")) / "static_map.csv") ==
+        slurp(fs::path(dir.file("run")) / "static_map.csv"));
+  std::istringstream controls(slurp(fs::path(dir.file("replay")) / "controls.csv"));
+  std::getline(controls, line);
+  CHECK(line == "t_s,frame,status,obstacles,qp_iterations,fallback,static_boxes,static_faces,"
+                "static_slack_m,min_static_margin_m");
+  int steps = 0, steps_with_boxes = 0;
+  while (std::getline(controls, line)) {
+    ++steps;
+    std::vector<std::string> f;
+    std::stringstream fields(line);
+    for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
+    REQUIRE(f.size() == 10);
+    if (std::stoi(f[6]) > 0) ++steps_with_boxes;
+  }
+  CHECK(steps == 25);  // every 60 ms of frame time over 1.5 s
+  CHECK(steps_with_boxes > 10);
+  const port::CsvTable boxes = port::read_csv((fs::path(dir.file("replay")) / "static_boxes.csv").string());
+  CHECK(boxes.header == std::vector<std::string>{"t_s", "id", "x_min_m", "y_min_m", "z_min_m",
+                                                 "x_max_m", "y_max_m", "z_max_m"});
+  CHECK(boxes.rows.size() > 10);
 }
 
 TEST_CASE("dodge-replay refuses bad input with one line and leaves no output", "[closed_loop]") {

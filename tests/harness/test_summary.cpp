@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "dodge/harness/run_metrics.hpp"
@@ -198,4 +199,46 @@ TEST_CASE("percentiles interpolate like numpy", "[summary]") {
   CHECK(percentile({7}, 0.99) == 7.0);
   CHECK(percentile({4, 1, 3, 2}, 0.5) == Approx(2.5));
   CHECK(percentile({1, 2, 3, 4, 5}, 0.05) == Approx(1.2));
+}
+
+TEST_CASE("the MPC's static-map use adds up over steps and runs", "[summary]") {
+  const auto step = [](double slack, int boxes, int faces, double margin) {
+    plan::MpcInfo info;
+    info.static_slack = slack;
+    info.num_static_boxes = boxes;
+    info.num_static_faces = faces;
+    info.min_static_margin = faces > 0 ? margin : std::numeric_limits<double>::infinity();
+    return info;
+  };
+  RunResult a, b;
+  a.static_usage.add(step(0.0, 4, 10, 0.30));
+  a.static_usage.add(step(5e-7, 2, 6, 0.10));   // below the 1e-6 m threshold: not counted
+  a.static_usage.add(step(0.02, 6, 14, -0.02));
+  b.static_usage.add(step(0.0, 0, 0, 0.0));     // no faces: its +inf margin is not the minimum
+  b.static_usage.add(step(0.05, 8, 20, 0.05));
+  CHECK(a.static_usage.slack_steps == 1);
+  CHECK(a.static_usage.min_margin_m == -0.02);
+  CHECK(b.static_usage.min_margin_m == 0.05);
+  a.end_reason = b.end_reason = "timeout";
+  const Summary s = summarise("hand_made", {a, b});
+  CHECK(s.static_usage.steps == 5);
+  CHECK(s.static_usage.slack_steps == 2);
+  CHECK(s.static_usage.max_slack_m == 0.05);
+  CHECK(s.static_usage.mean_boxes() == Approx(20.0 / 5));
+  CHECK(s.static_usage.mean_faces() == Approx(50.0 / 5));
+  CHECK(s.static_usage.min_margin_m == -0.02);
+  CHECK_THAT(format_summary_table(s), Catch::Contains("static boxes / faces per step   4.0 / 10.0 (mean over 5 steps)"));
+  CHECK_THAT(format_summary_table(s), Catch::Contains("static slack                    max 0.0500 m, 2 steps > 1e-6 m; min margin -0.020 m"));
+  dodge::test::TempDir dir;
+  write_summary_json(dir.file("summary.json"), s);
+  std::ifstream in(dir.file("summary.json"));
+  std::stringstream text;
+  text << in.rdbuf();
+  CHECK_THAT(text.str(), Catch::Contains("\"static\": {\"steps\": 5, \"max_slack_m\": 0.05, \"slack_steps\": 2, "
+                                         "\"mean_boxes\": 4, \"mean_faces\": 10, \"min_margin_m\": -0.02}"));
+  // Without faces in any step there is no margin to report.
+  RunResult c;
+  c.end_reason = "timeout";
+  c.static_usage.add(step(0.0, 0, 0, 0.0));
+  CHECK_THAT(format_summary_table(summarise("empty", {c})), Catch::Contains("min margin n/a"));
 }

@@ -20,6 +20,7 @@ void PipelinePlanner::on_depth(const DepthImageView& image, const CameraIntrinsi
     return;
   }
   pipeline_->on_depth(image, pose);
+  static_cells_.store(pipeline_->info().num_static_cells, std::memory_order_relaxed);
 }
 
 PlannerOutput PipelinePlanner::on_control(double t_s, const MavState& state, const Goal& goal) {
@@ -32,6 +33,8 @@ PlannerOutput PipelinePlanner::on_control(double t_s, const MavState& state, con
   // give an MPC solution, so only the MPC's own flag marks those as fallback.
   out.fallback = s == Status::NotReady || s == Status::InvalidInput || pipeline_->mpc_info().fallback;
   out.status = static_cast<int>(s);
+  static_boxes_.store(pipeline_->mpc_info().num_static_boxes, std::memory_order_relaxed);
+  static_faces_.store(pipeline_->mpc_info().num_static_faces, std::memory_order_relaxed);
   return out;
 }
 

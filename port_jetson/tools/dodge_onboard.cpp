@@ -265,11 +265,12 @@ int main(int argc, char** argv) {
       next_report_s += 1.0;
       const bebop::Telemetry t = link.telemetry();
       const ExecutiveStats s = exec.stats();
-      std::printf("dodge-onboard: t=%.0f s  frames %llu  steps %llu  overruns %llu  %s  "
-                  "battery %d %%  altitude %.2f m%s\n",
+      const StaticMapStats m = planner.map_stats();
+      std::printf("dodge-onboard: t=%.0f s  frames %llu  steps %llu  overruns %llu  "
+                  "map cells %d  static boxes %d  faces %d  %s  battery %d %%  altitude %.2f m%s\n",
                   now - start_s, static_cast<unsigned long long>(s.frames),
                   static_cast<unsigned long long>(s.control_steps),
-                  static_cast<unsigned long long>(s.control_overruns),
+                  static_cast<unsigned long long>(s.control_overruns), m.cells, m.boxes, m.faces,
                   to_string(t.flying_state), t.battery_percent, t.altitude_m,
                   link.link_lost() ? "  LINK LOST" : "");
     }
@@ -282,11 +283,11 @@ int main(int argc, char** argv) {
   log.close();
   const ExecutiveStats s = exec.stats();
   std::printf("dodge-onboard: done (%s): %llu frames, %llu control steps, %llu overruns, "
-              "%llu log records dropped%s%s\n",
+              "%llu log records dropped, %d map cells at the end%s%s\n",
               to_string(reason), static_cast<unsigned long long>(s.frames),
               static_cast<unsigned long long>(s.control_steps),
               static_cast<unsigned long long>(s.control_overruns),
-              static_cast<unsigned long long>(s.log_dropped),
+              static_cast<unsigned long long>(s.log_dropped), planner.map_stats().cells,
               config.log_path.empty() ? "" : ", log ", config.log_path.c_str());
   // An operator stop, or a replay that ran out, is a normal end; any other landing is not.
   const bool normal = reason == SafetyReason::OperatorStop ||

@@ -37,6 +37,12 @@ cat "$work/out.txt"
 [ $rc -eq 0 ] || { echo "dry_run_test: dodge-onboard exited $rc"; exit 1; }
 grep -q "dry run, nothing is sent" "$work/out.txt"
 grep -q "done (inputs_lost)" "$work/out.txt"   # the replay ran out: hover, then land after 1 s
+# The sequence's wall and box are structure: the static map fills during the run and the MPC
+# gets its boxes (the status line once a second, the last line at the end).
+grep -Eq "t=[0-9]+ s .* map cells [1-9][0-9]*  static boxes [1-9][0-9]*  faces [0-9]+" "$work/out.txt" ||
+  { echo "dry_run_test: the static map stayed empty or the MPC got no static boxes"; exit 1; }
+grep -Eq "done .* [1-9][0-9]* map cells at the end" "$work/out.txt" ||
+  { echo "dry_run_test: the static map was empty at the end"; exit 1; }
 "$bin/dodge-log-export" "$work/onboard.log" "$work/export"
 [ -f "$work/export/camera.yaml" ] && [ -f "$work/export/poses.csv" ] && [ -f "$work/export/control.csv" ]
 n=$(ls "$work/export/depth" | wc -l)

@@ -21,6 +21,11 @@ dodge_add_catch_test(NAME test_onboard_inputs
 dodge_add_catch_test(NAME test_onboard_config
   SOURCES test_onboard_config.cpp
   LIBS dodge_onboard_config)
+if(TARGET dodge_onboard_pipeline)
+  dodge_add_catch_test(NAME test_pipeline_planner
+    SOURCES test_pipeline_planner.cpp
+    LIBS dodge_onboard_pipeline)
+endif()
 dodge_add_catch_test(NAME test_executive
   SOURCES test_executive.cpp
   LIBS dodge_onboard dodge_fake_bebop

@@ -1,5 +1,5 @@
-// dodge-replay: the detector and tracker (and with --goal the MPC, open loop) over a recorded
-// depth sequence (harness/README.md: the replay layout, or TUM RGB-D's).
+// dodge-replay: the detector, the tracker and the static map (with --goal the MPC, open loop)
+// over a recorded depth sequence (harness/README.md: the replay layout, or TUM RGB-D's).
 //   dodge-replay --input DIR [--out DIR] [--viz] [--goal x,y,z] [--params FILE.yaml]
 #include <chrono>
 #include <cstdio>

@@ -29,9 +29,9 @@ if(TARGET dodge_harness)
 endif()
 if(TARGET dodge-replay)
   dodge_add_catch_test(NAME test_closed_loop
-    SOURCES test_closed_loop.cpp
+    SOURCES test_closed_loop.cpp test_structure_closed_loop.cpp
     LIBS dodge_harness dodge_params
-    LABELS unit)
+    LABELS unit slow)
   target_compile_definitions(test_closed_loop PRIVATE DODGE_REPLAY_EXE="$<TARGET_FILE:dodge-replay>")
   add_dependencies(test_closed_loop dodge-replay)
 endif()

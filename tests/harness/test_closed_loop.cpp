@@ -143,19 +143,29 @@ TEST_CASE("static_map.csv holds the map's reported cells every second and at the
   CHECK(frames == std::vector<long>{60, 89});
   const double cell = StaticMapParams{}.cell_size_m;
   int near_cabinet = 0;
+  double near_y_min = 1e9, near_y_max = -1e9;
   for (const std::vector<double>& r : t.rows) {
     INFO("row at frame " << r[0] << " cell " << r[2] << ", " << r[3]);
-    CHECK(r[4] == Approx(r[2] * cell).margin(1e-9));
-    CHECK(r[5] == Approx(r[3] * cell).margin(1e-9));
-    CHECK(r[6] - r[4] == Approx(cell));
-    CHECK(r[7] - r[5] == Approx(cell));
+    // The occupied part of the cell's square (StaticMap::box_of), never outside it.
+    CHECK(r[4] >= r[2] * cell - 1e-9);
+    CHECK(r[5] >= r[3] * cell - 1e-9);
+    CHECK(r[6] <= (r[2] + 1) * cell + 1e-9);
+    CHECK(r[7] <= (r[3] + 1) * cell + 1e-9);
+    CHECK(r[6] >= r[4]);
+    CHECK(r[7] >= r[5]);
     CHECK(r[8] <= r[9]);
     CHECK(r[10] >= StaticMapParams{}.min_hits);  // reported cells only
     CHECK(r[11] <= r[1] + 1e-12);                // seen at or before the snapshot
     // Within a cell of the cabinet's footprint x [3.5, 4.1], y [-1, 1].
-    if (r[6] > 3.5 - cell && r[4] < 4.1 + cell && r[7] > -1.0 - cell && r[5] < 1.0 + cell) ++near_cabinet;
+    if (r[6] > 3.5 - cell && r[4] < 4.1 + cell && r[7] > -1.0 - cell && r[5] < 1.0 + cell) {
+      ++near_cabinet;
+      near_y_min = std::min(near_y_min, r[5]);
+      near_y_max = std::max(near_y_max, r[7]);
+    }
   }
-  CHECK(near_cabinet > 10);
+  // The cabinet's face, 2 m wide, is mapped over most of its width.
+  CHECK(near_cabinet >= 5);
+  CHECK(near_y_max - near_y_min >= 1.0);
   // The last snapshot is the map after the last frame: as many cells as timing.csv's last
   // depth row reports (PipelineInfo::num_static_cells).
   std::istringstream timing(slurp(fs::path(dir.file("run")) / "timing.csv"));

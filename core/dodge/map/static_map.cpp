@@ -59,8 +59,13 @@ int StaticMap::slot_of(std::int32_t ix, std::int32_t iy) const {
 StaticBox StaticMap::box_of(const StaticCell& cell, int slot) const {
   const double s = params_.cell_size_m;
   StaticBox box;
-  box.min_w = Vec3(cell.ix * s, cell.iy * s, cell.z_min_m);
-  box.max_w = Vec3((cell.ix + 1) * s, (cell.iy + 1) * s, cell.z_max_m);
+  // The points' extent grown by point_extent_m (the depth bin a point stands for), within the
+  // square.
+  const double pad = params_.point_extent_m;
+  box.min_w = Vec3(std::fmax(cell.ix * s, cell.x_lo_m - pad),
+                   std::fmax(cell.iy * s, cell.y_lo_m - pad), cell.z_min_m);
+  box.max_w = Vec3(std::fmin((cell.ix + 1) * s, cell.x_hi_m + pad),
+                   std::fmin((cell.iy + 1) * s, cell.y_hi_m + pad), cell.z_max_m);
   box.id = slot;
   return box;
 }
@@ -219,12 +224,26 @@ void StaticMap::forget_and_clear(const DepthImageView& frame, const CameraIntrin
     } else if (seen_through(cell, frame, k, u_map, bins, pose)) {
       cell = StaticCell{};
       ++info_.num_cleared;
+    } else if (in_view(cell, frame, k, bins, pose)) {
+      ++cell.views;
     }
   }
 }
 
+bool StaticMap::in_view(const StaticCell& cell, const DepthImageView& frame,
+                        const CameraIntrinsics& k, const DepthBins& bins,
+                        const PoseEstimate& pose) const {
+  const double s = params_.cell_size_m;
+  const Vec3 mid_w((cell.ix + 0.5) * s, (cell.iy + 0.5) * s, 0.5 * (cell.z_min_m + cell.z_max_m));
+  const Vec3 mid_b = pose.q_wb.toRotationMatrix().transpose() * (mid_w - pose.p_w);
+  if (!(mid_b.x() >= bins.lower_m(0) && mid_b.x() < bins.upper_m(bins.count() - 1))) return false;
+  const double u = k.cx - k.fx * mid_b.y() / mid_b.x();
+  const double v = k.cy - k.fy * mid_b.z() / mid_b.x();
+  return u >= 0.0 && u <= frame.width - 1.0 && v >= 0.0 && v <= frame.height - 1.0;
+}
+
 void StaticMap::observe(double x_w, double y_w, double z_lo_m, double z_hi_m,
-                        std::uint16_t slabs, const Vec3& mav_p_w) {
+                        std::uint16_t slabs, bool whole_square, const Vec3& mav_p_w) {
   const double s = params_.cell_size_m;
   const auto ix = static_cast<std::int32_t>(std::floor(x_w / s));
   const auto iy = static_cast<std::int32_t>(std::floor(y_w / s));
@@ -245,11 +264,24 @@ void StaticMap::observe(double x_w, double y_w, double z_lo_m, double z_hi_m,
     cell.z_min_m = z_lo_m;
     cell.z_max_m = z_hi_m;
     cell.slabs = slabs;
+    cell.x_lo_m = cell.x_hi_m = x_w;
+    cell.y_lo_m = cell.y_hi_m = y_w;
     ++info_.num_new;
   } else {
     cell.z_min_m = std::fmin(cell.z_min_m, z_lo_m);
     cell.z_max_m = std::fmax(cell.z_max_m, z_hi_m);
     cell.slabs = static_cast<std::uint16_t>(cell.slabs | slabs);
+  }
+  if (whole_square) {
+    cell.x_lo_m = ix * s;
+    cell.x_hi_m = (ix + 1) * s;
+    cell.y_lo_m = iy * s;
+    cell.y_hi_m = (iy + 1) * s;
+  } else {
+    cell.x_lo_m = std::fmin(cell.x_lo_m, x_w);
+    cell.x_hi_m = std::fmax(cell.x_hi_m, x_w);
+    cell.y_lo_m = std::fmin(cell.y_lo_m, y_w);
+    cell.y_hi_m = std::fmax(cell.y_hi_m, y_w);
   }
   cell.last_seen_t_s = t_s_;
   if (cell.last_hit_frame != frame_) {
@@ -273,42 +305,73 @@ void StaticMap::insert_structures(const CameraIntrinsics& k, int image_height,
     for (int c = col_first; c <= col_last; ++c) {
       const double u_centre = 0.5 * (u_map.first_u(c) + u_map.last_u(c));
       bool slabs_counted = false;
-      for (int b = 0; b < u_map.bins(); ++b) {
+      auto in_structure = [&](int b) {
         const double depth_m = bins.center_m(b);
-        if (depth_m < d.d_top_m || depth_m > d.d_bottom_m || !u_map.is_poi(c, b)) continue;
+        return depth_m >= d.d_top_m && depth_m <= d.d_bottom_m && u_map.is_poi(c, b);
+      };
+      for (int b = 0; b < u_map.bins(); ++b) {
+        if (!in_structure(b)) continue;
         if (!slabs_counted) {
           column_bin_slabs(u_map, bins, k, pose, c, image_height);
           slabs_counted = true;
         }
-        // y_B = -(u - cx) d / fx; the height of the detection's centre (the footprint only
-        // needs x, y; z moves them only through roll and pitch).
-        const Vec3 p_b(depth_m, -(u_centre - k.cx) * depth_m / k.fx, d.p_b.z());
-        const Vec3 p_w = pose.p_w + r_wb * p_b;
-        // The cell's own heights: the slabs this column's pixels of this bin fell in, so a
-        // lintel over a door or a shelf's top does not close the space below it. The
-        // detection's box where no slab has enough pixels.
-        std::uint16_t slabs = 0;
-        int lo = kStaticMapSlabs, hi = -1;
-        for (int s = 0; s < kStaticMapSlabs; ++s)
-          if (bin_slab_pixels_[b][s] >= params_.min_slab_pixels) {
-            slabs = static_cast<std::uint16_t>(slabs | (1u << s));
-            lo = std::min(lo, s);
-            hi = std::max(hi, s);
+        // A run of adjacent POI bins in one column: a vertical surface seen through the depth
+        // noise (one point at the run's count-weighted depth, so the noise does not thicken a
+        // wall toward the MAV), or, wider than surface_run_m, an object with depth (a table
+        // top): each bin a point.
+        int last = b;
+        while (last + 1 < u_map.bins() && in_structure(last + 1)) ++last;
+        const bool surface = bins.upper_m(last) - bins.lower_m(b) <= params_.surface_run_m;
+        for (int first = b; first <= last; first = surface ? last + 1 : first + 1) {
+          const int end = surface ? last : first;
+          double weight = 0.0, weighted_depth = 0.0;
+          int slab_pixels[kStaticMapSlabs] = {};
+          for (int bb = first; bb <= end; ++bb) {
+            const double n = u_map.count(c, bb);
+            weight += n;
+            weighted_depth += n * bins.center_m(bb);
+            for (int sl = 0; sl < kStaticMapSlabs; ++sl) slab_pixels[sl] += bin_slab_pixels_[bb][sl];
           }
-        double cell_lo = z_lo, cell_hi = z_hi;
-        if (slabs == 0) {
-          slabs = slab_mask(z_lo, z_hi);
-        } else {
-          // The slabs' own extent: a structure's box height is no better than its slabs.
-          const double h = params_.slab_height_m, floor_m = params_.slab_floor_m;
-          cell_lo = floor_m + lo * h;
-          cell_hi = floor_m + (hi + 1) * h;
+          const double depth_m = weight > 0.0 ? weighted_depth / weight : bins.center_m(first);
+          insert_structure_point(k, pose, r_wb, u_centre, depth_m, d.p_b.z(), z_lo, z_hi,
+                                 slab_pixels);
         }
-        observe(p_w.x(), p_w.y(), cell_lo, cell_hi, slabs, pose.p_w);
-        ++info_.num_structure_points;
+        b = last;
       }
     }
   }
+}
+
+void StaticMap::insert_structure_point(const CameraIntrinsics& k, const PoseEstimate& pose,
+                                       const Mat3& r_wb, double u_centre, double depth_m,
+                                       double z_b, double z_lo, double z_hi,
+                                       const int* slab_pixels) {
+  // y_B = -(u - cx) d / fx; the height of the detection's centre (the footprint only needs x, y;
+  // z moves them only through roll and pitch).
+  const Vec3 p_b(depth_m, -(u_centre - k.cx) * depth_m / k.fx, z_b);
+  const Vec3 p_w = pose.p_w + r_wb * p_b;
+  // The cell's own heights: the slabs the column's pixels at this depth fell in, so a lintel
+  // over a door or a shelf's top does not close the space below it. The detection's box where
+  // no slab has enough pixels.
+  std::uint16_t slabs = 0;
+  int lo = kStaticMapSlabs, hi = -1;
+  for (int s = 0; s < kStaticMapSlabs; ++s)
+    if (slab_pixels[s] >= params_.min_slab_pixels) {
+      slabs = static_cast<std::uint16_t>(slabs | (1u << s));
+      lo = std::min(lo, s);
+      hi = std::max(hi, s);
+    }
+  double cell_lo = z_lo, cell_hi = z_hi;
+  if (slabs == 0) {
+    slabs = slab_mask(z_lo, z_hi);
+  } else {
+    // The slabs' own extent: a structure's box height is no better than its slabs.
+    const double h = params_.slab_height_m, floor_m = params_.slab_floor_m;
+    cell_lo = floor_m + lo * h;
+    cell_hi = floor_m + (hi + 1) * h;
+  }
+  observe(p_w.x(), p_w.y(), cell_lo, cell_hi, slabs, false, pose.p_w);
+  ++info_.num_structure_points;
 }
 
 void StaticMap::column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
@@ -363,13 +426,13 @@ void StaticMap::insert_static_tracks(const TrackList& tracks, const PoseEstimate
         const double along = c * (x - p.x()) + sn * (y - p.y());
         const double across = -sn * (x - p.x()) + c * (y - p.y());
         if (std::fabs(along) > half_l || std::fabs(across) > half_w) continue;
-        observe(x, y, p.z() - half_h, p.z() + half_h, slabs, pose.p_w);
+        observe(x, y, p.z() - half_h, p.z() + half_h, slabs, true, pose.p_w);
         ++info_.num_track_cells;
         any = true;
       }
     // A footprint smaller than a cell still occupies the cell of its centre.
     if (!any) {
-      observe(p.x(), p.y(), p.z() - half_h, p.z() + half_h, slabs, pose.p_w);
+      observe(p.x(), p.y(), p.z() - half_h, p.z() + half_h, slabs, true, pose.p_w);
       ++info_.num_track_cells;
     }
   }

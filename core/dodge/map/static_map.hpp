@@ -25,12 +25,16 @@
 //     pixels at or before it, was seen through and is dropped. Out of view, nearer than the
 //     bins, or without data in its rows: kept;
 //  3. insert: every POI cell of the U-map inside the column and depth range of a structure
-//     detection (its column's centre at its bin's centre depth, through the pose into W), its
+//     detection (its column's centre at its bin's centre depth, through the pose into W; a run
+//     of adjacent POI bins no deeper than surface_run_m is one point at its count-weighted
+//     depth: a surface seen through the depth noise), its
 //     height slabs those with min_slab_pixels of that column's pixels in that bin (the
 //     detection's box when none has); every Confirmed (matched this frame) Static track's footprint
 //     (its yawed box) rasterised by cell centre, z from its box. A cell seen again widens its
 //     z range (min / max), counts one hit per frame and takes the frame time.
-// Cells with min_hits hits are reported (boxes_near, num_reported); fewer are noise until then.
+// Cells with min_hits hits, and hits in min_hit_fraction of the frames that had them in view,
+// are reported (boxes_near, num_reported): one frame's stray POI, or a cell the pose noise
+// spills a jamb's edge into now and then, is noise.
 // Each cell keeps a mask of occupied height slabs: boxes_near gives one box per run of them.
 //
 // Validation: InvalidInput with nothing changed for invalid params, frame, intrinsics or pose,
@@ -60,9 +64,13 @@ struct StaticCell {
   std::int32_t ix = 0, iy = 0;  // key: the cell spans [ix, ix + 1) x [iy, iy + 1) cells in W
   double z_min_m = 0.0, z_max_m = 0.0;  // extent of what was seen (merged min / max)
   std::uint16_t slabs = 0;      // occupied height slabs (StaticMapParams::slab_height_m)
+  // What of the square was seen occupied, in W: the structure points' extent (a jamb's edge
+  // inside its cell), the whole square for a track's footprint.
+  double x_lo_m = 0.0, x_hi_m = 0.0, y_lo_m = 0.0, y_hi_m = 0.0;
   double last_seen_t_s = 0.0;   // latest frame that saw it occupied
   long last_hit_frame = -1;     // the map's frame counter at that frame (one hit per frame)
   int hits = 0;                 // frames that saw it occupied
+  int views = 0;                // later frames that had it in view (and did not see through it)
 };
 
 struct StaticMapInfo {
@@ -111,9 +119,11 @@ class StaticMap {
   int slot_count() const { return side_ * side_; }
   const StaticCell& slot(int i) const { return cells_[i]; }
   bool reported(const StaticCell& cell) const {
-    return cell.occupied && cell.hits >= params_.min_hits;
+    return cell.occupied && cell.hits >= params_.min_hits &&
+           cell.hits >= params_.min_hit_fraction * (cell.views + 1);
   }
-  // The slot of key (ix, iy), and the cell's square in W over its whole z extent.
+  // The slot of key (ix, iy), and the cell's occupied part of its square (x_lo_m .. y_hi_m) in
+  // W over its whole z extent.
   int slot_of(std::int32_t ix, std::int32_t iy) const;
   StaticBox box_of(const StaticCell& cell, int slot) const;
   // The cell's square over each run of occupied slabs (within its z extent), up to max_boxes
@@ -130,20 +140,30 @@ class StaticMap {
   bool seen_through(const StaticCell& cell, const DepthImageView& frame,
                     const CameraIntrinsics& intrinsics, const UDepthMap& u_map,
                     const DepthBins& bins, const PoseEstimate& pose) const;
+  // The cell's centre, at its mid height, inside the image and the detector's range.
+  bool in_view(const StaticCell& cell, const DepthImageView& frame,
+               const CameraIntrinsics& intrinsics, const DepthBins& bins,
+               const PoseEstimate& pose) const;
   void forget_and_clear(const DepthImageView& frame, const CameraIntrinsics& intrinsics,
                         const UDepthMap& u_map, const DepthBins& bins, const PoseEstimate& pose);
   void insert_structures(const CameraIntrinsics& intrinsics, int image_height, const UDepthMap& u_map,
                          const DepthBins& bins, const DetectionList& detections,
                          const PoseEstimate& pose);
   void insert_static_tracks(const TrackList& tracks, const PoseEstimate& pose);
+  // One structure point at depth_m in the column centred on u_centre; slab_pixels: its
+  // pixels per height slab.
+  void insert_structure_point(const CameraIntrinsics& intrinsics, const PoseEstimate& pose,
+                              const Mat3& r_wb, double u_centre, double depth_m, double z_b,
+                              double z_lo, double z_hi, const int* slab_pixels);
   // For U-map column col: per depth bin, the pixels in each height slab (at the bin's depth,
   // through the pose).
   void column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
                         const CameraIntrinsics& intrinsics, const PoseEstimate& pose, int col,
                         int image_height);
   // One observation of the cell holding point (x, y) with heights [z_lo, z_hi].
+  // whole_square: the observation covers the cell's square (a footprint), not only the point.
   void observe(double x_w, double y_w, double z_lo_m, double z_hi_m, std::uint16_t slabs,
-               const Vec3& mav_p_w);
+               bool whole_square, const Vec3& mav_p_w);
   int slab_of(double z_m) const;
   double centre_distance_m(std::int32_t ix, std::int32_t iy, const Vec3& p_w) const;
 

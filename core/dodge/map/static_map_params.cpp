@@ -17,7 +17,11 @@ Status validate(const StaticMapParams& p) {
                   p.min_return_pixels >= 1 &&
                   std::isfinite(p.track_min_static_age_s) && p.track_min_static_age_s >= 0.0 &&
                   positive(p.slab_height_m) && p.slab_height_m <= 2.0 &&
-                  std::isfinite(p.slab_floor_m) && p.min_slab_pixels >= 1;
+                  std::isfinite(p.slab_floor_m) && p.min_slab_pixels >= 1 &&
+                  std::isfinite(p.point_extent_m) && p.point_extent_m >= 0.0 &&
+                  std::isfinite(p.surface_run_m) && p.surface_run_m >= 0.0 &&
+                  std::isfinite(p.min_hit_fraction) && p.min_hit_fraction >= 0.0 &&
+                  p.min_hit_fraction <= 1.0;
   return ok ? Status::Ok : Status::InvalidInput;
 }
 

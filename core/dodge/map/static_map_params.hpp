@@ -28,6 +28,10 @@ struct StaticMapParams {
   // Frames a cell must be seen occupied in before it is reported: one frame's stray POI is
   // noise.
   int min_hits = 2;
+  // Fraction of the frames with a cell in view (and not seen through) that must see it
+  // occupied: the estimate's pose noise moves a wall's edge into the next cell in some frames
+  // only, and those cells would narrow a door.
+  double min_hit_fraction = 0.5;
   // A cell not seen occupied for this long is dropped (so one out of view is kept this long).
   double keep_time_s = 10.0;
   // A cell is seen through when the nearest return of its image column lies farther than the
@@ -49,6 +53,14 @@ struct StaticMapParams {
   // Pixels of a cell's column and depth bin a slab needs to count as occupied (depth noise
   // scatters single pixels over the heights).
   int min_slab_pixels = 3;
+  // A structure point stands for this much around it (half the detector's 0.1 m depth bin):
+  // the boxes handed to the MPC are the points' extent in a cell grown by it, not the whole
+  // cell, so a door's jamb does not close a cell's width of the door.
+  double point_extent_m = 0.05;
+  // Adjacent POI bins of one column spanning at most this are one surface seen through the
+  // depth noise (a vertical wall is at one depth in a column): one point at their weighted
+  // depth. Deeper runs (a table top seen from above) keep a point per bin.
+  double surface_run_m = 0.5;
 };
 
 // Cell size in [kMinStaticMapCellM, kMaxStaticMapCellM]; finite positive keep time and radius;

@@ -170,8 +170,11 @@ void CcMpc::setup_static_faces(const StaticBoxList& statics) {
     faces.count = 0;
     if (!active || k == 0) continue;  // stage 0 is the measured state: no row
     // About the linearisation point p_bar_k (the shifted last plan), fixed for the step.
-    faces = static_free_region(statics, lin_.x[k].segment<3>(kPx), pb.sigma_mav[k], pb.chance_c,
-                               clearance, st.search_radius_m, st.faces_per_stage);
+    // The chance term only for boxes placed independently of the estimate (see
+    // StaticObstacleParams::position_uncertainty).
+    faces = static_free_region(statics, lin_.x[k].segment<3>(kPx), pb.sigma_mav[k],
+                               st.position_uncertainty ? pb.chance_c : 0.0, clearance,
+                               st.search_radius_m, st.faces_per_stage);
     if (faces.count > pb.static_faces_per_stage) pb.static_faces_per_stage = faces.count;
   }
 }

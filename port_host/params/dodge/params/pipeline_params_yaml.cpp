@@ -99,6 +99,7 @@ template <class V> void visit(V& v, StaticMapParams& p) {
   v("cell_size_m", p.cell_size_m);
   v("window_side_cells", p.window_side_cells);
   v("min_hits", p.min_hits);
+  v("min_hit_fraction", p.min_hit_fraction);
   v("keep_time_s", p.keep_time_s);
   v("clear_margin_m", p.clear_margin_m);
   v("min_return_pixels", p.min_return_pixels);
@@ -106,6 +107,8 @@ template <class V> void visit(V& v, StaticMapParams& p) {
   v("slab_height_m", p.slab_height_m);
   v("slab_floor_m", p.slab_floor_m);
   v("min_slab_pixels", p.min_slab_pixels);
+  v("point_extent_m", p.point_extent_m);
+  v("surface_run_m", p.surface_run_m);
   v("query_radius_m", p.query_radius_m);
 }
 
@@ -188,6 +191,7 @@ template <class V> void visit(V& v, plan::StaticObstacleParams& s) {
   v("faces_per_stage", s.faces_per_stage);
   v("margin_m", s.margin_m);
   v("search_radius_m", s.search_radius_m);
+  v("position_uncertainty", s.position_uncertainty);
   v("slack_l1", s.slack_l1);
   v("slack_quadratic", s.slack_quadratic);
 }

@@ -165,14 +165,26 @@ void CcMpc::setup_static_faces(const StaticBoxList& statics) {
   pb.static_faces_per_stage = 0;
   const bool active = st.enabled && !statics.empty();
   const double clearance = params_.mav_radius_m + st.margin_m;
+  // Each stage's faces are built about a point on the MAV's side of every box: p_bar_k (the
+  // shifted last plan) while the plan's path from the MAV to it meets no box, else the last
+  // such point. A plan made before a wall was mapped may run through it; faces built about
+  // its stages beyond the wall would hold them there.
+  Vec3 reference = lin_.x[0].segment<3>(kPx);
   for (int k = 0; k <= pb.num_stages; ++k) {
     StaticFaces& faces = pb.static_faces[k];
     faces.count = 0;
     if (!active || k == 0) continue;  // stage 0 is the measured state: no row
-    // About the linearisation point p_bar_k (the shifted last plan), fixed for the step.
-    // The chance term only for boxes placed independently of the estimate (see
-    // StaticObstacleParams::position_uncertainty).
-    faces = static_free_region(statics, lin_.x[k].segment<3>(kPx), pb.sigma_mav[k],
+    const Vec3 p_bar = lin_.x[k].segment<3>(kPx);
+    bool crosses = false;
+    for (const StaticBox& box : statics)
+      if (segment_crosses_box(box, reference, p_bar)) {
+        crosses = true;
+        break;
+      }
+    if (!crosses) reference = p_bar;
+    // Fixed for the step; the chance term unless StaticObstacleParams::position_uncertainty
+    // is off.
+    faces = static_free_region(statics, reference, pb.sigma_mav[k],
                                st.position_uncertainty ? pb.chance_c : 0.0, clearance,
                                st.search_radius_m, st.faces_per_stage);
     if (faces.count > pb.static_faces_per_stage) pb.static_faces_per_stage = faces.count;

@@ -99,17 +99,16 @@ struct BrakingParams {
 struct StaticObstacleParams {
   bool enabled = true;
   int faces_per_stage = 4;        // F <= kMaxStaticFacesPerStage: faces of each stage's region
-  // Kept beyond the MAV radius r (and the chance term when position_uncertainty): small, since
-  // the map's boxes already cover what their cells saw, and a 1.2 m door leaves the MAV's centre
-  // 0.4 m.
-  double margin_m = 0.05;
+  // Kept beyond the MAV radius r and the chance term (position_uncertainty): the map's boxes
+  // already cover what their cells saw.
+  double margin_m = 0.0;
   double search_radius_m = 3.0;   // boxes farther from p_bar_k than this give no face
-  // true: each face keeps c sqrt(2 n^T Sigma_k n) more (the MAV's propagated position
-  // covariance, the chance form of eq. 11 for a half-space): right for boxes placed
-  // independently of the state estimate. The static map is built from the same estimated poses
-  // as the state, so over its keep time their errors are common and cancel to first order:
-  // false (default) keeps r + margin_m from the mapped box.
-  bool position_uncertainty = false;
+  // true: each face keeps c sqrt(2 n^T Sigma_k n) more, Sigma_k the MAV's propagated position
+  // covariance (the chance form of eq. 11 for a half-space, exact for a plane): the distance
+  // kept grows along the horizon as the prediction's uncertainty does, so the plan slows for a
+  // corner it cannot see round. false keeps r + margin_m only (the map is built from the same
+  // estimated poses as the state, so their errors are partly common).
+  bool position_uncertainty = true;
   double slack_l1 = 1e4;          // exact penalty on the static slack, 1/m
   double slack_quadratic = 1e3;   // its quadratic term, 1/m^2
 };

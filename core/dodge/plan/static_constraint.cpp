@@ -1,6 +1,7 @@
 #include "dodge/plan/static_constraint.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace dodge::plan {
 
@@ -68,6 +69,23 @@ StaticHalfSpace static_half_space(const BoxClosestPoint& closest, const Mat3& si
   const double spread = std::sqrt(std::fmax(0.0, 2.0 * face.normal_w.dot(sigma_p_w * face.normal_w)));
   face.offset_m = face.normal_w.dot(closest.point_w) - clearance_m - chance_c * spread;
   return face;
+}
+
+bool segment_crosses_box(const StaticBox& box, const Vec3& a_w, const Vec3& b_w) {
+  double t_in = 0.0, t_out = 1.0;
+  const Vec3 d = b_w - a_w;
+  for (int i = 0; i < 3; ++i) {
+    if (d[i] == 0.0) {
+      if (a_w[i] < box.min_w[i] || a_w[i] > box.max_w[i]) return false;
+      continue;
+    }
+    double t0 = (box.min_w[i] - a_w[i]) / d[i], t1 = (box.max_w[i] - a_w[i]) / d[i];
+    if (t0 > t1) std::swap(t0, t1);
+    t_in = std::fmax(t_in, t0);
+    t_out = std::fmin(t_out, t1);
+    if (t_in > t_out) return false;
+  }
+  return true;
 }
 
 StaticFaces static_free_region(const StaticBoxList& boxes, const Vec3& p_bar_w,

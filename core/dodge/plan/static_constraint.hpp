@@ -62,6 +62,9 @@ bool box_beyond_plane(const StaticBox& box, const Vec3& normal_w, double thresho
 StaticHalfSpace static_half_space(const BoxClosestPoint& closest, const Mat3& sigma_p_w,
                                   double chance_c, double clearance_m);
 
+// Whether the segment from a_w to b_w meets the box (slab method; touching counts).
+bool segment_crosses_box(const StaticBox& box, const Vec3& a_w, const Vec3& b_w);
+
 // The free region around p_bar_w: up to max_faces faces, each from the nearest box (signed
 // distance, ties: the lower index) not yet excluded and within search_radius_m.
 StaticFaces static_free_region(const StaticBoxList& boxes, const Vec3& p_bar_w,

@@ -168,9 +168,8 @@ Status StaticMap::update(const DepthImageView& frame, const CameraIntrinsics& in
 
 bool StaticMap::seen_through(const StaticCell& cell, const DepthImageView& frame,
                              const CameraIntrinsics& k, const UDepthMap& u_map,
-                             const DepthBins& bins, const PoseEstimate& pose) const {
+                             const DepthBins& bins, const PoseEstimate& pose, const Mat3& r_bw) const {
   const double s = params_.cell_size_m;
-  const Mat3 r_bw = pose.q_wb.toRotationMatrix().transpose();
   const double x_w = (cell.ix + 0.5) * s, y_w = (cell.iy + 0.5) * s;
   const Vec3 mid_b = r_bw * (Vec3(x_w, y_w, 0.5 * (cell.z_min_m + cell.z_max_m)) - pose.p_w);
   if (mid_b.x() < bins.lower_m(0)) return false;  // behind or nearer than the camera sees
@@ -216,15 +215,16 @@ bool StaticMap::seen_through(const StaticCell& cell, const DepthImageView& frame
 void StaticMap::forget_and_clear(const DepthImageView& frame, const CameraIntrinsics& k,
                                  const UDepthMap& u_map, const DepthBins& bins,
                                  const PoseEstimate& pose) {
+  const Mat3 r_bw = pose.q_wb.toRotationMatrix().transpose();
   for (StaticCell& cell : cells_) {
     if (!cell.occupied) continue;
     if (t_s_ - cell.last_seen_t_s > params_.keep_time_s) {
       cell = StaticCell{};
       ++info_.num_forgotten;
-    } else if (seen_through(cell, frame, k, u_map, bins, pose)) {
+    } else if (seen_through(cell, frame, k, u_map, bins, pose, r_bw)) {
       cell = StaticCell{};
       ++info_.num_cleared;
-    } else if (in_view(cell, frame, k, bins, pose)) {
+    } else if (in_view(cell, frame, k, bins, pose, r_bw)) {
       ++cell.views;
     }
   }
@@ -232,10 +232,10 @@ void StaticMap::forget_and_clear(const DepthImageView& frame, const CameraIntrin
 
 bool StaticMap::in_view(const StaticCell& cell, const DepthImageView& frame,
                         const CameraIntrinsics& k, const DepthBins& bins,
-                        const PoseEstimate& pose) const {
+                        const PoseEstimate& pose, const Mat3& r_bw) const {
   const double s = params_.cell_size_m;
   const Vec3 mid_w((cell.ix + 0.5) * s, (cell.iy + 0.5) * s, 0.5 * (cell.z_min_m + cell.z_max_m));
-  const Vec3 mid_b = pose.q_wb.toRotationMatrix().transpose() * (mid_w - pose.p_w);
+  const Vec3 mid_b = r_bw * (mid_w - pose.p_w);
   if (!(mid_b.x() >= bins.lower_m(0) && mid_b.x() < bins.upper_m(bins.count() - 1))) return false;
   const double u = k.cx - k.fx * mid_b.y() / mid_b.x();
   const double v = k.cy - k.fy * mid_b.z() / mid_b.x();

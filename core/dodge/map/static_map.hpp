@@ -139,11 +139,13 @@ class StaticMap {
                         const PoseEstimate& pose) const;
   bool seen_through(const StaticCell& cell, const DepthImageView& frame,
                     const CameraIntrinsics& intrinsics, const UDepthMap& u_map,
-                    const DepthBins& bins, const PoseEstimate& pose) const;
+                    const DepthBins& bins, const PoseEstimate& pose, const Mat3& r_bw) const;
   // The cell's centre, at its mid height, inside the image and the detector's range.
   bool in_view(const StaticCell& cell, const DepthImageView& frame,
                const CameraIntrinsics& intrinsics, const DepthBins& bins,
-               const PoseEstimate& pose) const;
+               const PoseEstimate& pose, const Mat3& r_bw) const;
+  // Forgets and clears; the pose's body-from-world rotation (seen_through's and in_view's
+  // r_bw) is computed once for all cells.
   void forget_and_clear(const DepthImageView& frame, const CameraIntrinsics& intrinsics,
                         const UDepthMap& u_map, const DepthBins& bins, const PoseEstimate& pose);
   void insert_structures(const CameraIntrinsics& intrinsics, int image_height, const UDepthMap& u_map,

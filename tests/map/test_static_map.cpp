@@ -451,3 +451,32 @@ TEST_CASE("static map: identical inputs give identical maps") {
     }
   });
 }
+
+TEST_CASE("static map: a cell's occupied part is the mean of its frames' extents, not their union") {
+  // A jamb's edge at y = 0.25 in the cell [0.2, 0.3) (its face at x = 3 maps to the cell in
+  // front, at the depth bin's centre), seen in frames whose pose error moves it
+  // by +-0.02 m in turn: the union of the frames would end at the edge + 0.02 m, the mean ends
+  // at the edge (both grown by point_extent_m).
+  MapRig rig;
+  sim::Scene scene;
+  scene.add_plane(Vec3::Zero(), Vec3::UnitZ());
+  add_wall(scene, 3.0, -2.0, 0.25);
+  double hi_first = 0.0;
+  for (int f = 0; f < 20; ++f) {
+    const double error = f % 2 == 0 ? 0.02 : -0.02;
+    PoseEstimate pose = rig_pose(f / 30.0, Vec3(0.0, error, 1.2));
+    // The scene is rendered from the true pose; the map gets the estimate with its error.
+    rig.render(scene, rig_pose(f / 30.0), false, 1);
+    REQUIRE(rig.update(pose, {}) != Status::InvalidInput);
+    if (f == 0) {
+      REQUIRE(rig.cell_at(2.95, 0.25) != nullptr);
+      hi_first = rig.cell_at(2.95, 0.25)->y_hi_m;
+    }
+  }
+  const StaticCell* edge = rig.cell_at(2.95, 0.25);
+  REQUIRE(edge != nullptr);
+  // The first frame's (error +0.02 m) extent, then the mean of +-0.02 m: 0.02 m less.
+  CHECK(edge->y_hi_m == Approx(hi_first - 0.02).margin(0.003));
+  CHECK(edge->y_hi_m <= 0.25 + 0.01);
+  CHECK(edge->y_hi_m >= 0.25 - 0.03);
+}

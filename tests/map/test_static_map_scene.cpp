@@ -83,3 +83,66 @@ TEST_CASE("static map scene: a wall that is taken away is cleared as the camera 
   CHECK(near_out_of_view <= 4);
   CHECK(map.info().num_cleared >= 10);
 }
+
+TEST_CASE("static map scene: a pitched camera maps a near wall on its face, not smeared") {
+  // Nose up or down 12 degrees (the Bebop's tilt limit, as when it brakes) 3 m from a wall 3 m
+  // high: a column of the wall spans ~0.65 m of depth, more than one surface run, so each depth
+  // bin is a point. Each must stand at its own pixels' height in B: at the detection's centre
+  // height the wall's upper and lower rows would land up to ~0.3 m in front of and behind it.
+  const double pitch = GENERATE(-12.0, 12.0);
+  INFO("pitch " << pitch << " deg");
+  MapRig rig;
+  sim::Scene scene;
+  scene.add_plane(Vec3::Zero(), Vec3::UnitZ());
+  const double face_x = 3.0;
+  scene.add_box(Vec3(face_x + 0.1, 0.0, 1.5), Vec3(0.2, 6.0, 3.0));
+  PoseEstimate pose = rig_pose(0.0);
+  pose.q_wb = quaternion_from_euler(EulerZyx{0.0, pitch * M_PI / 180.0, 0.0});
+  for (int f = 0; f < 4; ++f) {
+    pose.t_s = f / 30.0;
+    REQUIRE(rig.frame(scene, pose) != Status::InvalidInput);
+  }
+  const StaticMap& map = *rig.map;
+  int reported = 0;
+  for (int i = 0; i < map.slot_count(); ++i) {
+    const StaticCell& c = map.slot(i);
+    if (!map.reported(c)) continue;
+    ++reported;
+    const StaticBox b = map.box_of(c, i);
+    INFO("cell x [" << b.min_w.x() << ", " << b.max_w.x() << "] at y " << b.min_w.y());
+    // The face's points within half a depth bin (0.05 m) plus the point extent (0.05 m).
+    CHECK(b.min_w.x() >= face_x - 0.1 - 1e-9);
+    CHECK(b.max_w.x() <= face_x + 0.2 + 1e-9);
+  }
+  CHECK(reported >= 10);
+}
+
+TEST_CASE("static map scene: a door under a lintel is cleared below the lintel only") {
+  // Cells at the door's line put in by a static track from the floor to 3 m, then frames of a
+  // wall 4 m ahead with a door 1.2 m wide and 2.1 m high: the cell in the door keeps only the
+  // slabs at the lintel's heights, the jamb's cell stays whole.
+  MapRig rig;
+  sim::Scene empty;
+  TrackList tracks;
+  tracks.push_back(static_track(1, Vec3(4.05, 0.05, 1.5), Vec3(0.05, 0.05, 3.0)));
+  REQUIRE(rig.frame(empty, rig_pose(0.0), tracks) == Status::Ok);
+  const StaticCell* door = rig.cell_at(4.05, 0.05);
+  REQUIRE(door != nullptr);
+  const std::uint16_t all_slabs = door->slabs;
+  sim::Scene scene;
+  scene.add_plane(Vec3::Zero(), Vec3::UnitZ());
+  scene.add_box(Vec3(4.1, -2.6, 1.5), Vec3(0.2, 4.0, 3.0));   // right of the door: y < -0.6
+  scene.add_box(Vec3(4.1, 2.6, 1.5), Vec3(0.2, 4.0, 3.0));    // left of it: y > 0.6
+  scene.add_box(Vec3(4.1, 0.0, 2.55), Vec3(0.2, 1.2, 0.9));   // the lintel, 2.1 to 3 m
+  // A far wall seen through the door (at 7 m: beyond the detector's 5 m range, still free).
+  scene.add_box(Vec3(7.1, 0.0, 1.5), Vec3(0.2, 8.0, 3.0));
+  REQUIRE(rig.frame(scene, rig_pose(0.1)) != Status::InvalidInput);
+  door = rig.cell_at(4.05, 0.05);
+  REQUIRE(door != nullptr);
+  const std::uint16_t lintel = rig.map->slab_mask(2.2, 3.0);
+  const std::uint16_t below = rig.map->slab_mask(0.0, 2.0);
+  INFO("slabs before " << all_slabs << ", after " << door->slabs);
+  CHECK((door->slabs & below & rig.map->slab_mask(0.6, 1.8)) == 0);  // the flight heights: free
+  CHECK((door->slabs & lintel) != 0);                               // the lintel's: kept
+  CHECK(rig.map->info().num_cleared == 0);
+}

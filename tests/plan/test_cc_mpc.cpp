@@ -453,7 +453,8 @@ TEST_CASE("a wall between start and goal: every planned ball stays out of it", "
     const MpcInfo& info = m.info();
     REQUIRE(info.status == Status::Ok);
     REQUIRE(info.num_static_boxes == 1);
-    REQUIRE(info.qp_variables == 4 * 25 + 1 + (info.num_static_faces > 0 ? 1 : 0));  // FOV, static
+    // FOV, and a static slack per block of stages.
+    REQUIRE(info.qp_variables == 4 * 25 + 1 + (info.num_static_faces > 0 ? kMaxStaticSlacks : 0));
     REQUIRE(info.static_slack >= 0.0);
     worst_static_slack = std::fmax(worst_static_slack, info.static_slack);
     // One box: each stage's face is its separating plane, so the ball's distance to the wall is

@@ -128,3 +128,28 @@ TEST_CASE("condensed Hessian is symmetric positive definite", "[plan]") {
   REQUIRE((h - h.transpose()).cwiseAbs().maxCoeff() == 0.0);
   REQUIRE(test::min_symmetric_eigenvalue(h) > 0.0);
 }
+
+TEST_CASE("static slacks: one per block of consecutive stages, each a variable of its own", "[unit]") {
+  const MpcParams p;
+  SECTION("25 stages: five blocks of five") {
+    const QpLayout l = make_layout(p, 25, 2, 4);
+    REQUIRE(l.num_static_slacks == kMaxStaticSlacks);
+    CHECK(l.num_vars == l.slack_static + kMaxStaticSlacks);
+    for (int k = 1; k <= 25; ++k) CHECK(static_slack_of_stage(l, k) == l.slack_static + (k - 1) / 5);
+    for (int s = 0; s < num_slacks(l); ++s)
+      CHECK(is_static_slack(l, s) == (l.slack_obstacle + s >= l.slack_static));
+    CHECK(slack_penalty(l, p, l.slack_static - l.slack_obstacle + 4).l1 == p.static_obstacles.slack_l1);
+    CHECK(slack_penalty(l, p, l.slack_fov - l.slack_obstacle).l1 == p.weights.slack_l1);
+  }
+  SECTION("fewer stages than blocks: a slack per stage") {
+    const QpLayout l = make_layout(p, 3, 1, 2);
+    REQUIRE(l.num_static_slacks == 3);
+    for (int k = 1; k <= 3; ++k) CHECK(static_slack_of_stage(l, k) == l.slack_static + k - 1);
+  }
+  SECTION("no static rows: no static slack") {
+    const QpLayout l = make_layout(p, 25, 2, 0);
+    CHECK(l.num_static_slacks == 0);
+    CHECK(l.num_vars == l.slack_static);
+    for (int s = 0; s < num_slacks(l); ++s) CHECK_FALSE(is_static_slack(l, s));
+  }
+}

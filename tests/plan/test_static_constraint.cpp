@@ -109,6 +109,53 @@ TEST_CASE("the half-space toward one box: analytic values", "[unit]") {
   }
 }
 
+TEST_CASE("beside a box within its heights the face is its vertical plane", "[unit]") {
+  // A box 0.4 m high (a cell's few slabs) with p_bar 0.6 m beside it and 0.2 m above its top.
+  const StaticBox low = make_box(Vec3(1.0, -1.0, 0.8), Vec3(1.2, 1.0, 1.2), 3);
+  const Mat3 sigma = Mat3::Identity() * 1e-4;
+  const double c = erfinv(1.0 - 2.0 * 0.03);
+  const double clearance = 0.4;
+  const Vec3 p_bar(0.4, 0.0, 1.4);
+  BoxClosestPoint side;
+  REQUIRE(box_side_point(low, p_bar, clearance, &side));
+  CHECK(side.point_w.isApprox(Vec3(1.0, 0.0, 1.2), 1e-15));
+  CHECK(side.outward_normal_w == Vec3(-1, 0, 0));
+  CHECK(side.distance_m == Approx(0.6).epsilon(1e-15));
+  StaticBoxList boxes;
+  boxes.push_back(low);
+  const StaticFaces region = static_free_region(boxes, p_bar, sigma, c, clearance, 3.0, 4);
+  REQUIRE(region.count == 1);
+  // The face toward its closest point (the top edge) would tilt up by 18 degrees and push the
+  // plan over the box; the vertical plane keeps it beside.
+  CHECK(region.face[0].normal_w == Vec3(1, 0, 0));
+  CHECK(static_face_margin(region.face[0], p_bar) ==
+        Approx(0.6 - clearance - c * std::sqrt(2e-4)).epsilon(1e-14));
+
+  SECTION("above the heights grown by the clearance: the closest point's face") {
+    const Vec3 high(0.4, 0.0, 1.7);
+    CHECK_FALSE(box_side_point(low, high, clearance, &side));
+    const StaticFaces r = static_free_region(boxes, high, sigma, c, clearance, 3.0, 4);
+    REQUIRE(r.count == 1);
+    CHECK(r.face[0].normal_w.isApprox(Vec3(0.6, 0.0, -0.5).normalized(), 1e-15));
+  }
+  SECTION("over the footprint: the top's face") {
+    const Vec3 over(1.1, 0.0, 1.5);
+    CHECK_FALSE(box_side_point(low, over, clearance, &side));
+    const StaticFaces r = static_free_region(boxes, over, sigma, c, clearance, 3.0, 4);
+    REQUIRE(r.count == 1);
+    CHECK(r.face[0].normal_w == Vec3(0, 0, -1));
+  }
+  SECTION("nearer than the clearance beside it, above its top: the closest point's face") {
+    // The vertical plane would cut p_bar off (0.3 m < 0.4 m) where the box is 0.5 m away.
+    const Vec3 near(0.7, 0.0, 1.6);
+    REQUIRE(box_side_point(low, near, clearance, &side));
+    const StaticFaces r = static_free_region(boxes, near, sigma, c, clearance, 3.0, 4);
+    REQUIRE(r.count == 1);
+    CHECK(r.face[0].normal_w.isApprox(Vec3(0.3, 0.0, -0.4).normalized(), 1e-15));
+    CHECK(static_face_margin(r.face[0], near) > 0.0);
+  }
+}
+
 TEST_CASE("static faces keep the inflated boxes out and a clear p_bar in", "[property]") {
   const int seed = GENERATE(range(1, 41));
   std::mt19937_64 rng(static_cast<unsigned>(seed));
@@ -138,19 +185,36 @@ TEST_CASE("static faces keep the inflated boxes out and a clear p_bar in", "[pro
     const StaticHalfSpace& f = region.face[j];
     const StaticBox& b = boxes[f.box_index];
     REQUIRE(f.normal_w.norm() == Approx(1.0).epsilon(1e-12));
-    // p_bar's margin is its distance less the clearance and the chance term.
+    // p_bar's margin is its distance less the clearance and the chance term: the distance to
+    // the box, or, for a vertical face beside it that keeps p_bar, the horizontal distance.
     const double d = box_closest_point(b, p_bar).distance_m;
-    REQUIRE(static_face_margin(f, p_bar) ==
-            Approx(d - clearance - c * chance_spread(f.normal_w, sigma)).margin(1e-12));
+    BoxClosestPoint side;
+    const bool beside = box_side_point(b, p_bar, clearance, &side);
+    const Vec3 normal_3d = -box_closest_point(b, p_bar).outward_normal_w;
+    if (f.normal_w.isApprox(normal_3d, 1e-12)) {
+      REQUIRE(static_face_margin(f, p_bar) ==
+              Approx(d - clearance - c * chance_spread(f.normal_w, sigma)).margin(1e-12));
+    } else {
+      // Not the closest point's face: only the vertical plane beside the box, when p_bar keeps
+      // to it.
+      REQUIRE(beside);
+      REQUIRE(f.normal_w.isApprox(-side.outward_normal_w, 1e-12));
+      REQUIRE(static_face_margin(f, p_bar) ==
+              Approx(side.distance_m - clearance - c * chance_spread(f.normal_w, sigma)).margin(1e-12));
+      REQUIRE(static_face_margin(f, p_bar) >= 0.0);
+    }
     // Every point of the box inflated by the clearance is infeasible: sampled box points moved
-    // by anything shorter than the clearance, and the lowest corner moved straight toward p_bar.
+    // by anything shorter than the clearance, and the box's lowest corner along n moved by
+    // the clearance toward p_bar.
     for (int t = 0; t < 200; ++t) {
       const Vec3 x = b.min_w + (b.max_w - b.min_w).cwiseProduct(Vec3(unit(rng), unit(rng), unit(rng)));
       Vec3 v(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5);
       v *= 0.999999 * clearance * unit(rng) / v.norm();
       REQUIRE(static_face_margin(f, x + v) < 0.0);
     }
-    const Vec3 lowest = box_closest_point(b, p_bar).point_w - 0.999999 * clearance * f.normal_w;
+    Vec3 corner;
+    for (int i = 0; i < 3; ++i) corner[i] = f.normal_w[i] >= 0.0 ? b.min_w[i] : b.max_w[i];
+    const Vec3 lowest = corner - 0.999999 * clearance * f.normal_w;
     REQUIRE(static_face_margin(f, lowest) < 0.0);
   }
   // A box that gave no face was excluded by one: it lies beyond that face's plane. With fewer

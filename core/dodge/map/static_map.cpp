@@ -10,6 +10,20 @@ namespace dodge {
 
 namespace {
 
+// A later point of the same frame widens that frame's extent [*frame_lo, *frame_hi] to
+// [lo, hi]; the running means move by the widening times the frame's weight.
+void widen_frame_extent(double lo, double hi, double* frame_lo, double* frame_hi, double weight,
+                        double* mean_lo, double* mean_hi) {
+  if (lo < *frame_lo) {
+    *mean_lo += weight * (lo - *frame_lo);
+    *frame_lo = lo;
+  }
+  if (hi > *frame_hi) {
+    *mean_hi += weight * (hi - *frame_hi);
+    *frame_hi = hi;
+  }
+}
+
 // a mod n in [0, n) for any sign of a.
 int positive_mod(std::int32_t a, int n) {
   const int r = static_cast<int>(a % n);
@@ -77,7 +91,9 @@ int StaticMap::slab_of(double z_m) const {
 }
 
 std::uint16_t StaticMap::slab_mask(double z_lo_m, double z_hi_m) const {
-  const int lo = slab_of(std::fmin(z_lo_m, z_hi_m)), hi = slab_of(std::fmax(z_lo_m, z_hi_m));
+  // Half-open [lo, hi): a height on a slab's lower boundary does not reach into that slab.
+  const double lo_m = std::fmin(z_lo_m, z_hi_m), hi_m = std::fmax(z_lo_m, z_hi_m);
+  const int lo = slab_of(lo_m), hi = slab_of(hi_m > lo_m ? std::nextafter(hi_m, lo_m) : lo_m);
   std::uint16_t mask = 0;
   for (int k = lo; k <= hi; ++k) mask = static_cast<std::uint16_t>(mask | (1u << k));
   return mask;
@@ -166,50 +182,71 @@ Status StaticMap::update(const DepthImageView& frame, const CameraIntrinsics& in
   return info_.status = info_.num_rejected > 0 ? Status::CapacityExceeded : Status::Ok;
 }
 
-bool StaticMap::seen_through(const StaticCell& cell, const DepthImageView& frame,
-                             const CameraIntrinsics& k, const UDepthMap& u_map,
-                             const DepthBins& bins, const PoseEstimate& pose, const Mat3& r_bw) const {
+std::uint16_t StaticMap::slabs_seen_through(const StaticCell& cell, const DepthImageView& frame,
+                                            const CameraIntrinsics& k, const UDepthMap& u_map,
+                                            const DepthBins& bins, const PoseEstimate& pose,
+                                            const Mat3& r_bw) const {
   const double s = params_.cell_size_m;
-  const double x_w = (cell.ix + 0.5) * s, y_w = (cell.iy + 0.5) * s;
+  // Through the middle of what the cell saw occupied, not of its square: the square's centre
+  // of a jamb's edge cell lies in the door half the time the pose noise has its way.
+  const double x_w = 0.5 * (cell.x_lo_m + cell.x_hi_m), y_w = 0.5 * (cell.y_lo_m + cell.y_hi_m);
   const Vec3 mid_b = r_bw * (Vec3(x_w, y_w, 0.5 * (cell.z_min_m + cell.z_max_m)) - pose.p_w);
-  if (mid_b.x() < bins.lower_m(0)) return false;  // behind or nearer than the camera sees
+  if (mid_b.x() < bins.lower_m(0)) return 0;  // behind or nearer than the camera sees
   const double u = k.cx - k.fx * mid_b.y() / mid_b.x();
   const long u_px = std::lround(u);
-  if (!(u_px >= 0 && u_px < frame.width)) return false;  // outside the image's columns
+  if (!(u_px >= 0 && u_px < frame.width)) return 0;  // outside the image's columns
   const int col = static_cast<int>(u_px) / u_map.column_group();
   // The cell's rows of this column: its top and bottom through the camera.
   const Vec3 top_b = r_bw * (Vec3(x_w, y_w, cell.z_max_m) - pose.p_w);
   const Vec3 bottom_b = r_bw * (Vec3(x_w, y_w, cell.z_min_m) - pose.p_w);
-  if (top_b.x() <= 0.0 || bottom_b.x() <= 0.0) return false;
+  if (top_b.x() <= 0.0 || bottom_b.x() <= 0.0) return 0;
   const double v_top = k.cy - k.fy * top_b.z() / top_b.x();
   const double v_bottom = k.cy - k.fy * bottom_b.z() / bottom_b.x();
   const double v_lo = std::fmin(v_top, v_bottom), v_hi = std::fmax(v_top, v_bottom);
-  if (!(v_hi >= -0.5 && v_lo <= frame.height - 0.5)) return false;  // above or below the view
+  if (!(v_hi >= -0.5 && v_lo <= frame.height - 0.5)) return 0;  // above or below the view
   const int row_first = std::max(0, static_cast<int>(std::lround(v_lo)));
   const int row_last = std::min(frame.height - 1, static_cast<int>(std::lround(v_hi)));
-  // Seen through at its own height: in those rows of the column, pixels with data beyond the
-  // cell's far side (its half diagonal beyond the centre) by clear_margin_m, also beyond the
-  // detector's range (they still prove the ray free), and no obstacle pixel (one the U-map
-  // counted: in range, not ground) at or before it. No data is not free space.
+  // Seen through, slab by slab at its own heights: in a slab's rows of the column, pixels with
+  // data beyond the cell's far side (its half diagonal beyond the centre) by clear_margin_m,
+  // also beyond the detector's range (they still prove the ray free), and fewer than
+  // min_return_pixels obstacle pixels (ones the U-map counted: in range, not ground) at or
+  // before it. No data is not free space. Per slab, so a lintel above a door does not keep the
+  // door's cells from being cleared.
   const double far_side_m = mid_b.x() + 0.5 * std::sqrt(2.0) * s + params_.clear_margin_m;
   const double limit_mm = far_side_m * 1000.0;
   const int u_first = u_map.first_u(col), u_last = u_map.last_u(col);
   const int no_bin = u_map.bins();
-  int beyond = 0, nearer = 0;
+  int beyond[kStaticMapSlabs] = {}, nearer[kStaticMapSlabs] = {};
+  int beyond_all = 0, nearer_all = 0;
+  // A row's height at the cell: linear in the row between the cell's top and bottom.
+  const double dz_dv = v_hi > v_lo ? (cell.z_min_m - cell.z_max_m) / (v_bottom - v_top) : 0.0;
   for (int v = row_first; v <= row_last; ++v) {
+    // Within [z_min, z_max): the slabs slab_mask gave the cell's extent.
+    const double z_m = cell.z_max_m + (v - v_top) * dz_dv;
+    const int slab = slab_of(std::fmax(cell.z_min_m, std::fmin(z_m, std::nextafter(cell.z_max_m, cell.z_min_m))));
     const std::uint16_t* row = frame.data + static_cast<long>(v) * frame.stride;
     const std::uint8_t* row_bins = u_map.pixel_bins_row(v);
     for (int uu = u_first; uu <= u_last; ++uu) {
       const std::uint16_t d = row[uu];
       if (d == 0) continue;
       if (d > limit_mm) {
-        ++beyond;
-      } else if (row_bins[uu] < no_bin && ++nearer >= params_.min_return_pixels) {
-        return false;
+        ++beyond[slab];
+        ++beyond_all;
+      } else if (row_bins[uu] < no_bin) {
+        ++nearer[slab];
+        ++nearer_all;
       }
     }
   }
-  return beyond >= params_.min_return_pixels;
+  // Nothing at or before the cell in any of its rows, and free space beyond: all of it, also
+  // the slabs the view does not judge (out of the image, or the floor just behind them).
+  if (nearer_all < params_.min_return_pixels && beyond_all >= params_.min_return_pixels)
+    return cell.slabs;
+  std::uint16_t through = 0;
+  for (int slab = 0; slab < kStaticMapSlabs; ++slab)
+    if (beyond[slab] >= params_.min_return_pixels && nearer[slab] < params_.min_return_pixels)
+      through = static_cast<std::uint16_t>(through | (1u << slab));
+  return through;
 }
 
 void StaticMap::forget_and_clear(const DepthImageView& frame, const CameraIntrinsics& k,
@@ -221,7 +258,11 @@ void StaticMap::forget_and_clear(const DepthImageView& frame, const CameraIntrin
     if (t_s_ - cell.last_seen_t_s > params_.keep_time_s) {
       cell = StaticCell{};
       ++info_.num_forgotten;
-    } else if (seen_through(cell, frame, k, u_map, bins, pose, r_bw)) {
+      continue;
+    }
+    const std::uint16_t through = slabs_seen_through(cell, frame, k, u_map, bins, pose, r_bw);
+    cell.slabs = static_cast<std::uint16_t>(cell.slabs & ~through);
+    if (cell.slabs == 0) {
       cell = StaticCell{};
       ++info_.num_cleared;
     } else if (in_view(cell, frame, k, bins, pose, r_bw)) {
@@ -233,8 +274,8 @@ void StaticMap::forget_and_clear(const DepthImageView& frame, const CameraIntrin
 bool StaticMap::in_view(const StaticCell& cell, const DepthImageView& frame,
                         const CameraIntrinsics& k, const DepthBins& bins,
                         const PoseEstimate& pose, const Mat3& r_bw) const {
-  const double s = params_.cell_size_m;
-  const Vec3 mid_w((cell.ix + 0.5) * s, (cell.iy + 0.5) * s, 0.5 * (cell.z_min_m + cell.z_max_m));
+  const Vec3 mid_w(0.5 * (cell.x_lo_m + cell.x_hi_m), 0.5 * (cell.y_lo_m + cell.y_hi_m),
+                   0.5 * (cell.z_min_m + cell.z_max_m));
   const Vec3 mid_b = r_bw * (mid_w - pose.p_w);
   if (!(mid_b.x() >= bins.lower_m(0) && mid_b.x() < bins.upper_m(bins.count() - 1))) return false;
   const double u = k.cx - k.fx * mid_b.y() / mid_b.x();
@@ -257,6 +298,7 @@ void StaticMap::observe(double x_w, double y_w, double z_lo_m, double z_hi_m,
     cell = StaticCell{};
     ++info_.num_evicted;
   }
+  const bool first_of_frame = cell.last_hit_frame != frame_;
   if (!cell.occupied) {
     cell.occupied = true;
     cell.ix = ix;
@@ -264,30 +306,44 @@ void StaticMap::observe(double x_w, double y_w, double z_lo_m, double z_hi_m,
     cell.z_min_m = z_lo_m;
     cell.z_max_m = z_hi_m;
     cell.slabs = slabs;
-    cell.x_lo_m = cell.x_hi_m = x_w;
-    cell.y_lo_m = cell.y_hi_m = y_w;
     ++info_.num_new;
   } else {
     cell.z_min_m = std::fmin(cell.z_min_m, z_lo_m);
     cell.z_max_m = std::fmax(cell.z_max_m, z_hi_m);
     cell.slabs = static_cast<std::uint16_t>(cell.slabs | slabs);
   }
-  if (whole_square) {
-    cell.x_lo_m = ix * s;
-    cell.x_hi_m = (ix + 1) * s;
-    cell.y_lo_m = iy * s;
-    cell.y_hi_m = (iy + 1) * s;
-  } else {
-    cell.x_lo_m = std::fmin(cell.x_lo_m, x_w);
-    cell.x_hi_m = std::fmax(cell.x_hi_m, x_w);
-    cell.y_lo_m = std::fmin(cell.y_lo_m, y_w);
-    cell.y_hi_m = std::fmax(cell.y_hi_m, y_w);
-  }
-  cell.last_seen_t_s = t_s_;
-  if (cell.last_hit_frame != frame_) {
+  // This observation's extent in the square: the point, or the whole square for a footprint.
+  const double x_lo = whole_square ? ix * s : x_w, x_hi = whole_square ? (ix + 1) * s : x_w;
+  const double y_lo = whole_square ? iy * s : y_w, y_hi = whole_square ? (iy + 1) * s : y_w;
+  if (first_of_frame) {
+    // A new frame's extent enters the running mean with weight 1 / min(frames, memory); later
+    // points of the same frame move the mean by what they widen that frame's extent.
+    const int frames = std::min(cell.hits + 1, params_.extent_memory_frames);
+    cell.frame_weight = 1.0 / frames;
+    cell.frame_x_lo_m = x_lo;
+    cell.frame_x_hi_m = x_hi;
+    cell.frame_y_lo_m = y_lo;
+    cell.frame_y_hi_m = y_hi;
+    if (cell.hits == 0) {
+      cell.x_lo_m = x_lo;
+      cell.x_hi_m = x_hi;
+      cell.y_lo_m = y_lo;
+      cell.y_hi_m = y_hi;
+    } else {
+      cell.x_lo_m += cell.frame_weight * (x_lo - cell.x_lo_m);
+      cell.x_hi_m += cell.frame_weight * (x_hi - cell.x_hi_m);
+      cell.y_lo_m += cell.frame_weight * (y_lo - cell.y_lo_m);
+      cell.y_hi_m += cell.frame_weight * (y_hi - cell.y_hi_m);
+    }
     cell.last_hit_frame = frame_;
     ++cell.hits;
+  } else {
+    widen_frame_extent(x_lo, x_hi, &cell.frame_x_lo_m, &cell.frame_x_hi_m, cell.frame_weight,
+                       &cell.x_lo_m, &cell.x_hi_m);
+    widen_frame_extent(y_lo, y_hi, &cell.frame_y_lo_m, &cell.frame_y_hi_m, cell.frame_weight,
+                       &cell.y_lo_m, &cell.y_hi_m);
   }
+  cell.last_seen_t_s = t_s_;
 }
 
 void StaticMap::insert_structures(const CameraIntrinsics& k, int image_height,
@@ -324,17 +380,21 @@ void StaticMap::insert_structures(const CameraIntrinsics& k, int image_height,
         const bool surface = bins.upper_m(last) - bins.lower_m(b) <= params_.surface_run_m;
         for (int first = b; first <= last; first = surface ? last + 1 : first + 1) {
           const int end = surface ? last : first;
-          double weight = 0.0, weighted_depth = 0.0;
+          // The pixels' mean position: depth, and height in B (a pitched camera sees a
+          // vertical wall's rows at different depths and heights; with the detection's centre
+          // height for all of them the wall's points would smear toward and away from the MAV).
+          double weight = 0.0, weighted_depth = 0.0, z_b_sum = 0.0;
           int slab_pixels[kStaticMapSlabs] = {};
           for (int bb = first; bb <= end; ++bb) {
-            const double n = u_map.count(c, bb);
+            const double n = bin_pixels_[bb];
             weight += n;
             weighted_depth += n * bins.center_m(bb);
+            z_b_sum += bin_z_b_sum_m_[bb];
             for (int sl = 0; sl < kStaticMapSlabs; ++sl) slab_pixels[sl] += bin_slab_pixels_[bb][sl];
           }
           const double depth_m = weight > 0.0 ? weighted_depth / weight : bins.center_m(first);
-          insert_structure_point(k, pose, r_wb, u_centre, depth_m, d.p_b.z(), z_lo, z_hi,
-                                 slab_pixels);
+          const double z_b = weight > 0.0 ? z_b_sum / weight : d.p_b.z();
+          insert_structure_point(k, pose, r_wb, u_centre, depth_m, z_b, z_lo, z_hi, slab_pixels);
         }
         b = last;
       }
@@ -346,8 +406,8 @@ void StaticMap::insert_structure_point(const CameraIntrinsics& k, const PoseEsti
                                        const Mat3& r_wb, double u_centre, double depth_m,
                                        double z_b, double z_lo, double z_hi,
                                        const int* slab_pixels) {
-  // y_B = -(u - cx) d / fx; the height of the detection's centre (the footprint only needs x, y;
-  // z moves them only through roll and pitch).
+  // y_B = -(u - cx) d / fx; z_B the pixels' mean height in B (it moves x, y through roll and
+  // pitch).
   const Vec3 p_b(depth_m, -(u_centre - k.cx) * depth_m / k.fx, z_b);
   const Vec3 p_w = pose.p_w + r_wb * p_b;
   // The cell's own heights: the slabs the column's pixels at this depth fell in, so a lintel
@@ -378,8 +438,11 @@ void StaticMap::column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
                                  const CameraIntrinsics& k, const PoseEstimate& pose, int col,
                                  int image_height) {
   const int n_bins = u_map.bins();
-  for (int b = 0; b < n_bins; ++b)
+  for (int b = 0; b < n_bins; ++b) {
     for (int s = 0; s < kStaticMapSlabs; ++s) bin_slab_pixels_[b][s] = 0;
+    bin_pixels_[b] = 0;
+    bin_z_b_sum_m_[b] = 0.0;
+  }
   // z_W of a pixel at row v and depth d: p_z + R_20 d + R_21 y_B + R_22 z_B with
   // z_B = -(v - cy) d / fy (eq. 3), y_B at the column's centre.
   const Mat3 r_wb = pose.q_wb.toRotationMatrix();
@@ -395,6 +458,8 @@ void StaticMap::column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
       const double z_w = pose.p_w.z() + r_wb(2, 0) * d + r_wb(2, 1) * y_b + r_wb(2, 2) * z_b;
       std::uint16_t& n = bin_slab_pixels_[b][slab_of(z_w)];
       if (n < 0xffff) ++n;
+      ++bin_pixels_[b];
+      bin_z_b_sum_m_[b] += z_b;
     }
   }
 }

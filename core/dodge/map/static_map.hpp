@@ -21,9 +21,11 @@
 //  1. forget: cells not seen occupied for keep_time_s are dropped;
 //  2. clear: a cell whose centre projects into a U-map column, and whose own rows of that
 //     column hold min_return_pixels pixels with data more than clear_margin_m beyond the cell's
-//     far side (beyond the detector's range too: they prove the ray free) and fewer such
-//     pixels at or before it, was seen through and is dropped. Out of view, nearer than the
-//     bins, or without data in its rows: kept;
+//     far side (beyond the detector's range too: they prove the ray free) and fewer obstacle
+//     pixels at or before it, was seen through and is dropped. Else it is looked through slab
+//     by slab: an occupied height slab whose own rows pass that test is dropped (a lintel's
+//     slabs stay, the door's below it go), and a cell left without slabs is dropped. Out of
+//     view, nearer than the bins, or without data in its rows: kept;
 //  3. insert: every POI cell of the U-map inside the column and depth range of a structure
 //     detection (its column's centre at its bin's centre depth, through the pose into W; a run
 //     of adjacent POI bins no deeper than surface_run_m is one point at its count-weighted
@@ -64,9 +66,14 @@ struct StaticCell {
   std::int32_t ix = 0, iy = 0;  // key: the cell spans [ix, ix + 1) x [iy, iy + 1) cells in W
   double z_min_m = 0.0, z_max_m = 0.0;  // extent of what was seen (merged min / max)
   std::uint16_t slabs = 0;      // occupied height slabs (StaticMapParams::slab_height_m)
-  // What of the square was seen occupied, in W: the structure points' extent (a jamb's edge
-  // inside its cell), the whole square for a track's footprint.
+  // What of the square is occupied, in W: the running mean over the frames that saw it of each
+  // frame's extent (its structure points' min / max, the whole square for a track's footprint).
+  // A mean, not the union: the pose noise scatters a jamb's edge by a few cm from frame to
+  // frame, and the union of hundreds of frames would carry the noise's extreme (about 3 sigma).
   double x_lo_m = 0.0, x_hi_m = 0.0, y_lo_m = 0.0, y_hi_m = 0.0;
+  // The latest hit frame's own extent and its weight in the means.
+  double frame_x_lo_m = 0.0, frame_x_hi_m = 0.0, frame_y_lo_m = 0.0, frame_y_hi_m = 0.0;
+  double frame_weight = 1.0;
   double last_seen_t_s = 0.0;   // latest frame that saw it occupied
   long last_hit_frame = -1;     // the map's frame counter at that frame (one hit per frame)
   int hits = 0;                 // frames that saw it occupied
@@ -129,7 +136,7 @@ class StaticMap {
   // The cell's square over each run of occupied slabs (within its z extent), up to max_boxes
   // into out; returns how many.
   int slab_boxes_of(const StaticCell& cell, int slot, StaticBox* out, int max_boxes) const;
-  // The slabs that heights [z_lo_m, z_hi_m] touch.
+  // The slabs that heights [z_lo_m, z_hi_m) touch (z_lo_m alone when they are equal).
   std::uint16_t slab_mask(double z_lo_m, double z_hi_m) const;
 
  private:
@@ -137,9 +144,11 @@ class StaticMap {
                         const UDepthMap& u_map, const DepthBins& bins,
                         const DetectionList& detections, const TrackList& tracks,
                         const PoseEstimate& pose) const;
-  bool seen_through(const StaticCell& cell, const DepthImageView& frame,
-                    const CameraIntrinsics& intrinsics, const UDepthMap& u_map,
-                    const DepthBins& bins, const PoseEstimate& pose, const Mat3& r_bw) const;
+  // The cell's occupied slabs that this frame sees through (see the header comment).
+  std::uint16_t slabs_seen_through(const StaticCell& cell, const DepthImageView& frame,
+                                   const CameraIntrinsics& intrinsics, const UDepthMap& u_map,
+                                   const DepthBins& bins, const PoseEstimate& pose,
+                                   const Mat3& r_bw) const;
   // The cell's centre, at its mid height, inside the image and the detector's range.
   bool in_view(const StaticCell& cell, const DepthImageView& frame,
                const CameraIntrinsics& intrinsics, const DepthBins& bins,
@@ -158,7 +167,7 @@ class StaticMap {
                               const Mat3& r_wb, double u_centre, double depth_m, double z_b,
                               double z_lo, double z_hi, const int* slab_pixels);
   // For U-map column col: per depth bin, the pixels in each height slab (at the bin's depth,
-  // through the pose).
+  // through the pose), their number and the sum of their heights in B.
   void column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
                         const CameraIntrinsics& intrinsics, const PoseEstimate& pose, int col,
                         int image_height);
@@ -177,7 +186,11 @@ class StaticMap {
   double t_s_ = 0.0;
   long frame_ = 0;
   StaticCell cells_[kMaxStaticMapSlots]{};
-  std::uint16_t bin_slab_pixels_[kMaxDepthBins][kStaticMapSlabs]{};  // column_bin_slabs'
+  // column_bin_slabs': per depth bin of one column, its pixels per height slab, its pixels,
+  // and the sum of their heights in B.
+  std::uint16_t bin_slab_pixels_[kMaxDepthBins][kStaticMapSlabs]{};
+  int bin_pixels_[kMaxDepthBins]{};
+  double bin_z_b_sum_m_[kMaxDepthBins]{};
 };
 
 }  // namespace dodge

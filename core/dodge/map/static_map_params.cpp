@@ -14,7 +14,7 @@ Status validate(const StaticMapParams& p) {
                   positive(p.query_radius_m) && std::isfinite(p.clear_margin_m) &&
                   p.clear_margin_m >= 0.0 && p.window_side_cells >= 1 &&
                   p.window_side_cells <= kMaxStaticMapSide && p.min_hits >= 1 &&
-                  p.min_return_pixels >= 1 &&
+                  p.min_return_pixels >= 1 && p.extent_memory_frames >= 1 &&
                   std::isfinite(p.track_min_static_age_s) && p.track_min_static_age_s >= 0.0 &&
                   positive(p.slab_height_m) && p.slab_height_m <= 2.0 &&
                   std::isfinite(p.slab_floor_m) && p.min_slab_pixels >= 1 &&

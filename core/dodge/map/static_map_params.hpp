@@ -61,10 +61,15 @@ struct StaticMapParams {
   // depth noise (a vertical wall is at one depth in a column): one point at their weighted
   // depth. Deeper runs (a table top seen from above) keep a point per bin.
   double surface_run_m = 0.5;
+  // A cell's occupied part is the mean of its frames' extents over the last this many frames
+  // that saw it (a running mean until then): long enough to average the pose noise out, short
+  // enough to follow the estimate's slow drift.
+  int extent_memory_frames = 30;
 };
 
 // Cell size in [kMinStaticMapCellM, kMaxStaticMapCellM]; finite positive keep time and radius;
-// finite non-negative margin; side in [1, kMaxStaticMapSide]; min_hits, min_return_pixels >= 1.
+// finite non-negative margin; side in [1, kMaxStaticMapSide]; min_hits, min_return_pixels,
+// extent_memory_frames >= 1.
 Status validate(const StaticMapParams& params);
 
 }  // namespace dodge

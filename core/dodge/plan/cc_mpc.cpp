@@ -322,7 +322,10 @@ void CcMpc::shift_warm_start() {
           last_active_.rows[old.state_row + from_stage(k) * old.state_rows_per_stage + s];
   // Static faces: the same box at the same face slot of the shifted stage.
   if (has_static_slack(now) && has_static_slack(old)) {
-    warm_.bounds[now.slack_static] = last_active_.bounds[old.slack_static];
+    // Each block takes the old bound of the block its last stage shifts from.
+    for (int k = 1; k <= n; ++k)
+      warm_.bounds[static_slack_of_stage(now, k)] =
+          last_active_.bounds[static_slack_of_stage(old, from_stage(k - 1) + 1)];
     for (int k = 0; k < n; ++k) {
       const StaticFaces& faces = problem_.static_faces[k + 1];
       const int from = from_stage(k);
@@ -487,8 +490,10 @@ void CcMpc::finish_success(const MavState& state) {
   for (int o = 0; o < layout.num_braking; ++o)
     info_.max_braking_slack =
         std::fmax(info_.max_braking_slack, candidate_slack_[layout.num_obstacles + 1 + o]);
-  info_.static_slack =
-      has_static_slack(layout) ? candidate_slack_[layout.slack_static - layout.slack_obstacle] : 0.0;
+  info_.static_slack = 0.0;
+  for (int g = 0; g < layout.num_static_slacks; ++g)
+    info_.static_slack = std::fmax(
+        info_.static_slack, candidate_slack_[layout.slack_static - layout.slack_obstacle + g]);
   for (int k = 0; k <= n; ++k) {
     last_static_count_[k] = problem_.static_faces[k].count;
     for (int j = 0; j < problem_.static_faces[k].count; ++j)

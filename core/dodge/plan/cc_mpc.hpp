@@ -62,7 +62,7 @@ struct MpcInfo {
   double max_obstacle_slack = 0.0;  // slack used by the chance rows (q-space units)
   double fov_slack = 0.0;           // slack used by the FOV rows, metres
   double max_braking_slack = 0.0;   // slack used by the braking rows, metres
-  double static_slack = 0.0;        // slack used by the static-obstacle faces, metres
+  double static_slack = 0.0;        // largest slack used by the static-obstacle faces, metres
   double min_chance_margin = 0.0;   // min over obstacles and stages of g (erratum 3) on the plan
   double min_fov_margin = 0.0;      // min over stages of the FOV margin on the plan, metres
   // min over stages and faces of the static faces' margin on the plan, metres (+inf: no faces)

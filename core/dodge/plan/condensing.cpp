@@ -17,7 +17,7 @@ constexpr double kNoWall = 1e8;
 
 SlackPenalty slack_penalty(const QpLayout& layout, const MpcParams& params, int s) {
   SlackPenalty p;
-  const bool is_static = has_static_slack(layout) && layout.slack_obstacle + s == layout.slack_static;
+  const bool is_static = is_static_slack(layout, s);
   p.l1 = is_static ? params.static_obstacles.slack_l1 : params.weights.slack_l1;
   p.quadratic = is_static ? params.static_obstacles.slack_quadratic : params.weights.slack_quadratic;
   return p;
@@ -35,7 +35,10 @@ QpLayout make_layout(const MpcParams& params, int num_stages, int num_obstacles,
   l.num_braking = params.braking.enabled ? num_obstacles : 0;
   l.slack_static = l.slack_braking + l.num_braking;
   l.num_static_faces = static_faces_per_stage;
-  l.num_vars = l.slack_static + (static_faces_per_stage > 0 ? 1 : 0);
+  l.num_static_slacks =
+      static_faces_per_stage > 0 ? (num_stages < kMaxStaticSlacks ? num_stages : kMaxStaticSlacks)
+                                 : 0;
+  l.num_vars = l.slack_static + l.num_static_slacks;
   int s = 0;
   auto single = [&l](int row, int index, double lo, double hi) {
     l.state_index[row] = index;
@@ -226,7 +229,7 @@ void condense(const MpcProblem& problem, const MpcParams& params, const Lineariz
       if (j >= faces.count) continue;
       const StaticHalfSpace& face = faces.face[j];
       row.head(cols).noalias() = face.normal_w.transpose() * lin.dx_du[k].topRows<3>().leftCols(cols);
-      row(layout.slack_static) = -1.0;
+      row(static_slack_of_stage(layout, k)) = -1.0;
       out->row_dx0.row(r).noalias() = face.normal_w.transpose() * lin.dx_dx0[k].topRows<3>();
       out->u_base(r) = static_face_margin(face, p);
     }

@@ -6,10 +6,11 @@
 // the state's deviation dx0 from the linearisation point and builds the FOV rows from the pose
 // (feedback).
 //
-// Variables z = [du_0 .. du_{N-1} | s_1 .. s_K | s_fov | b_1 .. b_K | s_static]: one chance slack
-// per obstacle, one for the FOV, one braking slack per obstacle and one for the static faces
-// (only with static rows), each shared by all stages (erratum 7: L1 + small quadratic penalty;
-// the static slack at StaticObstacleParams' weights).
+// Variables z = [du_0 .. du_{N-1} | s_1 .. s_K | s_fov | b_1 .. b_K | st_1 .. st_G]: one chance
+// slack per obstacle, one for the FOV and one braking slack per obstacle, each shared by all
+// stages (erratum 7: L1 + small quadratic penalty), and with static rows G = min(N,
+// kMaxStaticSlacks) static slacks, slack g shared by the g-th block of consecutive stages
+// (static_slack_of_stage; at StaticObstacleParams' weights).
 // Rows, grouped: chance (stage-major, K per stage), state (horizontal speed polygon, vertical
 // speed, then the finite sides of the workspace box, per stage), braking (stage-major, K per
 // stage; free rows where braking_constraint.hpp's gate is 0), FOV (5 per stage), static
@@ -30,12 +31,13 @@ struct QpLayout {
   int num_stages = 0;
   int num_obstacles = 0;
   int num_inputs = 0;      // 4N
-  int num_vars = 0;        // 4N + K + 1 + num_braking (+ 1 with static rows)
+  int num_vars = 0;        // 4N + K + 1 + num_braking + num_static_slacks
   int slack_obstacle = 0;  // index of s_1
   int slack_fov = 0;
   int slack_braking = 0;   // index of b_1
   int num_braking = 0;     // K with the braking rows enabled, else 0 (no variables, no rows)
-  int slack_static = 0;    // index of s_static (a variable only when num_static_faces > 0)
+  int slack_static = 0;    // index of st_1 (variables only when num_static_faces > 0)
+  int num_static_slacks = 0;  // G: min(N, kMaxStaticSlacks) with static rows, else 0
   int num_static_faces = 0;  // static rows per stage (0: none and no slack)
   int chance_row = 0, state_row = 0, braking_row = 0, fov_row = 0, static_row = 0, num_rows = 0;
   int state_rows_per_stage = 0;
@@ -49,9 +51,19 @@ struct QpLayout {
   double state_max[kStateRowsPerStage] = {};
 };
 
-// The QP's slack variables, from slack_obstacle on: K chance, 1 FOV, K braking, 1 static.
+// The QP's slack variables, from slack_obstacle on: K chance, 1 FOV, K braking, G static.
 inline int num_slacks(const QpLayout& layout) { return layout.num_vars - layout.slack_obstacle; }
 inline bool has_static_slack(const QpLayout& layout) { return layout.num_static_faces > 0; }
+// The variable index of the static slack of stage k (1..N): floor((k - 1) G / N), blocks of
+// about N / G consecutive stages.
+inline int static_slack_of_stage(const QpLayout& layout, int k) {
+  return layout.slack_static + (k - 1) * layout.num_static_slacks / layout.num_stages;
+}
+// Whether slack s (counted from slack_obstacle) is a static slack.
+inline bool is_static_slack(const QpLayout& layout, int s) {
+  const int index = layout.slack_obstacle + s;
+  return index >= layout.slack_static && index < layout.slack_static + layout.num_static_slacks;
+}
 
 // The penalty rho_1 s + rho_2 s^2 of slack s (counted from slack_obstacle).
 struct SlackPenalty {

@@ -16,7 +16,8 @@ double layout_objective(const MpcProblem& problem, const MpcParams& params,
   if (!has_static_slack(layout))
     return mpc_objective(problem, params, x, u, slacks, num_slacks(layout));
   const int static_index = layout.slack_static - layout.slack_obstacle;
-  return mpc_objective(problem, params, x, u, slacks, static_index, slacks[static_index]);
+  return mpc_objective(problem, params, x, u, slacks, static_index, slacks + static_index,
+                       layout.num_static_slacks);
 }
 
 MeritValue evaluate_merit(const MpcProblem& problem, const MpcParams& params,
@@ -46,7 +47,7 @@ MeritValue evaluate_merit(const MpcProblem& problem, const MpcParams& params,
       }
     }
     if (has_static_slack(layout)) {
-      double& st = out.slacks[layout.slack_static - layout.slack_obstacle];
+      double& st = out.slacks[static_slack_of_stage(layout, k) - layout.slack_obstacle];
       st = std::fmax(st, -static_faces_margin(problem.static_faces[k], p));
     }
     if (problem.fov_enabled)

@@ -11,18 +11,22 @@
 namespace dodge::plan {
 
 // Condensed QP sizes. Variables: N x 4 input corrections, one slack per obstacle (shared by the
-// stages), one FOV slack (shared), one braking slack per obstacle (shared), one static-obstacle
-// slack (shared). Rows per stage: 5 FOV planes, 1 chance row and 1 braking row
+// stages), one FOV slack (shared), one braking slack per obstacle (shared), and up to
+// kMaxStaticSlacks static-obstacle slacks (each shared by a block of consecutive stages). Rows per stage: 5 FOV planes, 1 chance row and 1 braking row
 // (braking_constraint.hpp) per obstacle, 4 horizontal speed rows (speed_polygon.hpp), 1 vertical
 // speed row, 3 position (altitude / workspace box) rows and up to 6 static-obstacle faces
 // (static_constraint.hpp).
 inline constexpr int kNumFovPlanes = 5;
 inline constexpr int kStateRowsPerStage = 8;
 inline constexpr int kMaxStaticFacesPerStage = 6;
+// Static slacks: one per block of stages. One slack for all stages would let the whole plan
+// run into a wall by as much as its worst stage must (a far stage in a door the chance term
+// narrows below the MAV's width pays for every near stage's violation).
+inline constexpr int kMaxStaticSlacks = 5;
 inline constexpr int kMaxInputVars = kMaxHorizon * kInputDim;                  // 100
-inline constexpr int kMaxQpVars = kMaxInputVars + 2 * kMaxMpcObstacles + 2;    // 118
-// Slacks: K chance, 1 FOV, K braking, 1 static.
-inline constexpr int kMaxSlacks = 2 * kMaxMpcObstacles + 2;
+// Slacks: K chance, 1 FOV, K braking, up to kMaxStaticSlacks static.
+inline constexpr int kMaxSlacks = 2 * kMaxMpcObstacles + 1 + kMaxStaticSlacks;  // 22
+inline constexpr int kMaxQpVars = kMaxInputVars + kMaxSlacks;                  // 122
 inline constexpr int kMaxQpRows =
     kMaxHorizon * (kNumFovPlanes + 2 * kMaxMpcObstacles + kStateRowsPerStage +
                    kMaxStaticFacesPerStage);                                   // 875

@@ -90,10 +90,12 @@ double mpc_objective(const MpcProblem& problem, const MpcParams& params, const S
 
 double mpc_objective(const MpcProblem& problem, const MpcParams& params, const StateVector* x,
                      const InputVector* u, const double* slacks, int num_slacks,
-                     double static_slack) {
+                     const double* static_slacks, int num_static_slacks) {
   const StaticObstacleParams& st = params.static_obstacles;
-  return mpc_objective(problem, params, x, u, slacks, num_slacks) + st.slack_l1 * static_slack +
-         st.slack_quadratic * static_slack * static_slack;
+  double cost = mpc_objective(problem, params, x, u, slacks, num_slacks);
+  for (int g = 0; g < num_static_slacks; ++g)
+    cost += st.slack_l1 * static_slacks[g] + st.slack_quadratic * static_slacks[g] * static_slacks[g];
+  return cost;
 }
 
 }  // namespace dodge::plan

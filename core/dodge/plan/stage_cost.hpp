@@ -35,9 +35,9 @@ InputVector input_rate_weights(const MpcWeights& w);
 // FOV and braking slacks, at MpcWeights' slack weights).
 double mpc_objective(const MpcProblem& problem, const MpcParams& params, const StateVector* x,
                      const InputVector* u, const double* slacks, int num_slacks);
-// The same plus the static obstacles' slack at StaticObstacleParams' weights.
+// The same plus the static obstacles' slacks at StaticObstacleParams' weights.
 double mpc_objective(const MpcProblem& problem, const MpcParams& params, const StateVector* x,
                      const InputVector* u, const double* slacks, int num_slacks,
-                     double static_slack);
+                     const double* static_slacks, int num_static_slacks);
 
 }  // namespace dodge::plan

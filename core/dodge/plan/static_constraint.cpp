@@ -47,6 +47,21 @@ BoxClosestPoint box_closest_point(const StaticBox& box, const Vec3& p_w) {
   return out;
 }
 
+bool box_side_point(const StaticBox& box, const Vec3& p_w, double clearance_m,
+                    BoxClosestPoint* out) {
+  if (!(p_w.z() >= box.min_w.z() - clearance_m && p_w.z() <= box.max_w.z() + clearance_m))
+    return false;
+  const double dx = p_w.x() - std::fmin(std::fmax(p_w.x(), box.min_w.x()), box.max_w.x());
+  const double dy = p_w.y() - std::fmin(std::fmax(p_w.y(), box.min_w.y()), box.max_w.y());
+  const double horizontal = std::hypot(dx, dy);
+  if (!(horizontal > 0.0)) return false;  // over or under the footprint
+  out->point_w = Vec3(p_w.x() - dx, p_w.y() - dy,
+                      std::fmin(std::fmax(p_w.z(), box.min_w.z()), box.max_w.z()));
+  out->outward_normal_w = Vec3(dx / horizontal, dy / horizontal, 0.0);
+  out->distance_m = horizontal;
+  return true;
+}
+
 double static_faces_margin(const StaticFaces& faces, const Vec3& p_w) {
   double margin = INFINITY;
   for (int j = 0; j < faces.count; ++j)
@@ -105,8 +120,17 @@ StaticFaces static_free_region(const StaticBoxList& boxes, const Vec3& p_bar_w,
     for (int i = 0; i < n; ++i)
       if (!excluded[i] && (nearest < 0 || distance[i] < distance[nearest])) nearest = i;
     if (nearest < 0) break;
-    const BoxClosestPoint closest = box_closest_point(boxes[nearest], p_bar_w);
+    BoxClosestPoint closest = box_closest_point(boxes[nearest], p_bar_w);
     StaticHalfSpace face = static_half_space(closest, sigma_p_w, chance_c, clearance_m);
+    // Beside the box within its heights: its vertical plane instead, where p_bar keeps to it.
+    BoxClosestPoint side;
+    if (box_side_point(boxes[nearest], p_bar_w, clearance_m, &side)) {
+      const StaticHalfSpace wall = static_half_space(side, sigma_p_w, chance_c, clearance_m);
+      if (static_face_margin(wall, p_bar_w) >= 0.0) {
+        closest = side;
+        face = wall;
+      }
+    }
     face.box_index = nearest;
     face.box_id = boxes[nearest].id;
     out.face[out.count++] = face;

@@ -109,6 +109,7 @@ template <class V> void visit(V& v, StaticMapParams& p) {
   v("min_slab_pixels", p.min_slab_pixels);
   v("point_extent_m", p.point_extent_m);
   v("surface_run_m", p.surface_run_m);
+  v("extent_memory_frames", p.extent_memory_frames);
   v("query_radius_m", p.query_radius_m);
 }
 

@@ -2,6 +2,7 @@
 add_library(dodge_core STATIC
   dodge/status.cpp
   dodge/validate.cpp
+  dodge/sensor_model.cpp
   dodge/math/erfinv.cpp
   dodge/math/rotation.cpp
 )

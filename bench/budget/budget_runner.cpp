@@ -117,9 +117,9 @@ int main(int argc, char** argv) {
     sequence = dodge::port::DepthSequence::open(opt.input);
     dodge::PipelineParams params;
     if (!opt.params_path.empty()) params = dodge::params::read_pipeline_params(opt.params_path);
-    params.intrinsics = sequence.camera().intrinsics;
-    params.image_width = sequence.camera().width;
-    params.image_height = sequence.camera().height;
+    params.camera.set_intrinsics(sequence.camera().intrinsics);
+    params.camera.width = sequence.camera().width;
+    params.camera.height = sequence.camera().height;
     pipeline = std::make_unique<dodge::Pipeline>(params);
     if (pipeline->init_status() != dodge::Status::Ok) {
       std::fprintf(stderr, "dodge-budget: %s: pipeline parameters are invalid\n",

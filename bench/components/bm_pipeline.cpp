@@ -25,8 +25,8 @@ struct Frame {
 // Level camera at the MAV's position and yaw; people as constant-depth rectangles.
 std::vector<std::uint16_t> render(const PipelineParams& p, const StateVector& x,
                                   const Vec3* people, int count) {
-  std::vector<std::uint16_t> img(static_cast<std::size_t>(p.image_width) * p.image_height, 0);
-  const CameraIntrinsics& k = p.intrinsics;
+  std::vector<std::uint16_t> img(static_cast<std::size_t>(p.camera.width) * p.camera.height, 0);
+  const CameraIntrinsics k = p.camera.intrinsics();
   const double c = std::cos(x[kPsi]), s = std::sin(x[kPsi]);
   for (int i = 0; i < count; ++i) {
     const Vec3 d = people[i] - x.segment<3>(kPx);
@@ -34,13 +34,13 @@ std::vector<std::uint16_t> render(const PipelineParams& p, const StateVector& x,
     if (depth < 0.3) continue;
     const double lat = -s * d.x() + c * d.y();
     auto cl = [](int v, int hi) { return v < 0 ? 0 : (v > hi ? hi : v); };
-    const int u0 = cl(static_cast<int>(k.cx - k.fx * (lat + 0.25) / depth), p.image_width);
-    const int u1 = cl(static_cast<int>(k.cx - k.fx * (lat - 0.25) / depth), p.image_width);
-    const int v0 = cl(static_cast<int>(k.cy - k.fy * (d.z() + 0.85) / depth), p.image_height);
-    const int v1 = cl(static_cast<int>(k.cy - k.fy * (d.z() - 0.85) / depth), p.image_height);
+    const int u0 = cl(static_cast<int>(k.cx - k.fx * (lat + 0.25) / depth), p.camera.width);
+    const int u1 = cl(static_cast<int>(k.cx - k.fx * (lat - 0.25) / depth), p.camera.width);
+    const int v0 = cl(static_cast<int>(k.cy - k.fy * (d.z() + 0.85) / depth), p.camera.height);
+    const int v1 = cl(static_cast<int>(k.cy - k.fy * (d.z() - 0.85) / depth), p.camera.height);
     for (int v = v0; v < v1; ++v)
       for (int u = u0; u < u1; ++u)
-        img[static_cast<std::size_t>(v) * p.image_width + u] =
+        img[static_cast<std::size_t>(v) * p.camera.width + u] =
             static_cast<std::uint16_t>(depth * 1000.0);
   }
   return img;
@@ -66,8 +66,8 @@ const std::vector<Frame>& recording() {
       f.pose.q_wb = quaternion_from_euler(EulerZyx{0.0, 0.0, x[kPsi]});
       f.state.t_s = t;
       f.state.x = x;
-      DepthImageView view{f.pixels.data(), params.image_width, params.image_height,
-                          params.image_width, t};
+      DepthImageView view{f.pixels.data(), params.camera.width, params.camera.height,
+                          params.camera.width, t};
       pipeline->on_depth(view, f.pose);
       pipeline->on_control(t, f.state, goal, &u);
       x = plan::rk4_step(x, u, params.mpc.dt_s, 60, params.mpc.model);
@@ -94,8 +94,8 @@ void BM_PipelineFrame(benchmark::State& state) {
       state.ResumeTiming();
     }
     const Frame& f = frames[i];
-    DepthImageView view{f.pixels.data(), params.image_width, params.image_height,
-                        params.image_width, f.pose.t_s};
+    DepthImageView view{f.pixels.data(), params.camera.width, params.camera.height,
+                        params.camera.width, f.pose.t_s};
     pipeline->on_depth(view, f.pose);
     pipeline->on_control(f.state.t_s, f.state, goal, &u);
     benchmark::DoNotOptimize(u);

@@ -57,9 +57,9 @@ int main(int argc, char** argv) {
     const port::DepthSequence seq = port::DepthSequence::open(args.text("--input"));
     PipelineParams params;
     if (args.has("--params")) params = params::read_pipeline_params(args.text("--params"));
-    params.intrinsics = seq.camera().intrinsics;
-    params.image_width = seq.camera().width;
-    params.image_height = seq.camera().height;
+    params.camera.set_intrinsics(seq.camera().intrinsics);
+    params.camera.width = seq.camera().width;
+    params.camera.height = seq.camera().height;
     auto pipeline = std::make_unique<Pipeline>(params);
     if (!ok(pipeline->init_status()))
       throw std::runtime_error("the pipeline parameters are invalid for this camera (" +

@@ -3,6 +3,7 @@
 include(cmake/yaml_cpp.cmake)
 add_library(dodge_params STATIC
   dodge/params/yaml_reader.cpp
+  dodge/params/param_text.cpp
 )
 # The parameters file covers PipelineParams, which exists once core/dodge/pipeline has landed.
 if(EXISTS ${PROJECT_SOURCE_DIR}/core/dodge/pipeline/CMakeLists.txt)
@@ -14,3 +15,10 @@ endif()
 target_include_directories(dodge_params PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dodge_params PUBLIC dodge::core dodge::yaml_cpp)
 target_compile_options(dodge_params PRIVATE -Wall -Wextra -Wpedantic -Werror)
+
+# dodge-params-doc prints docs/parameters.md from the parameter tables (tests/docs checks it).
+if(DODGE_HAVE_PIPELINE)
+  add_executable(dodge-params-doc tools/dodge_params_doc.cpp)
+  target_link_libraries(dodge-params-doc PRIVATE dodge_params)
+  target_compile_options(dodge-params-doc PRIVATE -Wall -Wextra -Wpedantic -Werror)
+endif()

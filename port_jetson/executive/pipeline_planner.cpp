@@ -13,7 +13,7 @@ void PipelinePlanner::on_depth(const DepthImageView& image, const CameraIntrinsi
                                const PoseEstimate& pose) {
   // The pipeline's geometry is fixed at construction from the camera; a frame that disagrees
   // would be detected with the wrong rays, so it is counted and not used.
-  const CameraIntrinsics& k = pipeline_->params().intrinsics;
+  const CameraIntrinsics k = pipeline_->params().camera.intrinsics();
   if (std::fabs(k.fx - intrinsics.fx) > 1e-6 || std::fabs(k.fy - intrinsics.fy) > 1e-6 ||
       std::fabs(k.cx - intrinsics.cx) > 1e-6 || std::fabs(k.cy - intrinsics.cy) > 1e-6) {
     ++intrinsics_mismatches_;

@@ -138,7 +138,7 @@ int main(int argc, char** argv) {
 #ifdef DODGE_HAVE_REALSENSE
     auto camera = std::make_unique<RealSenseSource>(RealSenseConfig{});
     if (!camera->start()) fail(camera->error());
-    params.intrinsics = camera->intrinsics();
+    params.camera.set_intrinsics(camera->intrinsics());
     source = std::move(camera);
 #else
     fail("this build has no RealSense source (librealsense2 was not found): use --replay DIR");
@@ -146,9 +146,9 @@ int main(int argc, char** argv) {
   }
 #ifdef DODGE_HAVE_REPLAY
   if (auto* replay = dynamic_cast<ReplaySource*>(source.get())) {
-    params.intrinsics = replay->intrinsics();
-    params.image_width = replay->width();
-    params.image_height = replay->height();
+    params.camera.set_intrinsics(replay->intrinsics());
+    params.camera.width = replay->width();
+    params.camera.height = replay->height();
   }
 #endif
 

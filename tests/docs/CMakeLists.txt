@@ -7,3 +7,14 @@ if(Python3_Interpreter_FOUND)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_references.py ${PROJECT_SOURCE_DIR})
   set_tests_properties(docs.references PROPERTIES LABELS unit TIMEOUT 60)
 endif()
+
+# docs/parameters.md is generated from the parameter tables (core/dodge/**/*.def).
+if(TARGET dodge-params-doc)
+  add_test(NAME docs.parameters_current
+    COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:dodge-params-doc>
+      -DCOMMITTED=${PROJECT_SOURCE_DIR}/docs/parameters.md
+      -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/parameters.md
+      "-DREGENERATE=$<TARGET_FILE:dodge-params-doc> > docs/parameters.md"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_generated.cmake)
+  set_tests_properties(docs.parameters_current PROPERTIES LABELS unit TIMEOUT 60)
+endif()

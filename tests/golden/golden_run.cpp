@@ -69,9 +69,9 @@ Goal default_goal(const Recording& recording) {
 
 GoldenRun::GoldenRun(const Recording& recording, const Goal& goal) : rec_(recording), goal_(goal) {
   PipelineParams params;
-  params.intrinsics = rec_.camera.intrinsics;
-  params.image_width = rec_.camera.width;
-  params.image_height = rec_.camera.height;
+  params.camera.set_intrinsics(rec_.camera.intrinsics);
+  params.camera.width = rec_.camera.width;
+  params.camera.height = rec_.camera.height;
   pipeline_ = std::make_unique<Pipeline>(params);
   if (!ok(pipeline_->init_status()))
     throw std::runtime_error(rec_.dir +

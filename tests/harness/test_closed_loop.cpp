@@ -231,8 +231,8 @@ TEST_CASE("the planner gets the flight envelope, not the room's walls, unless to
   const PipelineParams base;
   SECTION("by default: the floor clearance and the maximum altitude only") {
     const plan::WorkspaceBox box = pipeline_params_for(s, base).mpc.workspace;
-    CHECK(box.min_w == Vec3(-1e9, -1e9, 0.3));
-    CHECK(box.max_w == Vec3(1e9, 1e9, 3.0 - 0.4));
+    CHECK(box.min_w == Vec3(-param::kInf, -param::kInf, 0.3));
+    CHECK(box.max_w == Vec3(param::kInf, param::kInf, 3.0 - 0.4));
   }
   SECTION("the known room: all six sides, shrunk by the radius") {
     const plan::WorkspaceBox box = pipeline_params_for(s, base, WorkspaceKnowledge::KnownRoom).mpc.workspace;
@@ -311,7 +311,7 @@ TEST_CASE("the parameters file round-trips and names its mistakes", "[params]") 
   CHECK(q.mpc.static_obstacles.search_radius_m == 2.5);
   CHECK(q.mpc.static_obstacles.slack_l1 == 5e3);
   CHECK(q.mpc.static_obstacles.slack_quadratic == 250.0);
-  CHECK(q.intrinsics.fx == p.intrinsics.fx);
+  CHECK(q.camera.fx == p.camera.fx);
 
   const auto error_of = [&](const std::string& text) -> std::string {
     std::ofstream(dir.file("bad.yaml")) << text;
@@ -327,8 +327,16 @@ TEST_CASE("the parameters file round-trips and names its mistakes", "[params]") 
   CHECK_THAT(error_of("tracker: {confirm_hits: many}\n"), Catch::Contains("tracker.confirm_hits: expected a number"));
   CHECK_THAT(error_of("tracker: {prediction_covariance: magic}\n"),
              Catch::Contains("expected one of paper_eq8, exact_kalman, got 'magic'"));
-  CHECK_THAT(error_of("detector: {far_m: -5}\n"), Catch::Contains("detector: rejected by the component's validate()"));
+  CHECK_THAT(error_of("detector: {bin_size_m: -5}\n"),
+             Catch::Contains("bad.yaml:1: detector.bin_size_m: expected a value in (0, inf), got -5"));
+  CHECK_THAT(error_of("detector: {far_m: 4}\n"),
+             Catch::Contains("detector.far_m: is set from camera.max_range_m: set it there"));
+  CHECK_THAT(error_of("detector: {front_quantile: 0.6, back_quantile: 0.5}\n"),
+             Catch::Contains("detector: rejected by the component's validate()"));
+  CHECK_THAT(error_of("camera: {min_range_m: 6}\n"), Catch::Contains("camera: rejected by the component's validate()"));
   CHECK_THAT(error_of("planner: {}\n"), Catch::Contains("planner: unknown key"));
   CHECK_THAT(error_of("map: {cell_size: 0.2}\n"), Catch::Contains("map.cell_size: unknown key"));
-  CHECK_THAT(error_of("map: {min_hits: 0}\n"), Catch::Contains("map: rejected by the component's validate()"));
+  CHECK_THAT(error_of("map: {min_hits: 0}\n"), Catch::Contains("map.min_hits: expected a value in [1, inf), got 0"));
+  CHECK_THAT(error_of("mpc:\n  workspace: {min_w: [-.inf, 0, 0.3], max_w: [.inf, 0, 3]}\n"),
+             Catch::Contains("mpc: rejected by the component's validate()"));
 }

@@ -18,9 +18,9 @@ const CameraIntrinsics kIntrinsics{32.0 / 0.9490, 24.0 / 0.5543, 31.5, 23.5};
 
 PipelineParams small_camera() {
   PipelineParams p;
-  p.intrinsics = kIntrinsics;
-  p.image_width = kWidth;
-  p.image_height = kHeight;
+  p.camera.set_intrinsics(kIntrinsics);
+  p.camera.width = kWidth;
+  p.camera.height = kHeight;
   return p;
 }
 

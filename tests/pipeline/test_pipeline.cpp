@@ -20,8 +20,8 @@ using test::command_within_bounds;
 // each control time), the model at 1 kHz as the plant, one person standing 4 m ahead.
 struct Flight {
   std::unique_ptr<Pipeline> pipeline = std::make_unique<Pipeline>();
-  test::SyntheticCamera camera{pipeline->params().intrinsics, pipeline->params().image_width,
-                               pipeline->params().image_height};
+  test::SyntheticCamera camera{pipeline->params().camera.intrinsics(), pipeline->params().camera.width,
+                               pipeline->params().camera.height};
   std::vector<test::BoxPerson> people{{Vec3(4.0, 0.3, 0.85)}};
   StateVector x = StateVector::Zero();
   Goal goal;
@@ -88,8 +88,8 @@ TEST_CASE("pipeline: bad inputs are refused with a safe bounded command", "[pipe
     REQUIRE(command_within_bounds(u, lim));
     REQUIRE(u[kThetaCmd] < 0.0);
   }
-  test::SyntheticCamera cam(p->params().intrinsics, p->params().image_width,
-                            p->params().image_height);
+  test::SyntheticCamera cam(p->params().camera.intrinsics(), p->params().camera.width,
+                            p->params().camera.height);
   const DepthImageView img = cam.render(s.x, {}, 0.0);
   SECTION("bad frames and poses change nothing") {
     DepthImageView bad = img;
@@ -124,7 +124,7 @@ TEST_CASE("pipeline: bad inputs are refused with a safe bounded command", "[pipe
   }
   SECTION("invalid parameters") {
     PipelineParams params;
-    params.intrinsics.fx = -1.0;
+    params.camera.fx = -1.0;
     auto bad = std::make_unique<Pipeline>(params);
     REQUIRE(bad->init_status() == Status::InvalidInput);
     REQUIRE(bad->on_control(0.0, s, g, &u) == Status::InvalidInput);
@@ -173,7 +173,7 @@ TEST_CASE("pipeline: a wall ahead fills the static map and reaches on_control as
     params.map.enabled = map_enabled;
     auto pipeline = std::make_unique<Pipeline>(params);
     REQUIRE(pipeline->init_status() == Status::Ok);
-    test::SyntheticCamera camera(params.intrinsics, params.image_width, params.image_height);
+    test::SyntheticCamera camera(params.camera.intrinsics(), params.camera.width, params.camera.height);
     // A wall 3 m ahead, 4 m wide and 2.8 m high: a structure, not a track.
     const std::vector<test::BoxPerson> wall{{Vec3(3.1, 0.0, 1.4), Vec3(0.2, 4.0, 2.8)}};
     StateVector x = StateVector::Zero();

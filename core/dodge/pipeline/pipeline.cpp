@@ -19,33 +19,30 @@ plan::FovParams fov_from_camera(const CameraIntrinsics& k, int width, int height
   return fov;
 }
 
-namespace {
-// The parameters with the MPC's FOV half-angles taken from the camera.
-PipelineParams with_camera_fov(const PipelineParams& params) {
+PipelineParams with_sensor(const PipelineParams& params) {
   PipelineParams p = params;
-  if (validate(p.intrinsics) == Status::Ok && p.image_width > 0 && p.image_height > 0)
-    p.mpc.fov = fov_from_camera(p.intrinsics, p.image_width, p.image_height, p.mpc.fov);
+  const SensorModel& s = p.camera;
+  p.detector.near_m = s.min_range_m;
+  p.detector.far_m = s.max_range_m;
+  p.tracker.fov_min_range_m = s.min_range_m;
+  p.tracker.fov_max_range_m = s.max_range_m;
+  p.mpc.fov.range_m = s.max_range_m;
+  if (validate(s.intrinsics()) == Status::Ok && s.width > 0 && s.height > 0)
+    p.mpc.fov = fov_from_camera(s.intrinsics(), s.width, s.height, p.mpc.fov);
   return p;
 }
-}  // namespace
 
-Status validate(const PipelineParams& p) {
-  if (validate(p.intrinsics) != Status::Ok) return Status::InvalidInput;
-  if (p.image_width < 1 || p.image_width > kMaxImageWidth || p.image_height < 1 ||
-      p.image_height > kMaxImageHeight)
-    return Status::InvalidInput;
-  // The principal point inside the image, so both FOV half-angles are positive.
-  if (!(p.intrinsics.cx > -0.5 && p.intrinsics.cx < p.image_width - 0.5 &&
-        p.intrinsics.cy > -0.5 && p.intrinsics.cy < p.image_height - 0.5))
-    return Status::InvalidInput;
+Status validate(const PipelineParams& params) {
+  if (validate(params.camera) != Status::Ok) return Status::InvalidInput;
+  const PipelineParams p = with_sensor(params);
   if (validate(p.detector) != Status::Ok || validate(p.tracker) != Status::Ok ||
       validate(p.map) != Status::Ok || validate(p.route) != Status::Ok)
     return Status::InvalidInput;
-  return plan::validate(with_camera_fov(p).mpc);
+  return plan::validate(p.mpc);
 }
 
 Pipeline::Pipeline(const PipelineParams& params)
-    : params_(with_camera_fov(params)),
+    : params_(with_sensor(params)),
       init_status_(validate(params)),
       detector_(params_.detector),
       tracker_(params_.tracker),
@@ -73,7 +70,7 @@ void Pipeline::reset() {
 Status Pipeline::on_depth(const DepthImageView& frame, const PoseEstimate& pose) {
   if (init_status_ != Status::Ok) return info_.depth_status = Status::InvalidInput;
   if (validate(frame) != Status::Ok || validate(pose) != Status::Ok ||
-      frame.width != params_.image_width || frame.height != params_.image_height)
+      frame.width != params_.camera.width || frame.height != params_.camera.height)
     return info_.depth_status = Status::InvalidInput;
   // The map's range, checked before the tracker changes anything.
   if (params_.map.enabled && !(std::fabs(pose.p_w.x()) <= kMaxStaticMapCoordinateM &&
@@ -81,17 +78,18 @@ Status Pipeline::on_depth(const DepthImageView& frame, const PoseEstimate& pose)
     return info_.depth_status = Status::InvalidInput;
   // The detector and tracker validate again and change nothing on InvalidInput.
   DetectionList found;
-  const Status ds = detector_.detect(frame, params_.intrinsics, pose, found);
+  const Status ds = detector_.detect(frame, params_.camera.intrinsics(), pose, found);
   info_.detect_status = ds;
   if (ds == Status::InvalidInput) return info_.depth_status = ds;
   const Status ts =
-      tracker_.update(found, pose, params_.intrinsics, params_.image_width, params_.image_height);
+      tracker_.update(found, pose, params_.camera.intrinsics(), params_.camera.width,
+                      params_.camera.height);
   info_.track_status = ts;
   if (ts == Status::InvalidInput) return info_.depth_status = ts;
   Status ms = Status::Ok;
   if (params_.map.enabled) {
     // After the tracker: its static tracks of this frame go into the map.
-    ms = map_.update(frame, params_.intrinsics, detector_.u_map(), detector_.depth_bins(), found,
+    ms = map_.update(frame, params_.camera.intrinsics(), detector_.u_map(), detector_.depth_bins(), found,
                      tracker_.tracks(), pose);
     info_.map_status = ms;
     info_.num_static_cells = map_.info().num_reported;

@@ -25,6 +25,7 @@
 #include "dodge/plan/cc_mpc.hpp"
 #include "dodge/plan/mpc_params.hpp"
 #include "dodge/prediction.hpp"
+#include "dodge/sensor_model.hpp"
 #include "dodge/status.hpp"
 #include "dodge/track/tracker.hpp"
 #include "dodge/track/tracker_params.hpp"
@@ -32,22 +33,31 @@
 
 namespace dodge {
 
+// Declared in pipeline_params.def. The components' range and FOV fields marked DODGE_DERIVED
+// are set from camera (with_sensor), whatever they hold here.
 struct PipelineParams {
-  DetectorParams detector{};
-  TrackerParams tracker{};   // tracker.num_relevant is K, the obstacles fed to the MPC
-  StaticMapParams map{};     // structure and static tracks kept for the MPC's static boxes
-  RouteParams route{};       // the waypoint round the map's obstacles (with map.enabled only)
-  plan::MpcParams mpc{};     // its FOV angles are replaced by those derived from the camera
-  CameraIntrinsics intrinsics{424.0 / 0.9490, 240.0 / 0.5543, 423.5, 239.5};  // D435 848x480
-  int image_width = 848;
-  int image_height = 480;
+#include "dodge/param/fields.inc"
+#include "dodge/pipeline/pipeline_params.def"
+#include "dodge/param/undef.inc"
 };
+
+template <class V, class P> param::IfParams<P, PipelineParams> visit_params(V& v, P& p) {
+#include "dodge/param/visit.inc"
+#include "dodge/pipeline/pipeline_params.def"
+#include "dodge/param/undef.inc"
+}
+
+// The parameters with the components' range and FOV fields derived from camera: the
+// detector's near_m and far_m, the tracker's fov_min_range_m and fov_max_range_m, the MPC's
+// fov.range_m and, for a valid camera, its FOV half-angles (fov_from_camera).
+PipelineParams with_sensor(const PipelineParams& params);
 
 // Horizontal and vertical FOV half-angles of the depth image (the smaller side of the principal
 // point: conservative), as eq. 16's side planes need them.
 plan::FovParams fov_from_camera(const CameraIntrinsics& k, int width, int height,
                                 const plan::FovParams& base);
 
+// Ok when camera and every component's parameters, as derived (with_sensor), are valid.
 Status validate(const PipelineParams& params);
 
 struct PipelineInfo {
@@ -81,7 +91,7 @@ class Pipeline {
   const PipelineParams& params() const { return params_; }
 
   // InvalidInput (nothing changes) for an invalid frame or pose, or a frame whose size is not
-  // params().image_width x image_height. Otherwise the detector's status (Ok, CapacityExceeded)
+  // params().camera.width x height. Otherwise the detector's status (Ok, CapacityExceeded)
   // or the tracker's or the static map's when that is worse. With the map enabled, a pose
   // beyond kMaxStaticMapCoordinateM is InvalidInput too.
   Status on_depth(const DepthImageView& frame, const PoseEstimate& pose);

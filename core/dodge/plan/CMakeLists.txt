@@ -1,5 +1,6 @@
 # The chance-constrained MPC (issue 6): model discretisation, cost, constraints, condensing, RTI.
 target_sources(dodge_core PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/mpc_params.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/discretization.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/chance_constraint.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/braking_constraint.cpp

@@ -7,30 +7,40 @@
 #include <cmath>
 
 #include "dodge/math/angles.hpp"
+#include "dodge/param/table.hpp"
 #include "dodge/types.hpp"
 
 namespace dodge {
 
+// The tilt limit is configurable up to 30 deg; the tolerance admits deg_to_rad(30.0) computed
+// another way.
+inline constexpr double kMaxTiltLimitRad = deg_to_rad(30.0) + 1e-12;
+
+// The identified model's constants, declared in bebop_model_params.def.
 struct BebopModelParams {
-  double gravity = 9.81;
-  double k_drag_x = 0.25;  // kDx, 1/s
-  double k_drag_y = 0.33;  // kDy, 1/s
-  double k_vz = 1.2270;    // vertical-speed command gain
-  double tau_vz = 0.3367;  // s
-  double k_phi = 1.1260;   // roll command gain
-  double tau_phi = 0.2368; // s
-  double k_theta = 1.1075; // pitch command gain
-  double tau_theta = 0.2318;  // s
+#include "dodge/param/fields.inc"
+#include "dodge/plan/bebop_model_params.def"
+#include "dodge/param/undef.inc"
 };
 
-// Command and state limits (docs/design.md "Bounds"). The tilt limit is configurable up to 30 deg.
+// Command and state limits (docs/design.md "Bounds"), declared in bebop_limits.def.
 struct BebopLimits {
-  double max_tilt_rad = deg_to_rad(12.0);        // |phi_c|, |theta_c|
-  double max_vz_cmd_mps = 1.0;                   // |vz_c|
-  double max_yaw_rate_rad_s = deg_to_rad(90.0);  // |psi_rate_c|
-  double max_vxy_mps = 3.0;                      // |(vx, vy)| (speed_polygon.hpp)
-  double max_vz_mps = 1.0;                       // |vz|
+#include "dodge/param/fields.inc"
+#include "dodge/plan/bebop_limits.def"
+#include "dodge/param/undef.inc"
 };
+
+template <class V, class P> param::IfParams<P, BebopModelParams> visit_params(V& v, P& p) {
+#include "dodge/param/visit.inc"
+#include "dodge/plan/bebop_model_params.def"
+#include "dodge/param/undef.inc"
+}
+
+template <class V, class P> param::IfParams<P, BebopLimits> visit_params(V& v, P& p) {
+#include "dodge/param/visit.inc"
+#include "dodge/plan/bebop_limits.def"
+#include "dodge/param/undef.inc"
+}
 
 // x' = f(x, u).
 template <typename Scalar>

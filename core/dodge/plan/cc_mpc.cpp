@@ -31,9 +31,6 @@ namespace {
 // The statics of the overloads without them, built once rather than 14 kB per call.
 const StaticBoxList kNoStaticBoxes{};
 
-bool positive_finite(double v) { return std::isfinite(v) && v > 0.0; }
-bool nonnegative_finite(double v) { return std::isfinite(v) && v >= 0.0; }
-
 Status status_from_qp(qp::QpStatus s) {
   switch (s) {
     case qp::QpStatus::Solved: return Status::Ok;
@@ -45,69 +42,6 @@ Status status_from_qp(qp::QpStatus s) {
   return Status::NumericalFailure;
 }
 }  // namespace
-
-Status validate(const MpcParams& p) {
-  if (p.num_stages < 1 || p.num_stages > kMaxHorizon) return Status::InvalidInput;
-  if (!positive_finite(p.dt_s) || p.rk4_substeps < 1 || p.rk4_substeps > 16)
-    return Status::InvalidInput;
-  if (!nonnegative_finite(p.mav_radius_m)) return Status::InvalidInput;
-  if (!(p.collision_probability > 0.0 && p.collision_probability < 0.5))
-    return Status::InvalidInput;
-  const BebopLimits& l = p.limits;
-  if (!positive_finite(l.max_tilt_rad) || l.max_tilt_rad > deg_to_rad(30.0) + 1e-12 ||
-      !positive_finite(l.max_vz_cmd_mps) || !positive_finite(l.max_yaw_rate_rad_s) ||
-      !positive_finite(l.max_vxy_mps) || !positive_finite(l.max_vz_mps))
-    return Status::InvalidInput;
-  const BebopModelParams& m = p.model;
-  if (!positive_finite(m.gravity) || !nonnegative_finite(m.k_drag_x) ||
-      !nonnegative_finite(m.k_drag_y) || !positive_finite(m.tau_vz) ||
-      !positive_finite(m.tau_phi) || !positive_finite(m.tau_theta) || !std::isfinite(m.k_vz) ||
-      !std::isfinite(m.k_phi) || !std::isfinite(m.k_theta))
-    return Status::InvalidInput;
-  for (int i = 0; i < 3; ++i)
-    if (std::isnan(p.workspace.min_w[i]) || std::isnan(p.workspace.max_w[i]) ||
-        !(p.workspace.min_w[i] < p.workspace.max_w[i]))
-      return Status::InvalidInput;
-  const FovParams& f = p.fov;
-  if (!(f.half_angle_horizontal_rad > 0.0 && f.half_angle_horizontal_rad < kPi / 2) ||
-      !(f.half_angle_vertical_rad > 0.0 && f.half_angle_vertical_rad < kPi / 2) ||
-      !positive_finite(f.range_m) || !nonnegative_finite(f.free_radius_m))
-    return Status::InvalidInput;
-  const MpcWeights& w = p.weights;
-  // Positive input weights keep the condensed Hessian positive definite.
-  if (!positive_finite(w.input_tilt) || !positive_finite(w.input_vz) ||
-      !positive_finite(w.input_yaw_rate) || !positive_finite(w.slack_quadratic))
-    return Status::InvalidInput;
-  const double nonneg[] = {w.goal_terminal, w.goal_stage, w.velocity_terminal, w.rate_tilt,
-                           w.rate_vz, w.rate_yaw_rate, w.yaw, w.collision, w.collision_lambda,
-                           w.collision_margin_m, w.slack_l1};
-  for (double v : nonneg)
-    if (!nonnegative_finite(v)) return Status::InvalidInput;
-  if (!nonnegative_finite(p.process_noise_p_m) || !nonnegative_finite(p.process_noise_v_mps) ||
-      !nonnegative_finite(p.process_noise_att_rad))
-    return Status::InvalidInput;
-  if (!nonnegative_finite(p.yaw_reference_min_speed_mps) ||
-      !nonnegative_finite(p.yaw_reference_min_goal_distance_m) ||
-      !nonnegative_finite(p.yaw_reference_hold_goal_distance_m) ||
-      !(nonnegative_finite(p.yaw_look_at_max_offset_rad) &&
-        p.yaw_look_at_max_offset_rad < kPi) ||
-      !nonnegative_finite(p.yaw_look_at_near_m) ||
-      !(std::isfinite(p.yaw_look_at_far_m) && p.yaw_look_at_far_m >= p.yaw_look_at_near_m))
-    return Status::InvalidInput;
-  const BrakingParams& b = p.braking;
-  if (!positive_finite(b.deceleration_fraction) || !nonnegative_finite(b.reaction_time_s) ||
-      !nonnegative_finite(b.margin_m) || !(std::isfinite(b.gate_miss_q) && b.gate_miss_q >= 1.0))
-    return Status::InvalidInput;
-  const StaticObstacleParams& st = p.static_obstacles;
-  if (st.faces_per_stage < 1 || st.faces_per_stage > kMaxStaticFacesPerStage ||
-      !nonnegative_finite(st.margin_m) || !positive_finite(st.search_radius_m) ||
-      !nonnegative_finite(st.slack_l1) || !positive_finite(st.slack_quadratic))
-    return Status::InvalidInput;
-  if (p.max_sqp_iterations < 1 || !nonnegative_finite(p.sqp_step_tolerance) ||
-      p.qp_max_iterations < 1)
-    return Status::InvalidInput;
-  return Status::Ok;
-}
 
 Status validate_obstacles(const PredictedObstacleList& obstacles, const MpcParams& params) {
   const int n = params.num_stages;

@@ -77,12 +77,7 @@ struct MpcInfo {
   bool inside_obstacle = false;     // x0 is inside an obstacle's inflated ellipsoid
 };
 
-// Validates the parameters CcMpc accepts: stages within capacity, positive dt, input weights
-// > 0 (strict convexity), 0 < delta < 0.5, positive limits, tilt <= 30 deg, FOV angles in (0, 90),
-// a positive braking deceleration and a braking gate >= 1, 1 <= faces_per_stage <=
-// kMaxStaticFacesPerStage, a static margin >= 0, a positive search radius and static slack
-// weights >= 0 (L1) and > 0 (quadratic).
-Status validate(const MpcParams& params);
+// validate(const MpcParams&) is in mpc_params.hpp.
 // Finite values, num_stages >= N and dt equal to the MPC's, positive semi-axes, SPD covariances.
 Status validate_obstacles(const PredictedObstacleList& obstacles, const MpcParams& params);
 // Finite corners with min_w <= max_w in every axis.

@@ -11,8 +11,6 @@ namespace dodge::plan {
 
 namespace {
 constexpr double kInfinity = INFINITY;
-// Workspace sides at or beyond this are "no wall": no row is built.
-constexpr double kNoWall = 1e8;
 }  // namespace
 
 SlackPenalty slack_penalty(const QpLayout& layout, const MpcParams& params, int s) {
@@ -57,10 +55,11 @@ QpLayout make_layout(const MpcParams& params, int num_stages, int num_obstacles,
   single(s++, kVz, -params.limits.max_vz_mps, params.limits.max_vz_mps);
   for (int i = 0; i < 3; ++i) {
     const double lo = params.workspace.min_w[i], hi = params.workspace.max_w[i];
-    if (!(std::fabs(lo) < kNoWall) && !(std::fabs(hi) < kNoWall)) continue;
+    // An infinite side is no wall: no row when both are.
+    if (!std::isfinite(lo) && !std::isfinite(hi)) continue;
     single(s, kPx + i, 0.0, 0.0);
-    l.state_min[s] = std::fabs(lo) < kNoWall ? lo : -kInfinity;
-    l.state_max[s] = std::fabs(hi) < kNoWall ? hi : kInfinity;
+    l.state_min[s] = std::isfinite(lo) ? lo : -kInfinity;
+    l.state_max[s] = std::isfinite(hi) ? hi : kInfinity;
     ++s;
   }
   l.state_rows_per_stage = s;

@@ -61,9 +61,9 @@ std::string mpc_outcome(Status status, const plan::MpcInfo& info) {
 PipelineParams pipeline_params_for(const world::Scenario& s, const PipelineParams& base,
                                    WorkspaceKnowledge workspace) {
   PipelineParams p = base;
-  p.intrinsics = CameraIntrinsics{s.sensor.fx, s.sensor.fy, s.sensor.cx, s.sensor.cy};
-  p.image_width = s.sensor.width;
-  p.image_height = s.sensor.height;
+  p.camera.set_intrinsics(CameraIntrinsics{s.sensor.fx, s.sensor.fy, s.sensor.cx, s.sensor.cy});
+  p.camera.width = s.sensor.width;
+  p.camera.height = s.sensor.height;
   p.mpc.limits.max_vxy_mps = s.mav.max_speed_mps;
   p.mpc.mav_radius_m = s.mav.radius_m;
   constexpr double kFloorClearanceM = 0.3;
@@ -117,7 +117,7 @@ RunResult run_closed_loop(const world::Scenario& scenario, const PipelineParams&
     port::CameraConfig camera;
     camera.width = scenario.sensor.width;
     camera.height = scenario.sensor.height;
-    camera.intrinsics = params.intrinsics;
+    camera.intrinsics = params.camera.intrinsics();
     camera.rate_hz = scenario.sensor.rate_hz;
     frames = std::make_unique<port::DepthSequenceWriter>((fs::path(partial) / "frames").string(), camera);
   }
@@ -142,7 +142,7 @@ RunResult run_closed_loop(const world::Scenario& scenario, const PipelineParams&
       ++next_frame;
       const world::Estimate est = estimator.estimate(t, x);
       scene.update(t);
-      sim::render(scene.scene(), params.intrinsics, true_pose(t, x), noise, render_rng, image);
+      sim::render(scene.scene(), params.camera.intrinsics(), true_pose(t, x), noise, render_rng, image);
       const DepthImageView view = image.view(t);
       const auto start = std::chrono::steady_clock::now();
       const Status depth_status = pipeline->on_depth(view, est.pose);

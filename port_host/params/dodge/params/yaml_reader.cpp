@@ -57,7 +57,8 @@ YAML::Node MapReader::get(const std::string& key) {
   return map[key];
 }
 
-double MapReader::to_number(const YAML::Node& node, const std::string& key) const {
+double MapReader::to_number(const YAML::Node& node, const std::string& key,
+                            bool infinite_ok) const {
   if (!node.IsScalar()) fail(key, "expected a number");
   double value = 0.0;
   try {
@@ -65,13 +66,27 @@ double MapReader::to_number(const YAML::Node& node, const std::string& key) cons
   } catch (const YAML::Exception&) {
     fail(key, "expected a number, got '" + node.Scalar() + "'");
   }
-  if (!std::isfinite(value)) fail(key, "must be finite, got '" + node.Scalar() + "'");
+  if (std::isnan(value) || (!infinite_ok && std::isinf(value)))
+    fail(key, "must be finite, got '" + node.Scalar() + "'");
   return value;
+}
+
+Eigen::Vector3d MapReader::to_vec3(const YAML::Node& n, const std::string& key,
+                                   bool infinite_ok) const {
+  if (!n.IsSequence() || n.size() != 3) fail(key, "expected [x, y, z]");
+  Eigen::Vector3d v;
+  for (int i = 0; i < 3; ++i) v[i] = to_number(n[i], key, infinite_ok);
+  return v;
 }
 
 double MapReader::number(const std::string& key, double fallback) {
   const YAML::Node n = get(key);
   return n ? to_number(n, key) : fallback;
+}
+
+double MapReader::extended_number(const std::string& key, double fallback) {
+  const YAML::Node n = get(key);
+  return n ? to_number(n, key, true) : fallback;
 }
 
 double MapReader::number(const std::string& key) {
@@ -113,14 +128,17 @@ std::string MapReader::text(const std::string& key) {
 Eigen::Vector3d MapReader::vec3(const std::string& key) {
   const YAML::Node n = get(key);
   if (!n) fail("", "missing required key '" + key + "'");
-  if (!n.IsSequence() || n.size() != 3) fail(key, "expected [x, y, z]");
-  Eigen::Vector3d v;
-  for (int i = 0; i < 3; ++i) v[i] = to_number(n[i], key);
-  return v;
+  return to_vec3(n, key, false);
 }
 
 Eigen::Vector3d MapReader::vec3(const std::string& key, const Eigen::Vector3d& fallback) {
   return has(key) ? vec3(key) : (read_.insert(key), fallback);
+}
+
+Eigen::Vector3d MapReader::extended_vec3(const std::string& key,
+                                         const Eigen::Vector3d& fallback) {
+  const YAML::Node n = get(key);
+  return n ? to_vec3(n, key, true) : fallback;
 }
 
 Eigen::Vector3d MapReader::scalar_or_vec3(const std::string& key,

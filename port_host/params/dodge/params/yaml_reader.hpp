@@ -32,12 +32,16 @@ class MapReader {
 
   double number(const std::string& key, double fallback);
   double number(const std::string& key);  // required
+  // As number(key, fallback), but .inf and -.inf are numbers too (NaN is still an error).
+  double extended_number(const std::string& key, double fallback);
   int integer(const std::string& key, int fallback);
   bool boolean(const std::string& key, bool fallback);
   std::string text(const std::string& key, const std::string& fallback);
   std::string text(const std::string& key);
   Eigen::Vector3d vec3(const std::string& key);
   Eigen::Vector3d vec3(const std::string& key, const Eigen::Vector3d& fallback);
+  // As vec3(key, fallback), but with infinite components allowed.
+  Eigen::Vector3d extended_vec3(const std::string& key, const Eigen::Vector3d& fallback);
   // A number or a 3-vector (a scalar means the same value on every axis).
   Eigen::Vector3d scalar_or_vec3(const std::string& key, const Eigen::Vector3d& fallback);
   std::vector<Eigen::Vector3d> vec3_list(const std::string& key);
@@ -69,7 +73,8 @@ class MapReader {
   YAML::Node get(const std::string& key);
   std::string where(const YAML::Node& node) const;
   std::string key_path(const std::string& key) const;
-  double to_number(const YAML::Node& node, const std::string& key) const;
+  double to_number(const YAML::Node& node, const std::string& key, bool infinite_ok = false) const;
+  Eigen::Vector3d to_vec3(const YAML::Node& node, const std::string& key, bool infinite_ok) const;
 
   YAML::Node node_;
   std::string file_;

@@ -5,6 +5,7 @@ dodge_add_catch_test(NAME test_core
     test_angles_rotation.cpp
     test_symmetric.cpp
     test_validate.cpp
+    test_param_table.cpp
     test_status.cpp
     test_support_selftest.cpp
   LABELS unit property)

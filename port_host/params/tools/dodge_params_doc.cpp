@@ -3,6 +3,8 @@
 // range, default and purpose. The ctest docs.parameters_current fails when the committed file
 // differs from this output.
 #include <cctype>
+#include <cmath>
+#include <type_traits>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -35,6 +37,16 @@ const char* type_name(double) { return "number"; }
 const char* type_name(int) { return "integer"; }
 const char* type_name(const Vec3&) { return "[x, y, z]"; }
 
+// A value, and for angles the same in degrees (to 1e-6 deg).
+template <class T> std::string value_text(const T& x, const std::string& unit) {
+  std::string text = params::plain_value(x);
+  if constexpr (std::is_same_v<T, double>) {
+    if (unit.rfind("rad", 0) == 0 && x != 0.0)
+      text += " (" + params::plain_number(std::round(dodge::rad_to_deg(x) * 1e6) / 1e6) + " deg)";
+  }
+  return text;
+}
+
 class DocWriter {
  public:
   DocWriter(std::vector<Section>& out, std::string path) : out_(out), path_(std::move(path)) {}
@@ -42,13 +54,13 @@ class DocWriter {
   template <class T>
   void number(const char* key, const T& x, const char* unit, param::Lower lo, param::Upper hi,
               const char* purpose) {
-    add({key, type_name(x), unit, params::range_text(lo, hi), params::plain_value(x), purpose});
+    add({key, type_name(x), unit, params::range_text(lo, hi), value_text(x, unit), purpose});
   }
   template <class T>
   void derived(const char* key, const T& x, const char* unit, param::Lower lo, param::Upper hi,
                const char* source, const char* purpose) {
     add({std::string(key), type_name(x), unit, params::range_text(lo, hi),
-         params::plain_value(x), std::string("*derived*, not a key: set from ") + source + "; " + purpose});
+         value_text(x, unit), std::string("*derived*, not a key: set from ") + source + "; " + purpose});
   }
   void flag(const char* key, bool x, const char* purpose) {
     add({key, "bool", "", "true, false", x ? "true" : "false", purpose});

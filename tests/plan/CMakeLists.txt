@@ -6,6 +6,7 @@ dodge_add_catch_test(NAME test_plan
     test_static_constraint.cpp
     test_braking_constraint.cpp
     test_condensing.cpp
+    test_qp_layout.cpp
     test_cc_mpc.cpp
     test_yaw_reference.cpp
     test_stage_cost.cpp

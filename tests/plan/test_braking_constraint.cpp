@@ -175,5 +175,5 @@ TEST_CASE("the braking rows cost one slack per obstacle and one row per obstacle
   REQUIRE(on.num_vars == off.num_vars + 2);
   REQUIRE(on.num_rows == off.num_rows + 2 * n);
   REQUIRE(on.fov_row == on.braking_row + 2 * n);
-  REQUIRE(num_slacks(on) == 2 + 1 + 2);
+  REQUIRE(on.num_slacks() == 2 + 1 + 2);
 }

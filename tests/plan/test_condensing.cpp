@@ -76,7 +76,7 @@ TEST_CASE("condensed gradient equals the finite-difference gradient of the NLP o
     REQUIRE(cqp.qp.g(j) == Approx(fd).epsilon(1e-5).margin(1e-6));
   }
   // Slacks: rho_1 at s = 0.
-  REQUIRE(cqp.qp.g(cqp.layout.slack_fov) == f.params.weights.slack_l1);
+  REQUIRE(cqp.qp.g(cqp.layout.slack_var(VarKind::FovSlack)) == f.params.weights.slack_l1);
 }
 
 TEST_CASE("condensed rows are the linearisations of the chance and state constraints", "[plan]") {
@@ -99,9 +99,9 @@ TEST_CASE("condensed rows are the linearisations of the chance and state constra
   const double h = 1e-6;
   for (int k = 1; k <= n; k += 3)
     for (int o = 0; o < 2; ++o) {
-      const int r = L.chance_row + (k - 1) * L.num_obstacles + o;
+      const int r = L.row(RowKind::Chance, k, o);
       REQUIRE(-cqp.qp.l(r) == Approx(chance(u, k, o)).margin(1e-12));
-      REQUIRE(cqp.qp.C(r, L.slack_obstacle + o) == 1.0);
+      REQUIRE(cqp.qp.C(r, L.slack_var(VarKind::ChanceSlack, o)) == 1.0);
       for (int j = 0; j < kInputDim * n; j += 3) {
         InputVector up[kMaxHorizon], um[kMaxHorizon];
         for (int i = 0; i < n; ++i) up[i] = um[i] = u[i];
@@ -115,7 +115,7 @@ TEST_CASE("condensed rows are the linearisations of the chance and state constra
   StateVector x[kMaxHorizon + 1];
   x[0] = x0;
   roll_out(f.params, n, u, x);
-  const int r = L.state_row + (n - 1) * L.state_rows_per_stage;  // the vx facet at stage N
+  const int r = L.row(RowKind::State, n, 0);  // the vx facet at stage N
   REQUIRE(cqp.qp.u(r) ==
           Approx(speed_polygon_bound(f.params.limits.max_vxy_mps) - x[n][kVx]).margin(1e-12));
 }

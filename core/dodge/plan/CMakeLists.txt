@@ -9,6 +9,7 @@ target_sources(dodge_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/stage_cost.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/yaw_reference.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/linearization.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/qp_layout.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/condensing.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/merit.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/fallback.cpp

@@ -296,47 +296,47 @@ void CcMpc::shift_warm_start() {
   if (old.num_stages != now.num_stages || old.state_rows_per_stage != now.state_rows_per_stage)
     return;
   const int n = now.num_stages;
-  auto from_stage = [n](int k) { return k + 1 < n ? k + 1 : n - 1; };  // 0-based stage index
+  // The shifted plan's stage k was stage k + 1 of the last one; the last stage repeats.
+  auto input_from = [n](int k) { return k + 1 < n ? k + 1 : n - 1; };  // inputs: k = 0..N-1
+  auto row_from = [n](int k) { return k + 1 <= n ? k + 1 : n; };       // rows: k = 1..N
+  auto shift_rows = [&](RowKind kind, int item_now, int item_old) {
+    for (int k = 1; k <= n; ++k)
+      warm_.rows[now.row(kind, k, item_now)] =
+          last_active_.rows[old.row(kind, row_from(k), item_old)];
+  };
+  auto keep_slack = [&](VarKind kind, int item_now, int item_old) {
+    warm_.bounds[now.slack_var(kind, item_now)] = last_active_.bounds[old.slack_var(kind, item_old)];
+  };
   for (int k = 0; k < n; ++k)
     for (int i = 0; i < kInputDim; ++i)
-      warm_.bounds[kInputDim * k + i] = last_active_.bounds[kInputDim * from_stage(k) + i];
+      warm_.bounds[now.input_var(k, i)] = last_active_.bounds[old.input_var(input_from(k), i)];
   for (int o = 0; o < now.num_obstacles; ++o) {
     int match = -1;
     for (int p = 0; p < old.num_obstacles; ++p)
       if (last_obstacle_ids_[p] == obstacle_ids_[o]) match = p;
     if (match < 0) continue;
-    warm_.bounds[now.slack_obstacle + o] = last_active_.bounds[old.slack_obstacle + match];
-    for (int k = 0; k < n; ++k)
-      warm_.rows[now.chance_row + k * now.num_obstacles + o] =
-          last_active_.rows[old.chance_row + from_stage(k) * old.num_obstacles + match];
-    if (now.num_braking == 0 || old.num_braking == 0) continue;
-    warm_.bounds[now.slack_braking + o] = last_active_.bounds[old.slack_braking + match];
-    for (int k = 0; k < n; ++k)
-      warm_.rows[now.braking_row + k * now.num_braking + o] =
-          last_active_.rows[old.braking_row + from_stage(k) * old.num_braking + match];
+    keep_slack(VarKind::ChanceSlack, o, match);
+    shift_rows(RowKind::Chance, o, match);
+    if (!now.has_rows(RowKind::Braking) || !old.has_rows(RowKind::Braking)) continue;
+    keep_slack(VarKind::BrakingSlack, o, match);
+    shift_rows(RowKind::Braking, o, match);
   }
-  warm_.bounds[now.slack_fov] = last_active_.bounds[old.slack_fov];
-  for (int k = 0; k < n; ++k)
-    for (int s = 0; s < now.state_rows_per_stage; ++s)
-      warm_.rows[now.state_row + k * now.state_rows_per_stage + s] =
-          last_active_.rows[old.state_row + from_stage(k) * old.state_rows_per_stage + s];
+  keep_slack(VarKind::FovSlack, 0, 0);
+  for (int s = 0; s < now.state_rows_per_stage; ++s) shift_rows(RowKind::State, s, s);
   // Static faces: the same box at the same face slot of the shifted stage.
-  if (has_static_slack(now) && has_static_slack(old)) {
-    warm_.bounds[now.slack_static] = last_active_.bounds[old.slack_static];
-    for (int k = 0; k < n; ++k) {
-      const StaticFaces& faces = problem_.static_faces[k + 1];
-      const int from = from_stage(k);
-      for (int j = 0; j < faces.count && j < last_static_count_[from + 1]; ++j)
-        if (last_static_ids_[from + 1][j] == faces.face[j].box_id)
-          warm_.rows[now.static_row + k * now.num_static_faces + j] =
-              last_active_.rows[old.static_row + from * old.num_static_faces + j];
+  if (now.has_static_slack() && old.has_static_slack()) {
+    keep_slack(VarKind::StaticSlack, 0, 0);
+    for (int k = 1; k <= n; ++k) {
+      const StaticFaces& faces = problem_.static_faces[k];
+      const int from = row_from(k);
+      for (int j = 0; j < faces.count && j < last_static_count_[from]; ++j)
+        if (last_static_ids_[from][j] == faces.face[j].box_id)
+          warm_.rows[now.row(RowKind::Static, k, j)] =
+              last_active_.rows[old.row(RowKind::Static, from, j)];
     }
   }
-  if (now.static_row > now.fov_row && old.static_row > old.fov_row)
-    for (int k = 0; k < n; ++k)
-      for (int j = 0; j < kNumFovPlanes; ++j)
-        warm_.rows[now.fov_row + k * kNumFovPlanes + j] =
-            last_active_.rows[old.fov_row + from_stage(k) * kNumFovPlanes + j];
+  if (now.has_rows(RowKind::Fov) && old.has_rows(RowKind::Fov))
+    for (int j = 0; j < kNumFovPlanes; ++j) shift_rows(RowKind::Fov, j, j);
 }
 
 bool CcMpc::solve_iteration(const MavState& state, bool first, bool globalise) {
@@ -376,7 +376,7 @@ bool CcMpc::solve_iteration(const MavState& state, bool first, bool globalise) {
   const int n = layout.num_stages;
   double step = 0.0;
   for (int k = 0; k < n; ++k)
-    step = std::fmax(step, z.segment<kInputDim>(kInputDim * k).cwiseAbs().maxCoeff());
+    step = std::fmax(step, z.segment<kInputDim>(layout.input_var(k, 0)).cwiseAbs().maxCoeff());
   info_.step_inf_norm = step;
   last_active_ = solver_.solution().active;
   warm_ = last_active_;  // an extra SQP iteration starts from this active set
@@ -385,12 +385,12 @@ bool CcMpc::solve_iteration(const MavState& state, bool first, bool globalise) {
   candidate_.dt_s = params_.dt_s;
   candidate_.t0_s = state.t_s;
   for (int k = 0; k < n; ++k) {
-    const InputVector du = z.segment<kInputDim>(kInputDim * k);
+    const InputVector du = z.segment<kInputDim>(layout.input_var(k, 0));
     // The QP keeps u within bounds up to its tolerance; the clamp makes it exact.
     candidate_.u[k] = clamp_command(lin_.u[k] + du, params_.limits);
   }
-  for (int s = 0; s < num_slacks(layout); ++s)
-    candidate_slack_[s] = std::fmax(0.0, z(layout.slack_obstacle + s));
+  for (int s = 0; s < layout.num_slacks(); ++s)
+    candidate_slack_[s] = std::fmax(0.0, z(layout.slot_var(s)));
   candidate_.x[0] = state.x;
   roll_out(params_, n, candidate_.u, candidate_.x);
   return true;
@@ -416,7 +416,7 @@ bool CcMpc::line_search(const MavState& state, bool first) {
     roll_out(params_, n, candidate_.u, candidate_.x);
   }
   // nu above the state rows' multipliers makes the QP step a descent direction of M.
-  for (int r = layout.state_row; r < layout.braking_row; ++r)
+  for (int r = layout.rows_begin(RowKind::State); r < layout.rows_end(RowKind::State); ++r)
     merit_penalty_ = std::fmax(merit_penalty_, 2.0 * std::fabs(sol.y_rows(r)));
   info_.merit_penalty = merit_penalty_;
   const MeritValue now =
@@ -425,10 +425,10 @@ bool CcMpc::line_search(const MavState& state, bool first) {
   // and -nu V (the linearised state rows hold after the step).
   double slope = -merit_penalty_ * now.state_violation;
   for (int i = 0; i < layout.num_inputs; ++i) slope += cqp_.qp.g(i) * z(i);
-  for (int s = 0; s < num_slacks(layout); ++s) {
+  for (int s = 0; s < layout.num_slacks(); ++s) {
     const SlackPenalty penalty = slack_penalty(layout, params_, s);
     slope += (penalty.l1 + 2.0 * penalty.quadratic * now.slacks[s]) *
-             (std::fmax(0.0, z(layout.slack_obstacle + s)) - now.slacks[s]);
+             (std::fmax(0.0, z(layout.slot_var(s))) - now.slacks[s]);
   }
   trial_.num_stages = n;
   trial_.dt_s = params_.dt_s;
@@ -437,26 +437,26 @@ bool CcMpc::line_search(const MavState& state, bool first) {
   double alpha = 1.0;
   for (int t = 0; t < kMaxBacktracks; ++t, alpha *= 0.5) {
     for (int k = 0; k < n; ++k)
-      trial_.u[k] = clamp_command(lin_.u[k] + alpha * z.segment<kInputDim>(kInputDim * k),
-                                  params_.limits);
+      trial_.u[k] = clamp_command(
+          lin_.u[k] + alpha * z.segment<kInputDim>(layout.input_var(k, 0)), params_.limits);
     roll_out(params_, n, trial_.u, trial_.x);
     const MeritValue m =
         evaluate_merit(problem_, params_, layout, trial_.x, trial_.u, merit_penalty_);
     if (m.merit <= now.merit + kArmijo * alpha * slope + kRoundOff * (1.0 + std::fabs(now.merit))) {
       candidate_ = trial_;
-      for (int s = 0; s < num_slacks(layout); ++s) candidate_slack_[s] = m.slacks[s];
+      for (int s = 0; s < layout.num_slacks(); ++s) candidate_slack_[s] = m.slacks[s];
       info_.step_length = alpha;
       return true;
     }
   }
   if (!first) return false;
   for (int k = 0; k < n; ++k)
-    candidate_.u[k] = clamp_command(lin_.u[k] + z.segment<kInputDim>(kInputDim * k),
-                                    params_.limits);
+    candidate_.u[k] =
+        clamp_command(lin_.u[k] + z.segment<kInputDim>(layout.input_var(k, 0)), params_.limits);
   roll_out(params_, n, candidate_.u, candidate_.x);
   const MeritValue full =
       evaluate_merit(problem_, params_, layout, candidate_.x, candidate_.u, merit_penalty_);
-  for (int s = 0; s < num_slacks(layout); ++s) candidate_slack_[s] = full.slacks[s];
+  for (int s = 0; s < layout.num_slacks(); ++s) candidate_slack_[s] = full.slacks[s];
   info_.step_length = 1.0;
   return true;
 }
@@ -481,14 +481,16 @@ void CcMpc::finish_success(const MavState& state) {
   info_.objective = layout_objective(problem_, params_, layout, plan_.x, plan_.u, candidate_slack_);
   info_.max_obstacle_slack = 0.0;
   for (int o = 0; o < layout.num_obstacles; ++o)
-    info_.max_obstacle_slack = std::fmax(info_.max_obstacle_slack, candidate_slack_[o]);
-  info_.fov_slack = candidate_slack_[layout.num_obstacles];
+    info_.max_obstacle_slack = std::fmax(info_.max_obstacle_slack,
+                                         candidate_slack_[layout.slack_slot(VarKind::ChanceSlack, o)]);
+  info_.fov_slack = candidate_slack_[layout.slack_slot(VarKind::FovSlack)];
   info_.max_braking_slack = 0.0;
   for (int o = 0; o < layout.num_braking; ++o)
-    info_.max_braking_slack =
-        std::fmax(info_.max_braking_slack, candidate_slack_[layout.num_obstacles + 1 + o]);
-  info_.static_slack =
-      has_static_slack(layout) ? candidate_slack_[layout.slack_static - layout.slack_obstacle] : 0.0;
+    info_.max_braking_slack = std::fmax(
+        info_.max_braking_slack, candidate_slack_[layout.slack_slot(VarKind::BrakingSlack, o)]);
+  info_.static_slack = layout.has_static_slack()
+                           ? candidate_slack_[layout.slack_slot(VarKind::StaticSlack)]
+                           : 0.0;
   for (int k = 0; k <= n; ++k) {
     last_static_count_[k] = problem_.static_faces[k].count;
     for (int j = 0; j < problem_.static_faces[k].count; ++j)

@@ -4,73 +4,21 @@
 
 #include "dodge/plan/braking_constraint.hpp"
 #include "dodge/plan/chance_constraint.hpp"
-#include "dodge/plan/speed_polygon.hpp"
 #include "dodge/plan/stage_cost.hpp"
 
 namespace dodge::plan {
 
 namespace {
 constexpr double kInfinity = INFINITY;
-// Workspace sides at or beyond this are "no wall": no row is built.
-constexpr double kNoWall = 1e8;
 }  // namespace
 
 SlackPenalty slack_penalty(const QpLayout& layout, const MpcParams& params, int s) {
   SlackPenalty p;
-  const bool is_static = has_static_slack(layout) && layout.slack_obstacle + s == layout.slack_static;
+  const bool is_static =
+      layout.has_static_slack() && s == layout.slack_slot(VarKind::StaticSlack);
   p.l1 = is_static ? params.static_obstacles.slack_l1 : params.weights.slack_l1;
   p.quadratic = is_static ? params.static_obstacles.slack_quadratic : params.weights.slack_quadratic;
   return p;
-}
-
-QpLayout make_layout(const MpcParams& params, int num_stages, int num_obstacles,
-                     int static_faces_per_stage) {
-  QpLayout l;
-  l.num_stages = num_stages;
-  l.num_obstacles = num_obstacles;
-  l.num_inputs = kInputDim * num_stages;
-  l.slack_obstacle = l.num_inputs;
-  l.slack_fov = l.num_inputs + num_obstacles;
-  l.slack_braking = l.slack_fov + 1;
-  l.num_braking = params.braking.enabled ? num_obstacles : 0;
-  l.slack_static = l.slack_braking + l.num_braking;
-  l.num_static_faces = static_faces_per_stage;
-  l.num_vars = l.slack_static + (static_faces_per_stage > 0 ? 1 : 0);
-  int s = 0;
-  auto single = [&l](int row, int index, double lo, double hi) {
-    l.state_index[row] = index;
-    l.state_weight[row] = 1.0;
-    l.state_index_b[row] = index;
-    l.state_weight_b[row] = 0.0;
-    l.state_min[row] = lo;
-    l.state_max[row] = hi;
-  };
-  // |(vx, vy)| <= max_vxy as an inscribed polygon (speed_polygon.hpp), then |vz| <= max_vz.
-  const double vb = speed_polygon_bound(params.limits.max_vxy_mps);
-  for (int j = 0; j < kSpeedPolygonRows; ++j, ++s) {
-    const SpeedPolygonRow row = speed_polygon_row(j);
-    single(s, kVx, -vb, vb);
-    l.state_weight[s] = row.cos_theta;
-    l.state_index_b[s] = kVy;
-    l.state_weight_b[s] = row.sin_theta;
-  }
-  single(s++, kVz, -params.limits.max_vz_mps, params.limits.max_vz_mps);
-  for (int i = 0; i < 3; ++i) {
-    const double lo = params.workspace.min_w[i], hi = params.workspace.max_w[i];
-    if (!(std::fabs(lo) < kNoWall) && !(std::fabs(hi) < kNoWall)) continue;
-    single(s, kPx + i, 0.0, 0.0);
-    l.state_min[s] = std::fabs(lo) < kNoWall ? lo : -kInfinity;
-    l.state_max[s] = std::fabs(hi) < kNoWall ? hi : kInfinity;
-    ++s;
-  }
-  l.state_rows_per_stage = s;
-  l.chance_row = 0;
-  l.state_row = num_obstacles * num_stages;
-  l.braking_row = l.state_row + s * num_stages;
-  l.fov_row = l.braking_row + l.num_braking * num_stages;
-  l.static_row = l.fov_row + (params.fov.enabled ? kNumFovPlanes * num_stages : 0);
-  l.num_rows = l.static_row + static_faces_per_stage * num_stages;
-  return l;
 }
 
 void condense(const MpcProblem& problem, const MpcParams& params, const Linearization& lin,
@@ -101,7 +49,7 @@ void condense(const MpcProblem& problem, const MpcParams& params, const Lineariz
     if (k == n_stages)
       for (int i = 0; i < 3; ++i) rows_used[ny++] = kVx + i;
     rows_used[ny++] = kPsi;
-    const int cols = kInputDim * k;
+    const int cols = layout.inputs_before(k);
     out->y.resize(ny, cols);
     for (int r = 0; r < ny; ++r) out->y.row(r) = lin.dx_du[k].row(rows_used[r]).head(cols);
     Eigen::Matrix<double, kStateDim, kStateDim> qy;
@@ -126,7 +74,7 @@ void condense(const MpcProblem& problem, const MpcParams& params, const Lineariz
     const InputVector prev = k == 0 ? problem.u_prev : lin.u[k - 1];
     const InputVector du = lin.u[k] - prev;
     for (int i = 0; i < kInputDim; ++i) {
-      const int c = kInputDim * k + i;
+      const int c = layout.input_var(k, i);
       h(c, c) += 2.0 * (qu[i] + qr[i]);
       g(c) += 2.0 * qu[i] * lin.u[k][i] + 2.0 * qr[i] * du[i];
       if (k > 0) {
@@ -158,24 +106,24 @@ void condense(const MpcProblem& problem, const MpcParams& params, const Lineariz
                                   params.limits.max_vz_cmd_mps, params.limits.max_yaw_rate_rad_s};
   for (int k = 0; k < n_stages; ++k)
     for (int i = 0; i < kInputDim; ++i) {
-      qp.lb(kInputDim * k + i) = -umax[i] - lin.u[k][i];
-      qp.ub(kInputDim * k + i) = umax[i] - lin.u[k][i];
+      qp.lb(layout.input_var(k, i)) = -umax[i] - lin.u[k][i];
+      qp.ub(layout.input_var(k, i)) = umax[i] - lin.u[k][i];
     }
 
   // Chance rows (eq. 12, erratum 3) linearised about the nominal p_k:
   //   g(p_k) + dg/dp (dp_k/dU dU + dp_k/dx0 dx0) + s_o >= 0.
   for (int k = 1; k <= n_stages; ++k) {
-    const int cols = kInputDim * k;
+    const int cols = layout.inputs_before(k);
     const Vec3 p = lin.x[k].segment<3>(kPx);
     for (int o = 0; o < layout.num_obstacles; ++o) {
       const MpcObstacleStages& ob = problem.obstacles[o];
       const ChanceConstraintValue cc = evaluate_chance_constraint(
           p, ob.p_w[k], ob.sqrt_shape[k], problem.sigma_mav[k] + ob.sigma_p_w[k], problem.chance_c);
-      const int r = layout.chance_row + (k - 1) * layout.num_obstacles + o;
+      const int r = layout.row(RowKind::Chance, k, o);
       auto row = qp.C.row(r);
       row.head(cols).noalias() = cc.gradient.transpose() * lin.dx_du[k].topRows<3>().leftCols(cols);
       row.segment(cols, nv - cols).setZero();
-      row(layout.slack_obstacle + o) = 1.0;
+      row(layout.slack_var(VarKind::ChanceSlack, o)) = 1.0;
       out->row_dx0.row(r).noalias() = cc.gradient.transpose() * lin.dx_dx0[k].topRows<3>();
       out->l_base(r) = -cc.g;
       out->u_base(r) = kInfinity;
@@ -186,12 +134,12 @@ void condense(const MpcProblem& problem, const MpcParams& params, const Lineariz
   //   is 0 or the obstacle is not braked for.
   const double decel = braking_deceleration(params);
   for (int k = 1; k <= n_stages; ++k) {
-    const int cols = kInputDim * k;
+    const int cols = layout.inputs_before(k);
     const Vec3 p = lin.x[k].segment<3>(kPx);
     const Vec3 v = lin.x[k].segment<3>(kVx);
     for (int o = 0; o < layout.num_braking; ++o) {
       const MpcObstacleStages& ob = problem.obstacles[o];
-      const int r = layout.braking_row + (k - 1) * layout.num_braking + o;
+      const int r = layout.row(RowKind::Braking, k, o);
       auto row = qp.C.row(r);
       row.head(nv).setZero();
       out->row_dx0.row(r).setZero();
@@ -204,7 +152,7 @@ void condense(const MpcProblem& problem, const MpcParams& params, const Lineariz
       row.head(cols).noalias() =
           bc.gradient_p.transpose() * lin.dx_du[k].topRows<3>().leftCols(cols) +
           bc.gradient_v.transpose() * lin.dx_du[k].middleRows<3>(kVx).leftCols(cols);
-      row(layout.slack_braking + o) = 1.0;
+      row(layout.slack_var(VarKind::BrakingSlack, o)) = 1.0;
       out->row_dx0.row(r).noalias() = bc.gradient_p.transpose() * lin.dx_dx0[k].topRows<3>() +
                                       bc.gradient_v.transpose() * lin.dx_dx0[k].middleRows<3>(kVx);
       out->l_base(r) = -bc.h;
@@ -213,11 +161,11 @@ void condense(const MpcProblem& problem, const MpcParams& params, const Lineariz
   // Static rows (static_constraint.hpp), linear in p_k:
   //   n^T (p_k + dp_k/dU dU + dp_k/dx0 dx0) - s_static <= offset; free where a stage has fewer faces.
   for (int k = 1; k <= n_stages; ++k) {
-    const int cols = kInputDim * k;
+    const int cols = layout.inputs_before(k);
     const Vec3 p = lin.x[k].segment<3>(kPx);
     const StaticFaces& faces = problem.static_faces[k];
     for (int j = 0; j < layout.num_static_faces; ++j) {
-      const int r = layout.static_row + (k - 1) * layout.num_static_faces + j;
+      const int r = layout.row(RowKind::Static, k, j);
       auto row = qp.C.row(r);
       row.head(nv).setZero();
       out->row_dx0.row(r).setZero();
@@ -226,16 +174,16 @@ void condense(const MpcProblem& problem, const MpcParams& params, const Lineariz
       if (j >= faces.count) continue;
       const StaticHalfSpace& face = faces.face[j];
       row.head(cols).noalias() = face.normal_w.transpose() * lin.dx_du[k].topRows<3>().leftCols(cols);
-      row(layout.slack_static) = -1.0;
+      row(layout.slack_var(VarKind::StaticSlack)) = -1.0;
       out->row_dx0.row(r).noalias() = face.normal_w.transpose() * lin.dx_dx0[k].topRows<3>();
       out->u_base(r) = static_face_margin(face, p);
     }
   }
   // State rows: speed polygon, vertical speed, altitude and the workspace box, l <= a·x_k <= u.
   for (int k = 1; k <= n_stages; ++k) {
-    const int cols = kInputDim * k;
+    const int cols = layout.inputs_before(k);
     for (int s = 0; s < layout.state_rows_per_stage; ++s) {
-      const int r = layout.state_row + (k - 1) * layout.state_rows_per_stage + s;
+      const int r = layout.row(RowKind::State, k, s);
       const int xa = layout.state_index[s], xb = layout.state_index_b[s];
       const double wa = layout.state_weight[s], wb = layout.state_weight_b[s];
       auto row = qp.C.row(r);
@@ -255,7 +203,8 @@ void condense(const MpcProblem& problem, const MpcParams& params, const Lineariz
 }
 
 bool free_response_violates_state_rows(const CondensedQp& cqp) {
-  for (int r = cqp.layout.state_row; r < cqp.layout.fov_row; ++r)
+  // From the state rows to the end of the braking rows, which follow them.
+  for (int r = cqp.layout.rows_begin(RowKind::State); r < cqp.layout.rows_end(RowKind::Braking); ++r)
     if (cqp.qp.l(r) > 0.0 || cqp.qp.u(r) < 0.0) return true;
   return false;
 }
@@ -276,14 +225,14 @@ void embed_initial_state(MpcProblem* problem_io, const Linearization& lin,
       qp.u(r) = out->u_base(r) - shift;
     }
   };
-  shift_rows(0, layout.fov_row);
-  shift_rows(layout.static_row, layout.num_rows);
+  shift_rows(layout.rows_begin(RowKind::Chance), layout.rows_end(RowKind::Braking));
+  shift_rows(layout.rows_begin(RowKind::Static), layout.rows_end(RowKind::Static));
   if (relaxation != StateBoundRelaxation::Keep) {
     const bool envelope = relaxation == StateBoundRelaxation::BrakingEnvelope;
     int relaxed = 0;
-    for (int r = layout.state_row; r < layout.braking_row; ++r) {
-      const int k = 1 + (r - layout.state_row) / layout.state_rows_per_stage;
-      const int s = (r - layout.state_row) % layout.state_rows_per_stage;
+    for (int r = layout.rows_begin(RowKind::State); r < layout.rows_end(RowKind::State); ++r) {
+      const RowIndex index = layout.decode_row(r);
+      const int k = index.stage, s = index.item;
       // l(r) > 0: the free response is below the lower bound by l(r); u(r) < 0: above the
       // upper bound by -u(r). Widen by that, or by no more than the braking flight's excess.
       double widen_lo = std::fmax(0.0, qp.l(r)), widen_hi = std::fmax(0.0, -qp.u(r));
@@ -300,18 +249,18 @@ void embed_initial_state(MpcProblem* problem_io, const Linearization& lin,
     }
     out->relaxed_state_rows = relaxed;
   }
-  if (layout.static_row == layout.fov_row) return;
+  if (!layout.has_rows(RowKind::Fov)) return;
   // FOV rows (eq. 16): n_j^T (p_k + dp_k/dU dU + dp_k/dx0 dx0) - s_fov <= m_j.
   for (int k = 1; k <= layout.num_stages; ++k) {
-    const int cols = kInputDim * k;
+    const int cols = layout.inputs_before(k);
     const Vec3 p = lin.x[k].segment<3>(kPx) + lin.dx_dx0[k].topRows<3>() * dx0;
     for (int j = 0; j < kNumFovPlanes; ++j) {
-      const int r = layout.fov_row + (k - 1) * kNumFovPlanes + j;
+      const int r = layout.row(RowKind::Fov, k, j);
       const Vec3& nj = problem.fov.normal_w[j];
       auto row = qp.C.row(r);
       row.head(cols).noalias() = nj.transpose() * lin.dx_du[k].topRows<3>().leftCols(cols);
       row.segment(cols, nv - cols).setZero();
-      row(layout.slack_fov) = -1.0;
+      row(layout.slack_var(VarKind::FovSlack)) = -1.0;
       qp.l(r) = -kInfinity;
       qp.u(r) = problem.fov.offset[j] - nj.dot(p);
     }

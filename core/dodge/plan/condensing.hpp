@@ -6,19 +6,15 @@
 // the state's deviation dx0 from the linearisation point and builds the FOV rows from the pose
 // (feedback).
 //
-// Variables z = [du_0 .. du_{N-1} | s_1 .. s_K | s_fov | b_1 .. b_K | s_static]: one chance slack
-// per obstacle, one for the FOV, one braking slack per obstacle and one for the static faces
-// (only with static rows), each shared by all stages (erratum 7: L1 + small quadratic penalty;
-// the static slack at StaticObstacleParams' weights).
-// Rows, grouped: chance (stage-major, K per stage), state (horizontal speed polygon, vertical
-// speed, then the finite sides of the workspace box, per stage), braking (stage-major, K per
-// stage; free rows where braking_constraint.hpp's gate is 0), FOV (5 per stage), static
-// (stage-major, MpcProblem::static_faces_per_stage per stage; free rows for the faces a stage
-// does not have).
+// The variables and rows, and where each sits: qp_layout.hpp. The chance, FOV and braking slacks
+// are penalised L1 + small quadratic (erratum 7), the static slack at StaticObstacleParams'
+// weights. Braking rows are free where braking_constraint.hpp's gate is 0, static rows where a
+// stage has fewer faces than MpcProblem::static_faces_per_stage.
 #include <Eigen/Core>
 
 #include "dodge/plan/linearization.hpp"
 #include "dodge/plan/mpc_problem.hpp"
+#include "dodge/plan/qp_layout.hpp"
 #include "dodge/qp/qp_types.hpp"
 
 namespace dodge::plan {
@@ -26,49 +22,12 @@ namespace dodge::plan {
 using MpcQpData = qp::QpData<kMaxQpVars, kMaxQpRows>;
 using MpcActiveSet = qp::QpActiveSet<kMaxQpVars, kMaxQpRows>;
 
-struct QpLayout {
-  int num_stages = 0;
-  int num_obstacles = 0;
-  int num_inputs = 0;      // 4N
-  int num_vars = 0;        // 4N + K + 1 + num_braking (+ 1 with static rows)
-  int slack_obstacle = 0;  // index of s_1
-  int slack_fov = 0;
-  int slack_braking = 0;   // index of b_1
-  int num_braking = 0;     // K with the braking rows enabled, else 0 (no variables, no rows)
-  int slack_static = 0;    // index of s_static (a variable only when num_static_faces > 0)
-  int num_static_faces = 0;  // static rows per stage (0: none and no slack)
-  int chance_row = 0, state_row = 0, braking_row = 0, fov_row = 0, static_row = 0, num_rows = 0;
-  int state_rows_per_stage = 0;
-  // State row s bounds state_weight[s] · x[state_index[s]] + state_weight_b[s] · x[state_index_b[s]]
-  // (the second term only in the horizontal speed rows; weight 0 elsewhere).
-  int state_index[kStateRowsPerStage] = {};
-  double state_weight[kStateRowsPerStage] = {};
-  int state_index_b[kStateRowsPerStage] = {};
-  double state_weight_b[kStateRowsPerStage] = {};
-  double state_min[kStateRowsPerStage] = {};
-  double state_max[kStateRowsPerStage] = {};
-};
-
-// The QP's slack variables, from slack_obstacle on: K chance, 1 FOV, K braking, 1 static.
-inline int num_slacks(const QpLayout& layout) { return layout.num_vars - layout.slack_obstacle; }
-inline bool has_static_slack(const QpLayout& layout) { return layout.num_static_faces > 0; }
-
 // The penalty rho_1 s + rho_2 s^2 of slack s (counted from slack_obstacle).
 struct SlackPenalty {
   double l1 = 0.0;
   double quadratic = 0.0;
 };
 SlackPenalty slack_penalty(const QpLayout& layout, const MpcParams& params, int s);
-
-// The quantity state row s of layout bounds, at state x.
-inline double state_row_value(const QpLayout& layout, int s, const StateVector& x) {
-  return layout.state_weight[s] * x[layout.state_index[s]] +
-         layout.state_weight_b[s] * x[layout.state_index_b[s]];
-}
-
-// static_faces_per_stage: MpcProblem::static_faces_per_stage (0 without static obstacles).
-QpLayout make_layout(const MpcParams& params, int num_stages, int num_obstacles,
-                     int static_faces_per_stage);
 
 struct CondensedQp {
   QpLayout layout;

@@ -13,9 +13,9 @@ namespace dodge::plan {
 double layout_objective(const MpcProblem& problem, const MpcParams& params,
                         const QpLayout& layout, const StateVector* x, const InputVector* u,
                         const double* slacks) {
-  if (!has_static_slack(layout))
-    return mpc_objective(problem, params, x, u, slacks, num_slacks(layout));
-  const int static_index = layout.slack_static - layout.slack_obstacle;
+  if (!layout.has_static_slack())
+    return mpc_objective(problem, params, x, u, slacks, layout.num_slacks());
+  const int static_index = layout.slack_slot(VarKind::StaticSlack);
   return mpc_objective(problem, params, x, u, slacks, static_index, slacks[static_index]);
 }
 
@@ -24,7 +24,7 @@ MeritValue evaluate_merit(const MpcProblem& problem, const MpcParams& params,
                           double state_penalty) {
   MeritValue out;
   const int n = layout.num_stages;
-  const int slack_count = num_slacks(layout);
+  const int slack_count = layout.num_slacks();
   const double decel = braking_deceleration(params);
   for (int s = 0; s < slack_count; ++s) out.slacks[s] = 0.0;
   for (int k = 1; k <= n; ++k) {
@@ -36,22 +36,24 @@ MeritValue evaluate_merit(const MpcProblem& problem, const MpcParams& params,
                                                   problem.sigma_mav[k] + ob.sigma_p_w[k],
                                                   problem.chance_c)
                            .g;
-      out.slacks[o] = std::fmax(out.slacks[o], -g);
+      double& chance = out.slacks[layout.slack_slot(VarKind::ChanceSlack, o)];
+      chance = std::fmax(chance, -g);
       if (layout.num_braking == 0 || !ob.braking) continue;
       const BrakingConstraintValue bc = evaluate_braking_constraint(
           p, x[k].segment<3>(kVx), ob.p_w[k], ob.v_w, ob.sqrt_shape[k], params.braking, decel);
       if (bc.gate > 0.0) {
-        double& b = out.slacks[layout.num_obstacles + 1 + o];
+        double& b = out.slacks[layout.slack_slot(VarKind::BrakingSlack, o)];
         b = std::fmax(b, -bc.h);
       }
     }
-    if (has_static_slack(layout)) {
-      double& st = out.slacks[layout.slack_static - layout.slack_obstacle];
+    if (layout.has_static_slack()) {
+      double& st = out.slacks[layout.slack_slot(VarKind::StaticSlack)];
       st = std::fmax(st, -static_faces_margin(problem.static_faces[k], p));
     }
-    if (problem.fov_enabled)
-      out.slacks[layout.num_obstacles] =
-          std::fmax(out.slacks[layout.num_obstacles], -fov_margin(problem.fov, p));
+    if (problem.fov_enabled) {
+      double& f = out.slacks[layout.slack_slot(VarKind::FovSlack)];
+      f = std::fmax(f, -fov_margin(problem.fov, p));
+    }
     for (int s = 0; s < layout.state_rows_per_stage; ++s) {
       const double v = state_row_value(layout, s, x[k]);
       out.state_violation += std::fmax(0.0, problem.state_min[k][s] - v) +

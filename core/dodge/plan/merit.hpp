@@ -22,7 +22,7 @@ struct MeritValue {
   double slacks[kMaxSlacks] = {};
 };
 
-// mpc_objective (stage_cost.hpp) at the layout's slacks[0..num_slacks(layout)), each at its own
+// mpc_objective (stage_cost.hpp) at the layout's slacks[0..layout.num_slacks()), each at its own
 // weights (slack_penalty of condensing.hpp).
 double layout_objective(const MpcProblem& problem, const MpcParams& params,
                         const QpLayout& layout, const StateVector* x, const InputVector* u,

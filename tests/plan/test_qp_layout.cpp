@@ -1,0 +1,96 @@
+// QpLayout (qp_layout.hpp): every row and variable index decodes to what it was built from and
+// back, the blocks tile the QP without gaps or overlaps, and a family that is off has no rows.
+#include <catch2/catch.hpp>
+
+#include "dodge/plan/qp_layout.hpp"
+
+using namespace dodge;
+using namespace dodge::plan;
+
+namespace {
+constexpr RowKind kAllRowKinds[] = {RowKind::Chance, RowKind::State, RowKind::Braking,
+                                    RowKind::Fov, RowKind::Static};
+
+struct LayoutCase {
+  int stages, obstacles, static_faces;
+  bool braking, fov;
+};
+
+QpLayout layout_for(const LayoutCase& c) {
+  MpcParams p;
+  p.braking.enabled = c.braking;
+  p.fov.enabled = c.fov;
+  return make_layout(p, c.stages, c.obstacles, c.static_faces);
+}
+
+const LayoutCase kCases[] = {
+    {25, 2, 0, false, true},  {25, 8, 6, true, true},  {12, 0, 3, true, false},
+    {1, 1, 1, false, false},  {kMaxHorizon, kMaxMpcObstacles, kMaxStaticFacesPerStage, true, true},
+};
+}  // namespace
+
+TEST_CASE("every QP row decodes to its kind, stage and item and back", "[plan]") {
+  for (const LayoutCase& c : kCases) {
+    const QpLayout l = layout_for(c);
+    CAPTURE(c.stages, c.obstacles, c.static_faces, c.braking, c.fov);
+    int counted = 0;
+    for (RowKind kind : kAllRowKinds) {
+      REQUIRE(l.rows_end(kind) - l.rows_begin(kind) == l.rows_per_stage(kind) * c.stages);
+      counted += l.rows_end(kind) - l.rows_begin(kind);
+      for (int k = 1; k <= c.stages; ++k)
+        for (int item = 0; item < l.rows_per_stage(kind); ++item) {
+          const int r = l.row(kind, k, item);
+          REQUIRE(r >= 0);
+          REQUIRE(r < l.num_rows);
+          const RowIndex back = l.decode_row(r);
+          REQUIRE(back.kind == kind);
+          REQUIRE(back.stage == k);
+          REQUIRE(back.item == item);
+        }
+    }
+    REQUIRE(counted == l.num_rows);  // with the round trip: the blocks tile [0, num_rows)
+    for (int r = 0; r < l.num_rows; ++r) {
+      const RowIndex index = l.decode_row(r);
+      REQUIRE(index.stage >= 1);
+      REQUIRE(l.row(index.kind, index.stage, index.item) == r);
+    }
+    REQUIRE(l.decode_row(l.num_rows).stage == -1);
+  }
+}
+
+TEST_CASE("every QP variable decodes to its kind, stage and item and back", "[plan]") {
+  for (const LayoutCase& c : kCases) {
+    const QpLayout l = layout_for(c);
+    CAPTURE(c.stages, c.obstacles, c.static_faces, c.braking, c.fov);
+    for (int c_var = 0; c_var < l.num_vars; ++c_var) {
+      const VarIndex v = l.decode_var(c_var);
+      if (v.kind == VarKind::Input) {
+        REQUIRE(v.stage < c.stages);
+        REQUIRE(l.input_var(v.stage, v.item) == c_var);
+      } else {
+        REQUIRE(l.slack_var(v.kind, v.item) == c_var);
+        REQUIRE(l.slot_var(l.slack_slot(v.kind, v.item)) == c_var);
+      }
+    }
+    int slacks = 0;
+    for (int c_var = 0; c_var < l.num_vars; ++c_var)
+      slacks += l.decode_var(c_var).kind != VarKind::Input;
+    REQUIRE(slacks == l.num_slacks());
+    REQUIRE(l.num_slacks() == c.obstacles + 1 + (c.braking ? c.obstacles : 0) +
+                                  (c.static_faces > 0 ? 1 : 0));
+    for (int o = 0; o < c.obstacles; ++o) {
+      REQUIRE(l.decode_var(l.slack_var(VarKind::ChanceSlack, o)).item == o);
+      if (c.braking) REQUIRE(l.decode_var(l.slack_var(VarKind::BrakingSlack, o)).item == o);
+    }
+  }
+}
+
+TEST_CASE("a constraint family that is off has no rows and no slack", "[plan]") {
+  const QpLayout l = layout_for({25, 3, 0, false, false});
+  REQUIRE_FALSE(l.has_rows(RowKind::Braking));
+  REQUIRE_FALSE(l.has_rows(RowKind::Fov));
+  REQUIRE_FALSE(l.has_rows(RowKind::Static));
+  REQUIRE_FALSE(l.has_static_slack());
+  REQUIRE(l.num_rows == (3 + l.state_rows_per_stage) * 25);
+  REQUIRE(l.num_vars == kInputDim * 25 + 3 + 1);
+}

@@ -12,7 +12,13 @@ target_sources(dodge_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/qp_layout.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/condensing.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/merit.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/line_search.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/mpc_plan.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/fallback.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/warm_start.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/mpc_diagnostics.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/mpc_input_validation.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/obstacle_stages.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/mpc_qp_solver.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/cc_mpc.cpp
 )

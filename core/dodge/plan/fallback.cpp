@@ -14,6 +14,30 @@ double finite_or_zero(double v) { return std::isfinite(v) ? v : 0.0; }
 constexpr double kBrakeGainRadPerMps = 0.25;
 }  // namespace
 
+const char* to_string(FallbackKind kind) {
+  switch (kind) {
+    case FallbackKind::None: return "none";
+    case FallbackKind::ShiftedPlan: return "shifted_plan";
+    case FallbackKind::Brake: return "brake";
+  }
+  return "unknown";
+}
+
+FallbackCommand fallback_command(const MpcPlan* plan, int plan_age, const StateVector* x,
+                                 const BebopLimits& limits) {
+  FallbackCommand out;
+  InputVector u;
+  if (plan && plan_age < plan->num_stages) {
+    u = plan->u[plan_age];
+    out.kind = FallbackKind::ShiftedPlan;
+  } else {
+    u = x ? braking_command(*x, limits) : InputVector::Zero();
+    out.kind = FallbackKind::Brake;
+  }
+  out.u = clamp_command(u, limits);
+  return out;
+}
+
 InputVector clamp_command(const InputVector& u, const BebopLimits& limits) {
   return InputVector(clamp_finite(u[kPhiCmd], limits.max_tilt_rad),
                      clamp_finite(u[kThetaCmd], limits.max_tilt_rad),

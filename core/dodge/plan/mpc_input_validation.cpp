@@ -1,0 +1,32 @@
+#include "dodge/plan/mpc_input_validation.hpp"
+
+#include <cmath>
+
+#include "dodge/math/symmetric.hpp"
+#include "dodge/validate.hpp"
+
+namespace dodge::plan {
+
+Status validate_obstacles(const PredictedObstacleList& obstacles, const MpcParams& params) {
+  const int n = params.num_stages;
+  for (const PredictedObstacle& o : obstacles) {
+    if (o.num_stages < n || o.num_stages > kMaxHorizon) return Status::InvalidInput;
+    if (!(std::fabs(o.dt_s - params.dt_s) <= 1e-9 * (1.0 + params.dt_s)))
+      return Status::InvalidInput;
+    if (!all_finite(o.semi_axes) || !(o.semi_axes.minCoeff() > 0.0) ||
+        !(o.semi_axes.maxCoeff() < 1e3) || !std::isfinite(o.yaw_w) || !all_finite(o.v_w))
+      return Status::InvalidInput;
+    for (int k = 0; k <= n; ++k)
+      if (!all_finite(o.p_w[k]) || !is_covariance(o.sigma_p_w[k])) return Status::InvalidInput;
+  }
+  return Status::Ok;
+}
+
+Status validate_static_boxes(const StaticBoxList& boxes) {
+  for (const StaticBox& b : boxes)
+    if (!all_finite(b.min_w) || !all_finite(b.max_w) || !(b.min_w.array() <= b.max_w.array()).all())
+      return Status::InvalidInput;
+  return Status::Ok;
+}
+
+}  // namespace dodge::plan

@@ -101,6 +101,8 @@ TEST_CASE("the Bebop model stops within the row's stopping distance from any spe
   }
 }
 
+// The MPC with its braking rows: only in a build that has them (mpc_dims.hpp).
+#if DODGE_MPC_BRAKING_ROWS
 TEST_CASE("the MPC closes in on a walker no faster than it can brake", "[plan]") {
   // A corridor too narrow to pass (workspace |y| <= 0.8 m): the MAV cruises at 2.2 m/s toward a
   // walker 7 m ahead who walks toward it at 1 m/s. The chance rows alone take the prediction as
@@ -177,3 +179,4 @@ TEST_CASE("the braking rows cost one slack per obstacle and one row per obstacle
   REQUIRE(on.fov_row == on.braking_row + 2 * n);
   REQUIRE(on.num_slacks() == 2 + 1 + 2);
 }
+#endif  // DODGE_MPC_BRAKING_ROWS

@@ -1,7 +1,10 @@
 // QpLayout (qp_layout.hpp): every row and variable index decodes to what it was built from and
 // back, the blocks tile the QP without gaps or overlaps, and a family that is off has no rows.
+// The capacities of mpc_dims.hpp are the largest layout of the build's families.
 #include <catch2/catch.hpp>
+#include <memory>
 
+#include "dodge/plan/cc_mpc.hpp"
 #include "dodge/plan/qp_layout.hpp"
 
 using namespace dodge;
@@ -93,4 +96,32 @@ TEST_CASE("a constraint family that is off has no rows and no slack", "[plan]") 
   REQUIRE_FALSE(l.has_static_slack());
   REQUIRE(l.num_rows == (3 + l.state_rows_per_stage) * 25);
   REQUIRE(l.num_vars == kInputDim * 25 + 3 + 1);
+}
+
+TEST_CASE("the QP's capacities are the largest layout the build's families make", "[plan]") {
+  MpcParams p;
+  p.braking.enabled = kMpcDims.braking_rows;
+  p.fov.enabled = true;
+  p.workspace.min_w = Vec3(-5.0, -5.0, 0.3);  // every side a wall: all state rows
+  p.workspace.max_w = Vec3(5.0, 5.0, 3.0);
+  const QpLayout l = make_layout(p, kMaxHorizon, kMaxMpcObstacles, kMaxStaticFacesPerStage);
+  REQUIRE(l.state_rows_per_stage == kStateRowsPerStage);
+  REQUIRE(l.num_rows == kMaxQpRows);
+  REQUIRE(l.num_vars == kMaxQpVars);
+  REQUIRE(l.num_slacks() == kMaxSlacks);
+  REQUIRE(l.has_rows(RowKind::Braking) == kMpcDims.braking_rows);
+}
+
+TEST_CASE("parameters that enable rows the build does not have are rejected", "[plan]") {
+  MpcParams p;
+  p.braking.enabled = true;
+  const Status expected = kMpcDims.braking_rows ? Status::Ok : Status::InvalidInput;
+  REQUIRE(validate_dims(p) == expected);
+  auto mpc = std::make_unique<CcMpc>(p);
+  REQUIRE(mpc->init_status() == expected);
+  // Without the rows a layout asked for them has none, so it never exceeds the capacities.
+  const QpLayout l = make_layout(p, kMaxHorizon, kMaxMpcObstacles, kMaxStaticFacesPerStage);
+  REQUIRE(l.has_rows(RowKind::Braking) == kMpcDims.braking_rows);
+  REQUIRE(l.num_rows <= kMaxQpRows);
+  REQUIRE(l.num_vars <= kMaxQpVars);
 }

@@ -22,3 +22,12 @@ target_sources(dodge_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/mpc_qp_solver.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/cc_mpc.cpp
 )
+
+# Which constraint families the MPC's QP has room for (mpc_dims.hpp). PUBLIC: every target that
+# links the core sizes the MPC's arrays the same way.
+option(DODGE_MPC_BRAKING_ROWS "The MPC's braking rows (braking_constraint.hpp): K rows a stage, K slacks" ON)
+if(DODGE_MPC_BRAKING_ROWS)
+  target_compile_definitions(dodge_core PUBLIC DODGE_MPC_BRAKING_ROWS=1)
+else()
+  target_compile_definitions(dodge_core PUBLIC DODGE_MPC_BRAKING_ROWS=0)
+endif()

@@ -100,6 +100,7 @@ Status validate(const MpcParams& p) {
 
 CcMpc::CcMpc(const MpcParams& params) : params_(params) {
   params_status_ = validate(params_);
+  if (params_status_ == Status::Ok) params_status_ = validate_dims(params_);
   if (params_status_ != Status::Ok) {
     // Keep a usable configuration so that the braking fallback has sane limits.
     params_ = MpcParams{};

@@ -56,7 +56,8 @@ class CcMpc {
   CcMpc(const CcMpc&) = delete;
   CcMpc& operator=(const CcMpc&) = delete;
 
-  // InvalidInput when the constructor's parameters failed validate(); every call then brakes.
+  // InvalidInput when the constructor's parameters failed validate() or validate_dims(); every
+  // call then brakes.
   Status init_status() const { return params_status_; }
   const MpcParams& params() const { return params_; }
 

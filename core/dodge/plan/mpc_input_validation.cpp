@@ -7,6 +7,12 @@
 
 namespace dodge::plan {
 
+Status validate_dims(const MpcParams& params) {
+  if (params.braking.enabled && !kMpcDims.braking_rows) return Status::InvalidInput;
+  if (params.num_stages > kMpcDims.horizon) return Status::InvalidInput;
+  return Status::Ok;
+}
+
 Status validate_obstacles(const PredictedObstacleList& obstacles, const MpcParams& params) {
   const int n = params.num_stages;
   for (const PredictedObstacle& o : obstacles) {

@@ -6,26 +6,10 @@
 #include "dodge/capacity.hpp"
 #include "dodge/math/angles.hpp"
 #include "dodge/plan/bebop_model.hpp"
+#include "dodge/plan/mpc_dims.hpp"
 #include "dodge/types.hpp"
 
 namespace dodge::plan {
-
-// Condensed QP sizes. Variables: N x 4 input corrections, one slack per obstacle (shared by the
-// stages), one FOV slack (shared), one braking slack per obstacle (shared), one static-obstacle
-// slack (shared). Rows per stage: 5 FOV planes, 1 chance row and 1 braking row
-// (braking_constraint.hpp) per obstacle, 4 horizontal speed rows (speed_polygon.hpp), 1 vertical
-// speed row, 3 position (altitude / workspace box) rows and up to 6 static-obstacle faces
-// (static_constraint.hpp).
-inline constexpr int kNumFovPlanes = 5;
-inline constexpr int kStateRowsPerStage = 8;
-inline constexpr int kMaxStaticFacesPerStage = 6;
-inline constexpr int kMaxInputVars = kMaxHorizon * kInputDim;                  // 100
-inline constexpr int kMaxQpVars = kMaxInputVars + 2 * kMaxMpcObstacles + 2;    // 118
-// Slacks: K chance, 1 FOV, K braking, 1 static.
-inline constexpr int kMaxSlacks = 2 * kMaxMpcObstacles + 2;
-inline constexpr int kMaxQpRows =
-    kMaxHorizon * (kNumFovPlanes + 2 * kMaxMpcObstacles + kStateRowsPerStage +
-                   kMaxStaticFacesPerStage);                                   // 875
 
 // Cost weights. Every cost term is a weighted square of a residual: J = w r^2.
 struct MpcWeights {

@@ -57,7 +57,8 @@ QpLayout make_layout(const MpcParams& params, int num_stages, int num_obstacles,
   l.slack_obstacle = l.num_inputs;
   l.slack_fov = l.num_inputs + num_obstacles;
   l.slack_braking = l.slack_fov + 1;
-  l.num_braking = params.braking.enabled ? num_obstacles : 0;
+  // A build without the braking rows has no room for them (validate_dims rejects the params).
+  l.num_braking = kMpcDims.braking_rows && params.braking.enabled ? num_obstacles : 0;
   l.slack_static = l.slack_braking + l.num_braking;
   l.num_static_faces = static_faces_per_stage;
   l.num_fov_planes = params.fov.enabled ? kNumFovPlanes : 0;

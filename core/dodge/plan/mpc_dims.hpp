@@ -1,0 +1,57 @@
+#pragma once
+// The MPC's compile-time dimensions: the horizon and obstacle count of the build (capacity.hpp)
+// and which constraint families it has. Every capacity of the MPC and of its condensed QP
+// follows from them (max_qp_vars, max_qp_rows), so a family compiled out costs no rows, no
+// slack and no memory, as HPIPM sizes its memory from d_dense_qp_dim.
+//
+// A family is chosen with a CMake option of core/dodge/plan/CMakeLists.txt, seen by every
+// target that links the core: DODGE_MPC_BRAKING_ROWS (braking_constraint.hpp; K rows a stage
+// and K slacks). A build without a family rejects parameters that enable it
+// (validate_dims): the MPC then brakes, as with any invalid parameter.
+//
+// Rows per stage: K chance rows, kStateRowsPerStage state rows (4 horizontal speed rows of
+// speed_polygon.hpp, 1 vertical speed row, up to 3 position rows of the altitude and workspace
+// box), K braking rows, kNumFovPlanes FOV rows and up to kMaxStaticFacesPerStage static faces
+// (static_constraint.hpp). Variables: 4 inputs a stage, then the slacks: K chance, 1 FOV,
+// K braking, 1 static (qp_layout.hpp).
+#include "dodge/capacity.hpp"
+
+#ifndef DODGE_MPC_BRAKING_ROWS
+#define DODGE_MPC_BRAKING_ROWS 1
+#endif
+
+namespace dodge::plan {
+
+inline constexpr int kNumFovPlanes = 5;
+inline constexpr int kStateRowsPerStage = 8;
+inline constexpr int kMaxStaticFacesPerStage = 6;
+
+struct MpcDims {
+  int horizon = 0;                 // N at most
+  int obstacles = 0;               // K at most
+  int state_rows_per_stage = 0;
+  int fov_planes_per_stage = 0;
+  int static_faces_per_stage = 0;  // at most
+  bool braking_rows = false;       // K braking rows a stage and K braking slacks
+};
+
+inline constexpr MpcDims kMpcDims{kMaxHorizon,        kMaxMpcObstacles,        kStateRowsPerStage,
+                                  kNumFovPlanes,      kMaxStaticFacesPerStage, DODGE_MPC_BRAKING_ROWS != 0};
+
+constexpr int max_braking_per_stage(const MpcDims& d) { return d.braking_rows ? d.obstacles : 0; }
+// Slacks: K chance, 1 FOV, K braking, 1 static.
+constexpr int max_slacks(const MpcDims& d) {
+  return d.obstacles + 1 + max_braking_per_stage(d) + (d.static_faces_per_stage > 0 ? 1 : 0);
+}
+constexpr int max_qp_vars(const MpcDims& d) { return d.horizon * kInputDim + max_slacks(d); }
+constexpr int max_qp_rows(const MpcDims& d) {
+  return d.horizon * (d.obstacles + d.state_rows_per_stage + max_braking_per_stage(d) +
+                      d.fov_planes_per_stage + d.static_faces_per_stage);
+}
+
+inline constexpr int kMaxInputVars = kMaxHorizon * kInputDim;  // 100
+inline constexpr int kMaxSlacks = max_slacks(kMpcDims);        // 18 (10 without braking rows)
+inline constexpr int kMaxQpVars = max_qp_vars(kMpcDims);       // 118 (110)
+inline constexpr int kMaxQpRows = max_qp_rows(kMpcDims);       // 875 (675)
+
+}  // namespace dodge::plan

@@ -79,11 +79,12 @@ TEST_CASE("every QP variable decodes to its kind, stage and item and back", "[pl
     for (int c_var = 0; c_var < l.num_vars; ++c_var)
       slacks += l.decode_var(c_var).kind != VarKind::Input;
     REQUIRE(slacks == l.num_slacks());
-    REQUIRE(l.num_slacks() == c.obstacles + 1 + (c.braking ? c.obstacles : 0) +
+    const bool braking = c.braking && kMpcDims.braking_rows;  // none in a build without them
+    REQUIRE(l.num_slacks() == c.obstacles + 1 + (braking ? c.obstacles : 0) +
                                   (c.static_faces > 0 ? 1 : 0));
     for (int o = 0; o < c.obstacles; ++o) {
       REQUIRE(l.decode_var(l.slack_var(VarKind::ChanceSlack, o)).item == o);
-      if (c.braking) REQUIRE(l.decode_var(l.slack_var(VarKind::BrakingSlack, o)).item == o);
+      if (braking) REQUIRE(l.decode_var(l.slack_var(VarKind::BrakingSlack, o)).item == o);
     }
   }
 }

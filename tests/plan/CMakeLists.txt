@@ -7,6 +7,7 @@ dodge_add_catch_test(NAME test_plan
     test_braking_constraint.cpp
     test_condensing.cpp
     test_qp_layout.cpp
+    test_warm_start.cpp
     test_cc_mpc.cpp
     test_yaw_reference.cpp
     test_stage_cost.cpp

@@ -11,8 +11,6 @@ using namespace dodge;
 using namespace dodge::plan;
 
 namespace {
-constexpr RowKind kAllRowKinds[] = {RowKind::Chance, RowKind::State, RowKind::Braking,
-                                    RowKind::Fov, RowKind::Static};
 
 struct LayoutCase {
   int stages, obstacles, static_faces;
@@ -37,7 +35,7 @@ TEST_CASE("every QP row decodes to its kind, stage and item and back", "[plan]")
     const QpLayout l = layout_for(c);
     CAPTURE(c.stages, c.obstacles, c.static_faces, c.braking, c.fov);
     int counted = 0;
-    for (RowKind kind : kAllRowKinds) {
+    for (RowKind kind : kRowKinds) {
       REQUIRE(l.rows_end(kind) - l.rows_begin(kind) == l.rows_per_stage(kind) * c.stages);
       counted += l.rows_end(kind) - l.rows_begin(kind);
       for (int k = 1; k <= c.stages; ++k)

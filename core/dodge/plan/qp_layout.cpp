@@ -10,8 +10,6 @@ namespace {
 constexpr double kInfinity = INFINITY;
 // Workspace sides at or beyond this are "no wall": no row is built.
 constexpr double kNoWall = 1e8;
-constexpr RowKind kRowKinds[] = {RowKind::Chance, RowKind::State, RowKind::Braking, RowKind::Fov,
-                                 RowKind::Static};
 }  // namespace
 
 RowIndex QpLayout::decode_row(int r) const {

@@ -17,6 +17,8 @@ namespace dodge::plan {
 
 // The row families, in the order of their blocks.
 enum class RowKind : unsigned char { Chance, State, Braking, Fov, Static };
+inline constexpr RowKind kRowKinds[] = {RowKind::Chance, RowKind::State, RowKind::Braking,
+                                        RowKind::Fov, RowKind::Static};
 // The variable families, in the order of their blocks.
 enum class VarKind : unsigned char { Input, ChanceSlack, FovSlack, BrakingSlack, StaticSlack };
 

@@ -76,7 +76,7 @@ TEST_CASE("condensed gradient equals the finite-difference gradient of the NLP o
     REQUIRE(cqp.qp.g(j) == Approx(fd).epsilon(1e-5).margin(1e-6));
   }
   // Slacks: rho_1 at s = 0.
-  REQUIRE(cqp.qp.g(cqp.layout.slack_fov) == f.params.weights.slack_l1);
+  REQUIRE(cqp.qp.g(cqp.layout.slack_var(VarKind::FovSlack)) == f.params.weights.slack_l1);
 }
 
 TEST_CASE("condensed rows are the linearisations of the chance and state constraints", "[plan]") {
@@ -99,9 +99,9 @@ TEST_CASE("condensed rows are the linearisations of the chance and state constra
   const double h = 1e-6;
   for (int k = 1; k <= n; k += 3)
     for (int o = 0; o < 2; ++o) {
-      const int r = L.chance_row + (k - 1) * L.num_obstacles + o;
+      const int r = L.row(RowKind::Chance, k, o);
       REQUIRE(-cqp.qp.l(r) == Approx(chance(u, k, o)).margin(1e-12));
-      REQUIRE(cqp.qp.C(r, L.slack_obstacle + o) == 1.0);
+      REQUIRE(cqp.qp.C(r, L.slack_var(VarKind::ChanceSlack, o)) == 1.0);
       for (int j = 0; j < kInputDim * n; j += 3) {
         InputVector up[kMaxHorizon], um[kMaxHorizon];
         for (int i = 0; i < n; ++i) up[i] = um[i] = u[i];
@@ -115,7 +115,7 @@ TEST_CASE("condensed rows are the linearisations of the chance and state constra
   StateVector x[kMaxHorizon + 1];
   x[0] = x0;
   roll_out(f.params, n, u, x);
-  const int r = L.state_row + (n - 1) * L.state_rows_per_stage;  // the vx facet at stage N
+  const int r = L.row(RowKind::State, n, 0);  // the vx facet at stage N
   REQUIRE(cqp.qp.u(r) ==
           Approx(speed_polygon_bound(f.params.limits.max_vxy_mps) - x[n][kVx]).margin(1e-12));
 }
@@ -135,21 +135,22 @@ TEST_CASE("static slacks: one per block of consecutive stages, each a variable o
     const QpLayout l = make_layout(p, 25, 2, 4);
     REQUIRE(l.num_static_slacks == kMaxStaticSlacks);
     CHECK(l.num_vars == l.slack_static + kMaxStaticSlacks);
-    for (int k = 1; k <= 25; ++k) CHECK(static_slack_of_stage(l, k) == l.slack_static + (k - 1) / 5);
-    for (int s = 0; s < num_slacks(l); ++s)
-      CHECK(is_static_slack(l, s) == (l.slack_obstacle + s >= l.slack_static));
-    CHECK(slack_penalty(l, p, l.slack_static - l.slack_obstacle + 4).l1 == p.static_obstacles.slack_l1);
-    CHECK(slack_penalty(l, p, l.slack_fov - l.slack_obstacle).l1 == p.weights.slack_l1);
+    for (int k = 1; k <= 25; ++k) CHECK(l.static_block(k) == (k - 1) / 5);
+    for (int g = 0; g < kMaxStaticSlacks; ++g) {
+      CHECK(l.slack_var(VarKind::StaticSlack, g) == l.slack_static + g);
+      CHECK(slack_penalty(l, p, l.slack_slot(VarKind::StaticSlack, g)).l1 == p.static_obstacles.slack_l1);
+    }
+    CHECK(slack_penalty(l, p, l.slack_slot(VarKind::FovSlack)).l1 == p.weights.slack_l1);
+    CHECK(slack_penalty(l, p, l.slack_slot(VarKind::ChanceSlack, 1)).l1 == p.weights.slack_l1);
   }
   SECTION("fewer stages than blocks: a slack per stage") {
     const QpLayout l = make_layout(p, 3, 1, 2);
     REQUIRE(l.num_static_slacks == 3);
-    for (int k = 1; k <= 3; ++k) CHECK(static_slack_of_stage(l, k) == l.slack_static + k - 1);
+    for (int k = 1; k <= 3; ++k) CHECK(l.static_block(k) == k - 1);
   }
   SECTION("no static rows: no static slack") {
     const QpLayout l = make_layout(p, 25, 2, 0);
     CHECK(l.num_static_slacks == 0);
     CHECK(l.num_vars == l.slack_static);
-    for (int s = 0; s < num_slacks(l); ++s) CHECK_FALSE(is_static_slack(l, s));
   }
 }

@@ -10,9 +10,25 @@ target_sources(dodge_core PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/stage_cost.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/yaw_reference.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/linearization.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/qp_layout.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/condensing.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/merit.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/line_search.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/mpc_plan.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/fallback.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/warm_start.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/mpc_diagnostics.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/mpc_input_validation.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/obstacle_stages.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/mpc_qp_solver.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/cc_mpc.cpp
 )
+
+# Which constraint families the MPC's QP has room for (mpc_dims.hpp). PUBLIC: every target that
+# links the core sizes the MPC's arrays the same way.
+option(DODGE_MPC_BRAKING_ROWS "The MPC's braking rows (braking_constraint.hpp): K rows a stage, K slacks" ON)
+if(DODGE_MPC_BRAKING_ROWS)
+  target_compile_definitions(dodge_core PUBLIC DODGE_MPC_BRAKING_ROWS=1)
+else()
+  target_compile_definitions(dodge_core PUBLIC DODGE_MPC_BRAKING_ROWS=0)
+endif()

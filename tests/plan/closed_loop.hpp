@@ -3,6 +3,7 @@
 // integrated by its own RK4) with zero-order-hold commands, the MPC every dt with the true state
 // (optionally with noise on its velocity) and the true obstacle states predicted at constant velocity (no sensing), separations measured
 // at every plant step.
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -34,7 +35,11 @@ struct ClosedLoopResult {
   double min_separation_t_s = 0.0;
   int steps = 0;
   int fallbacks = 0;
-  int commands_out_of_bounds = 0;
+  // How far the QP's first input, before the MPC's output clamp, lies outside the input bounds
+  // (max over solved steps and components, radians or m/s; <= 0 inside). The clamp makes every
+  // command look bounded, so this is what shows a QP or a condensing that breaks the bounds.
+  // Measured with one SQP iteration (params.max_sqp_iterations == 1) only; else -inf.
+  double max_unclamped_input_excess = -INFINITY;
   int fov_violations_beyond_slack = 0;  // plan outside the FOV by more than its slack + 1 mm
   double max_fov_slack = 0.0;
   double max_obstacle_slack = 0.0;

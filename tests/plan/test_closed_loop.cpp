@@ -1,5 +1,6 @@
 // Closed loop with the model as the plant and true obstacle states (issue 6, step 6).
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstdio>
 
 #include "closed_loop.hpp"
@@ -20,6 +21,10 @@ Goal goal_ahead() {
   g.p_w = Vec3(8.0, 0.0, 1.5);
   return g;
 }
+// The QP solves to 1e-9 (QpSettings::primal_tolerance, relative to bounds below 1): 1e-6 leaves
+// room for that and the condensing's round-off, and is far below any real breach (0.01 rad).
+constexpr double kInputBoundTolerance = 1e-6;
+
 void require_clean(const test::ClosedLoopResult& r) {
   std::printf("[closed loop] min separation %.4f m at %.3f s, max FOV slack %.4f m, max obstacle "
               "slack %.4f, max QP iterations %d, fallbacks %d, final (%.3f %.3f %.3f)\n",
@@ -28,8 +33,10 @@ void require_clean(const test::ClosedLoopResult& r) {
               r.final_position.z());
   INFO("fallbacks " << r.fallbacks << ", max QP iterations " << r.max_qp_iterations
                     << ", max FOV slack " << r.max_fov_slack << ", max obstacle slack "
-                    << r.max_obstacle_slack);
-  CHECK(r.commands_out_of_bounds == 0);
+                    << r.max_obstacle_slack << ", unclamped input excess "
+                    << r.max_unclamped_input_excess);
+  CHECK(std::isfinite(r.max_unclamped_input_excess));  // measured: one SQP iteration, steps solved
+  CHECK(r.max_unclamped_input_excess <= kInputBoundTolerance);
   CHECK(r.fallbacks == 0);
   CHECK(r.fov_violations_beyond_slack == 0);
 }
@@ -73,9 +80,10 @@ TEST_CASE("closed loop: gusts and velocity-estimate noise do not ratchet the spe
     options.seed = seed;
     const auto r = test::run_closed_loop(params, start_state(), far_goal, {}, options);
     INFO("seed " << seed << ": max speed " << r.max_horizontal_speed_mps << " m/s, "
-                 << r.relaxed_to_free_response << " steps relaxed to the free response");
+                 << r.relaxed_to_free_response << " steps relaxed to the free response, "
+                 << "unclamped input excess " << r.max_unclamped_input_excess);
     CHECK(r.fallbacks == 0);
-    CHECK(r.commands_out_of_bounds == 0);
+    CHECK(r.max_unclamped_input_excess <= kInputBoundTolerance);
     CHECK(r.max_horizontal_speed_mps <= 1.5 * 1.06);
   }
 }

@@ -125,6 +125,18 @@ KktReport check_kkt(const QpData<NMax, MMax>& d, const QpSolution<NMax, MMax>& s
   return k;
 }
 
+// The largest violation of lb <= x <= ub and l <= Cx <= u, unscaled (QpInfo::primal_residual's
+// definition), from the data and x only.
+template <int NMax, int MMax>
+double max_violation(const QpData<NMax, MMax>& d, const QpSolution<NMax, MMax>& s) {
+  const Eigen::VectorXd x = s.x.head(d.n);
+  const Eigen::VectorXd cx = d.C.topLeftCorner(d.m, d.n) * x;
+  double v = 0.0;
+  for (int i = 0; i < d.n; ++i) v = std::max({v, d.lb(i) - x(i), x(i) - d.ub(i)});
+  for (int i = 0; i < d.m; ++i) v = std::max({v, d.l(i) - cx(i), cx(i) - d.u(i)});
+  return v;
+}
+
 template <int NMax, int MMax>
 double objective(const QpData<NMax, MMax>& d, const Eigen::VectorXd& x) {
   const int n = d.n;

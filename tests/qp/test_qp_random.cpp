@@ -1,5 +1,6 @@
 // Random strictly convex QPs: every returned solution satisfies the KKT conditions to 1e-8
-// (scaled), with bounds, equalities and many constraints active at the optimum.
+// (scaled), with bounds, equalities and many constraints active at the optimum; the same
+// problems capped halfway report their infeasibility (primal_residual) as the data shows it.
 #include <catch2/catch.hpp>
 
 #include "qp_test_instance.hpp"
@@ -8,6 +9,7 @@
 using namespace dodge::qp;
 using dodge::qp::test::check_kkt;
 using dodge::qp::test::make_random_qp;
+using dodge::qp::test::max_violation;
 using dodge::qp::test::RandomQpShape;
 
 namespace {
@@ -34,7 +36,8 @@ RandomQpShape shape_for_seed(unsigned seed) {
 void solve_seeds(unsigned first, unsigned count) {
   auto data = std::make_unique<Data>();
   auto solver = std::make_unique<Solver>();
-  int total_active = 0;
+  auto capped = std::make_unique<Solver>();
+  int total_active = 0, infeasible_capped = 0;
   for (unsigned seed = first; seed < first + count; ++seed) {
     const RandomQpShape shape = shape_for_seed(seed);
     make_random_qp(*data, shape, seed);
@@ -46,11 +49,25 @@ void solve_seeds(unsigned first, unsigned count) {
     INFO("stationarity " << kkt.stationarity << " primal " << kkt.primal << " dual sign "
                          << kkt.dual_sign << " complementarity " << kkt.complementarity);
     REQUIRE(kkt.worst() <= 1e-8);
-    REQUIRE(solver->info().primal_residual >= 0.0);
+    REQUIRE(solver->info().primal_residual ==
+            Approx(max_violation(*data, solver->solution())).margin(1e-12));
     total_active += solver->info().active_bounds + solver->info().active_rows;
+    // Stopped halfway, the iterate is not yet feasible: primal_residual is how the caller learns
+    // by how much, so it must be the violation the data shows (1e-9 relative: C x summed apart).
+    const int needed = solver->info().iterations;
+    if (needed < 2) continue;
+    capped->settings().max_iterations = needed / 2;
+    REQUIRE(capped->solve(*data) == QpStatus::MaxIterations);
+    const double violation = max_violation(*data, capped->solution());
+    INFO("capped at " << needed / 2 << ": primal_residual " << capped->info().primal_residual
+                      << ", violation from the data " << violation);
+    REQUIRE(capped->info().primal_residual == Approx(violation).epsilon(1e-9).margin(1e-12));
+    if (violation > 1e-6) ++infeasible_capped;
   }
   // The generator must put the optimum on many constraints, or the test proves little.
   REQUIRE(total_active > 5 * static_cast<int>(count));
+  // ... and the capped solves must stop at infeasible iterates, or primal_residual went untested.
+  REQUIRE(infeasible_capped > static_cast<int>(count) / 2);
 }
 
 }  // namespace

@@ -1,3 +1,3 @@
 dodge_add_catch_test(NAME test_pipeline
-  SOURCES test_pipeline.cpp
+  SOURCES test_pipeline.cpp ../plan/plan_test_support.cpp
   LABELS unit slow)

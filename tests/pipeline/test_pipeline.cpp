@@ -27,7 +27,16 @@ struct Flight {
   Goal goal;
   double t = 0.0, next_control = 0.0;
   long frame = 0;
-  int controls = 0, max_obstacles = 0, out_of_bounds = 0, mpc_failures = 0;
+  int controls = 0, max_obstacles = 0, mpc_failures = 0;
+  // The QP's first input before the MPC's output clamp, over the bounds (plan_test_support.hpp).
+  double max_unclamped_input_excess = -INFINITY;
+  // Against the person's truth (people[0]), over the control steps: how many handed the MPC
+  // an obstacle matched in that frame (seen, not coasting), the worst distance from such an
+  // obstacle's centre to the box centre, the plan's smallest distance to the person's true
+  // ellipsoid (eq. 9, without the MAV radius) over its stages, and the flown MAV's at every frame.
+  int controls_seen = 0;
+  double max_seen_centre_error_m = 0.0;
+  double min_plan_separation_m = INFINITY, min_flown_separation_m = INFINITY;
   double camera_rate_hz = 60.0;
   explicit Flight(double rate_hz = 60.0) : camera_rate_hz(rate_hz) {
     x[kPz] = 1.5;
@@ -43,15 +52,38 @@ struct Flight {
       MavState s;
       s.t_s = t;
       s.x = x;
+      const InputVector lin_u0 = test::next_linearization_u0(pipeline->mpc());
       pipeline->on_control(t, s, goal, u);
       ++controls;
       if (pipeline->mpc_info().fallback) ++mpc_failures;
-      if (!command_within_bounds(*u, pipeline->params().mpc.limits)) ++out_of_bounds;
+      max_unclamped_input_excess = std::max(
+          max_unclamped_input_excess, test::unclamped_input_excess(pipeline->mpc(), lin_u0));
       max_obstacles = std::max(max_obstacles, pipeline->info().num_obstacles);
+      score_against_truth();
       next_control += pipeline->params().mpc.dt_s;
     }
     x = plan::rk4_step(x, *u, 1.0 / camera_rate_hz, 16, pipeline->params().mpc.model);
+    min_flown_separation_m =
+        std::min(min_flown_separation_m, test::distance_to_ellipsoid_surface(
+                                             x.segment<3>(kPx), people[0].centre_w,
+                                             person_semi_axes(), 0.0));
     ++frame;
+  }
+  Vec3 person_semi_axes() const { return 0.5 * std::sqrt(3.0) * people[0].size; }
+  void score_against_truth() {
+    double error = INFINITY;
+    for (const PredictedObstacle& o : pipeline->obstacles())
+      if (!o.coasting) error = std::min(error, (o.p_w[0] - people[0].centre_w).norm());
+    if (error < INFINITY) {
+      ++controls_seen;
+      max_seen_centre_error_m = std::max(max_seen_centre_error_m, error);
+    }
+    const plan::MpcPlan& plan = pipeline->plan();
+    for (int k = 1; k <= plan.num_stages; ++k)
+      min_plan_separation_m = std::min(
+          min_plan_separation_m,
+          test::distance_to_ellipsoid_surface(plan.x[k].segment<3>(kPx), people[0].centre_w,
+                                              person_semi_axes(), 0.0));
   }
 };
 }  // namespace
@@ -61,11 +93,25 @@ TEST_CASE("pipeline: a person ahead is detected, tracked and fed to the MPC", "[
   REQUIRE(f.pipeline->init_status() == Status::Ok);
   InputVector u = InputVector::Zero();
   for (int i = 0; i < 240; ++i) f.frame_step(&u);
-  INFO("controls " << f.controls << " max obstacles " << f.max_obstacles);
+  INFO("controls " << f.controls << " (obstacle seen in " << f.controls_seen
+                    << "), max obstacles " << f.max_obstacles << ", centre error up to "
+                    << f.max_seen_centre_error_m << " m, plan separation "
+                    << f.min_plan_separation_m << " m, flown " << f.min_flown_separation_m
+                    << " m, final " << f.x.segment<3>(kPx).transpose());
   REQUIRE(f.pipeline->info().frames == 240);
   REQUIRE(f.controls == 67);
-  REQUIRE(f.max_obstacles >= 1);
-  REQUIRE(f.out_of_bounds == 0);
+  // The person is in view for the first ~1.7 s (then beside the MAV as it passes): >= 20 of
+  // the 60 ms control steps get the track matched in that frame.
+  REQUIRE(f.controls_seen >= 20);
+  // The camera sees the box's front face only: the centre behind it is up to half the 0.4 m
+  // depth off along the ray, plus the depth noise; 0.25 m bounds that (0.21 m in this flight).
+  REQUIRE(f.max_seen_centre_error_m <= 0.25);
+  // Every plan keeps the MAV's body (radius r) out of the person, and so does the flight: the
+  // chance rows (eq. 15) hold each stage outside the ellipsoid inflated by r around the estimate.
+  const double r = f.pipeline->params().mpc.mav_radius_m;
+  REQUIRE(f.min_plan_separation_m >= r);
+  REQUIRE(f.min_flown_separation_m >= r);
+  REQUIRE((f.x.segment<3>(kPx) - f.goal.p_w).norm() < 0.5);  // and it gets past, to the goal
   REQUIRE(f.mpc_failures == 0);
   // The FOV half-angles come from the intrinsics (D435: about 87 x 58 deg).
   REQUIRE(rad_to_deg(f.pipeline->params().mpc.fov.half_angle_horizontal_rad) ==
@@ -139,7 +185,8 @@ static void run_without_allocations(int frames, double camera_rate_hz) {
   REQUIRE_NO_ALLOCATIONS({
     for (int i = 0; i < frames; ++i) f.frame_step(&u);
   });
-  REQUIRE(f.out_of_bounds == 0);
+  REQUIRE(std::isfinite(f.max_unclamped_input_excess));
+  REQUIRE(f.max_unclamped_input_excess <= test::kInputBoundTolerance);
 }
 
 TEST_CASE("pipeline: no allocation over 600 frames and 167 control steps", "[pipeline]") {

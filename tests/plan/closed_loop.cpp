@@ -2,32 +2,11 @@
 
 #include <cmath>
 
-#include "dodge/plan/fallback.hpp"
 #include "dodge/world/plant.hpp"
 #include "dodge/world/random.hpp"
 
 namespace dodge::test {
 
-namespace {
-// The linearisation's first input for the next step: the last plan shifted by its age, hover
-// without a plan (CcMpc::prepare, docs/design.md "Warm start"). Read before step() changes it.
-InputVector next_linearization_u0(const plan::CcMpc& mpc) {
-  if (!mpc.has_plan()) return InputVector::Zero();
-  const int age = mpc.info().plan_age + 1;  // prepare() ages the plan by one step
-  const int n = mpc.params().num_stages;
-  if (age >= n) return InputVector::Zero();  // the plan has run out: prepare() drops it
-  return mpc.plan().u[age];
-}
-
-// By how much u exceeds the input bounds, the worst component (<= 0 inside).
-double input_bound_excess(const InputVector& u, const BebopLimits& l) {
-  const double bound[kInputDim] = {l.max_tilt_rad, l.max_tilt_rad, l.max_vz_cmd_mps,
-                                   l.max_yaw_rate_rad_s};
-  double excess = -INFINITY;
-  for (int i = 0; i < kInputDim; ++i) excess = std::fmax(excess, std::fabs(u[i]) - bound[i]);
-  return excess;
-}
-}  // namespace
 
 ClosedLoopResult run_closed_loop(const plan::MpcParams& params, const StateVector& x0,
                                  const Goal& goal, const std::vector<Walker>& walkers,
@@ -41,7 +20,6 @@ ClosedLoopResult run_closed_loop(const plan::MpcParams& params, const StateVecto
   world::Plant plant(pp, x0, options.seed);
   const int plant_steps_per_stage = static_cast<int>(std::lround(params.dt_s * pp.rate_hz));
   const int n_steps = static_cast<int>(options.duration_s / params.dt_s);
-  const BebopLimits& lim = params.limits;
   std::mt19937_64 estimate_rng(world::derive_seed(options.seed, 7));
   for (int i = 0; i < n_steps; ++i) {
     const double t = plant.time();
@@ -65,12 +43,8 @@ ClosedLoopResult run_closed_loop(const plan::MpcParams& params, const StateVecto
     ++out.steps;
     if (info.fallback) ++out.fallbacks;
     if (info.relaxed_to_free_response) ++out.relaxed_to_free_response;
-    if (!info.fallback && params.max_sqp_iterations == 1) {
-      // u0 = lin.u0 + dU0 before clamp_command (cc_mpc.cpp, solve_iteration).
-      const InputVector unclamped = lin_u0 + mpc->qp_solver().solution().x.head<kInputDim>();
-      out.max_unclamped_input_excess =
-          std::fmax(out.max_unclamped_input_excess, input_bound_excess(unclamped, lim));
-    }
+    out.max_unclamped_input_excess =
+        std::fmax(out.max_unclamped_input_excess, unclamped_input_excess(*mpc, lin_u0));
     if (!info.fallback) {
       if (params.fov.enabled && info.min_fov_margin < -info.fov_slack - 1e-3)
         ++out.fov_violations_beyond_slack;

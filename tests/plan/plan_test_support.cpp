@@ -4,6 +4,25 @@
 
 namespace dodge::test {
 
+InputVector next_linearization_u0(const plan::CcMpc& mpc) {
+  if (!mpc.has_plan()) return InputVector::Zero();
+  const int age = mpc.info().plan_age + 1;  // prepare() ages the plan by one step
+  if (age >= mpc.params().num_stages) return InputVector::Zero();  // run out: prepare() drops it
+  return mpc.plan().u[age];
+}
+
+double unclamped_input_excess(const plan::CcMpc& mpc, const InputVector& lin_u0) {
+  if (mpc.info().fallback || mpc.params().max_sqp_iterations != 1) return -INFINITY;
+  // u0 = lin.u0 + dU0 before clamp_command (cc_mpc.cpp, solve_iteration).
+  const InputVector u = lin_u0 + mpc.qp_solver().solution().x.head<kInputDim>();
+  const BebopLimits& l = mpc.params().limits;
+  const double bound[kInputDim] = {l.max_tilt_rad, l.max_tilt_rad, l.max_vz_cmd_mps,
+                                   l.max_yaw_rate_rad_s};
+  double excess = -INFINITY;
+  for (int i = 0; i < kInputDim; ++i) excess = std::fmax(excess, std::fabs(u[i]) - bound[i]);
+  return excess;
+}
+
 double distance_to_ellipsoid_surface(const Vec3& p, const Vec3& centre, const Vec3& semi_axes,
                                      double yaw) {
   const double c = std::cos(yaw), s = std::sin(yaw);

@@ -39,6 +39,20 @@ inline bool command_within_bounds(const InputVector& u, const BebopLimits& l) {
          std::fabs(u[kPsiRateCmd]) <= l.max_yaw_rate_rad_s;
 }
 
+// The first input of the MPC's next linearisation: its last plan shifted by the plan's age,
+// hover without a plan (CcMpc::prepare, docs/design.md "Warm start"). Call before step().
+InputVector next_linearization_u0(const plan::CcMpc& mpc);
+
+// How far the last step's first QP input, before the MPC's output clamp, lies outside the
+// input bounds (the worst component; <= 0 inside): lin_u0 (next_linearization_u0 before the
+// step) + dU0. The clamp bounds every command by construction; this shows a QP or a condensing
+// that breaks the bounds. -inf when it cannot be measured: a fallback step, or more than one SQP
+// iteration (the QP's dU is then about the previous iterate).
+double unclamped_input_excess(const plan::CcMpc& mpc, const InputVector& lin_u0);
+// Its bound in the tests: the QP solves to 1e-9 (QpSettings::primal_tolerance, bounds below 1);
+// 1e-6 leaves room for the condensing's round-off and is far below a real breach (0.01 rad).
+constexpr double kInputBoundTolerance = 1e-6;
+
 // Hover at p with yaw psi.
 inline MavState hover_state(const Vec3& p, double psi = 0.0, double t = 0.0) {
   MavState s;

@@ -21,10 +21,6 @@ Goal goal_ahead() {
   g.p_w = Vec3(8.0, 0.0, 1.5);
   return g;
 }
-// The QP solves to 1e-9 (QpSettings::primal_tolerance, relative to bounds below 1): 1e-6 leaves
-// room for that and the condensing's round-off, and is far below any real breach (0.01 rad).
-constexpr double kInputBoundTolerance = 1e-6;
-
 void require_clean(const test::ClosedLoopResult& r) {
   std::printf("[closed loop] min separation %.4f m at %.3f s, max FOV slack %.4f m, max obstacle "
               "slack %.4f, max QP iterations %d, fallbacks %d, final (%.3f %.3f %.3f)\n",
@@ -36,7 +32,7 @@ void require_clean(const test::ClosedLoopResult& r) {
                     << r.max_obstacle_slack << ", unclamped input excess "
                     << r.max_unclamped_input_excess);
   CHECK(std::isfinite(r.max_unclamped_input_excess));  // measured: one SQP iteration, steps solved
-  CHECK(r.max_unclamped_input_excess <= kInputBoundTolerance);
+  CHECK(r.max_unclamped_input_excess <= test::kInputBoundTolerance);
   CHECK(r.fallbacks == 0);
   CHECK(r.fov_violations_beyond_slack == 0);
 }
@@ -83,7 +79,7 @@ TEST_CASE("closed loop: gusts and velocity-estimate noise do not ratchet the spe
                  << r.relaxed_to_free_response << " steps relaxed to the free response, "
                  << "unclamped input excess " << r.max_unclamped_input_excess);
     CHECK(r.fallbacks == 0);
-    CHECK(r.max_unclamped_input_excess <= kInputBoundTolerance);
+    CHECK(r.max_unclamped_input_excess <= test::kInputBoundTolerance);
     CHECK(r.max_horizontal_speed_mps <= 1.5 * 1.06);
   }
 }

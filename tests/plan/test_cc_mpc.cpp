@@ -44,8 +44,9 @@ void fly(CcMpc& mpc, int steps, Check&& check) {
   for (int i = 0; i < steps; ++i) {
     s.t_s = i * p.dt_s;
     InputVector u;
+    const InputVector lin_u0 = test::next_linearization_u0(mpc);
     mpc.step(s, goal_ahead(), crossing_walker(p, s.t_s), &u);
-    check(i, mpc, u);
+    check(i, mpc, u, lin_u0);
     s.x = rk4_step(s.x, u, p.dt_s, 60, p.model);
   }
 }
@@ -54,7 +55,7 @@ void fly(CcMpc& mpc, int steps, Check&& check) {
 TEST_CASE("a nominal step reports its QP, slacks and margins", "[plan]") {
   auto mpc = std::make_unique<CcMpc>();
   REQUIRE(mpc->init_status() == Status::Ok);
-  fly(*mpc, 40, [](int, const CcMpc& m, const InputVector& u) {
+  fly(*mpc, 40, [](int, const CcMpc& m, const InputVector& u, const InputVector& lin_u0) {
     const MpcInfo& info = m.info();
     REQUIRE(info.status == Status::Ok);
     REQUIRE_FALSE(info.fallback);
@@ -63,11 +64,14 @@ TEST_CASE("a nominal step reports its QP, slacks and margins", "[plan]") {
     REQUIRE(info.qp_variables == 4 * 25 + 1 + 1);
     REQUIRE(info.qp_rows == 25 * (1 + 6 + 5));  // chance, 4 speed facets vz pz, FOV
     REQUIRE(info.max_braking_slack == 0.0);  // no braking rows by default
-    REQUIRE(info.max_obstacle_slack >= 0.0);
-    REQUIRE(info.fov_slack >= 0.0);
-    REQUIRE(std::isfinite(info.min_chance_margin));
+    // The walker crosses well ahead: no step needs a slack, and the plan stays strictly
+    // inside its chance and FOV constraints (margins of the nonlinear rows on the plan).
+    REQUIRE(info.max_obstacle_slack == 0.0);
+    REQUIRE(info.fov_slack == 0.0);
+    REQUIRE(info.min_chance_margin > 0.0);
+    REQUIRE(info.min_fov_margin > 0.0);
     REQUIRE(std::isfinite(info.objective));
-    REQUIRE(command_within_bounds(u, m.params().limits));
+    REQUIRE(test::unclamped_input_excess(m, lin_u0) <= test::kInputBoundTolerance);
     REQUIRE(u == m.plan().u[0]);
   });
 }
@@ -223,7 +227,7 @@ TEST_CASE("the MPC allocates nothing while it runs", "[plan]") {
 TEST_CASE("identical inputs give bit-identical commands and plans", "[plan]") {
   REQUIRE_DETERMINISTIC([](test::ByteRecorder& rec) {
     auto mpc = std::make_unique<CcMpc>();
-    fly(*mpc, 60, [&](int, const CcMpc& m, const InputVector& u) {
+    fly(*mpc, 60, [&](int, const CcMpc& m, const InputVector& u, const InputVector&) {
       rec.add(u);
       rec.add(m.info().objective);
       rec.add(m.info().qp_iterations);

@@ -458,7 +458,6 @@ TEST_CASE("a wall between start and goal: every planned ball stays out of it", "
     REQUIRE(info.status == Status::Ok);
     REQUIRE(info.num_static_boxes == 1);
     REQUIRE(info.qp_variables == 4 * 25 + 1 + (info.num_static_faces > 0 ? 1 : 0));  // FOV, static
-    REQUIRE(info.static_slack >= 0.0);
     worst_static_slack = std::fmax(worst_static_slack, info.static_slack);
     // One box: each stage's face is its separating plane, so the ball's distance to the wall is
     // at least r + margin plus the face margin on the plan (min_static_margin, which the

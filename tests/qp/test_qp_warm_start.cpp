@@ -61,8 +61,6 @@ TEST_CASE("warm start from the previous active set takes fewer iterations than a
   const SequenceResult r = run_sequence(1, 20);
   INFO("cold " << r.cold_iterations << " warm " << r.warm_iterations << " over " << r.steps
                << " steps; active " << r.min_active << ".." << r.max_active);
-  WARN("MPC-like sequence: cold " << r.cold_iterations << ", warm " << r.warm_iterations
-       << " iterations over " << r.steps << " steps; active " << r.min_active << ".." << r.max_active);
   REQUIRE(r.min_active >= 10);  // the optimum sits on many constraints
   REQUIRE(r.warm_iterations * 2 < r.cold_iterations);
 }

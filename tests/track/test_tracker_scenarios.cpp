@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include "track_sim.hpp"
 
@@ -99,19 +100,25 @@ CrossingResult run_crossing(std::uint64_t seed) {
 
 void check_crossings(int seeds, double required_fraction) {
   int kept = 0, swaps = 0, confirmed = 0, close = 0;  // close: passing closer than 0.6 m
+  std::ostringstream lost;  // the seeds whose identities were not kept
   for (int seed = 1; seed <= seeds; ++seed) {
     const CrossingResult r = run_crossing(static_cast<std::uint64_t>(seed));
     confirmed += r.both_confirmed_before ? 1 : 0;
     kept += r.kept ? 1 : 0;
     swaps += r.swapped ? 1 : 0;
     close += r.min_separation_m < 0.6 ? 1 : 0;
-    if (!r.kept) WARN("seed " << seed << ": identity not kept (swap " << r.swapped << ", closest "
-                      << r.min_separation_m << " m)");
+    if (!r.kept)
+      lost << " seed " << seed << " (swap " << r.swapped << ", closest " << r.min_separation_m
+           << " m)";
   }
-  WARN("crossings: " << seeds << " seeds, identities kept in " << kept << ", swaps " << swaps
-       << ", both confirmed before " << confirmed << ", passing closer than 0.6 m " << close);
+  INFO("crossings: " << seeds << " seeds, identities kept in " << kept << ", swaps " << swaps
+       << ", both confirmed before " << confirmed << ", passing closer than 0.6 m " << close
+       << "; not kept:" << lost.str());
   REQUIRE(confirmed == seeds);
   REQUIRE(kept >= required_fraction * seeds);
+  // Most pairs must pass within 0.6 m (about a person's width, 0.5 m, apart), where the two
+  // detections compete for the tracks, or the test proves little about identities.
+  REQUIRE(close >= seeds / 2);
 }
 
 struct ClutterResult {
@@ -224,7 +231,7 @@ TEST_CASE("tracker keeps identities when two people cross (100 seeds)", "[slow]"
 
 TEST_CASE("clutter is never confirmed and a real person is confirmed within 0.2 s (10 s)") {
   const ClutterResult r = run_clutter(10.0, 21);
-  WARN("clutter 10 s: clutter births " << r.clutter_births << ", confirmed " << r.clutter_confirmed
+  INFO("clutter 10 s: clutter births " << r.clutter_births << ", confirmed " << r.clutter_confirmed
        << ", stray track-frames " << r.stray_frames << ", people " << r.people
        << ", confirmed within 0.2 s " << r.people_confirmed_in_time << ", worst delay "
        << r.worst_confirm_delay_s << " s");
@@ -238,7 +245,7 @@ TEST_CASE("clutter is never confirmed and a real person is confirmed within 0.2 
 TEST_CASE("clutter over 60 s is never confirmed", "[slow]") {
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     const ClutterResult r = run_clutter(60.0, seed);
-    WARN("clutter 60 s seed " << seed << ": clutter births " << r.clutter_births << ", confirmed "
+    INFO("clutter 60 s seed " << seed << ": clutter births " << r.clutter_births << ", confirmed "
          << r.clutter_confirmed << ", stray track-frames " << r.stray_frames
          << ", people " << r.people << ", confirmed within 0.2 s " << r.people_confirmed_in_time
          << ", worst delay " << r.worst_confirm_delay_s << " s");

@@ -64,7 +64,6 @@ TEST_CASE("tracker estimates a walking person's velocity from noise-free detecti
   const RunStats s = walk_across(0.0, 0.0, 1, 1.0);
   INFO("velocity error after 1 s: " << s.velocity_error_at_1s);
   REQUIRE(s.track_ids_seen == 1);
-  REQUIRE(s.velocity_error_at_1s >= 0.0);
   REQUIRE(s.velocity_error_at_1s < 0.05);
   REQUIRE(s.position_rmse < 0.02);
 }
@@ -82,8 +81,11 @@ TEST_CASE("tracker accuracy with detection noise of the paper's size (sigma = 0.
   }
   const double p_rmse = std::sqrt(sum_p2 / n);
   const double v_rmse = std::sqrt(sum_v2 / n);
-  WARN("noisy walk (sigma 0.2 m, 20 seeds): position RMSE " << p_rmse << " m, velocity RMSE "
+  INFO("noisy walk (sigma 0.2 m, 20 seeds): position RMSE " << p_rmse << " m, velocity RMSE "
        << v_rmse << " m/s");
+  // The filter averages the detections: its position error stays below the 0.2 m of one. A
+  // velocity error under 0.3 m/s (under a third of the walk's 1 m/s) keeps the MPC's
+  // constant-velocity prediction within 0.45 m over its 1.5 s horizon (25 stages of 60 ms).
   REQUIRE(p_rmse < 0.15);
   REQUIRE(v_rmse < 0.3);
 }
@@ -580,7 +582,8 @@ TEST_CASE("a far standing person's noisy box centre does not become a velocity (
   old_noise.sigma_accel_z_mps2 = 0.2;
   const double v_default = velocity_rmse(TrackerParams{});
   const double v_old = velocity_rmse(old_noise);
-  WARN("standing person at 6 m, sigma 0.1 m: velocity RMSE " << v_default << " m/s (0.7/0.2: "
+  INFO("standing person at 6 m, sigma 0.1 m: velocity RMSE " << v_default << " m/s (0.7/0.2: "
        << v_old << " m/s)");
   CHECK(v_default < 0.30);
+  CHECK(v_default < v_old);  // the reason for the default: less wander than 0.7 / 0.2
 }

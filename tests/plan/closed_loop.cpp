@@ -7,6 +7,7 @@
 
 namespace dodge::test {
 
+
 ClosedLoopResult run_closed_loop(const plan::MpcParams& params, const StateVector& x0,
                                  const Goal& goal, const std::vector<Walker>& walkers,
                                  const ClosedLoopOptions& options) {
@@ -19,7 +20,6 @@ ClosedLoopResult run_closed_loop(const plan::MpcParams& params, const StateVecto
   world::Plant plant(pp, x0, options.seed);
   const int plant_steps_per_stage = static_cast<int>(std::lround(params.dt_s * pp.rate_hz));
   const int n_steps = static_cast<int>(options.duration_s / params.dt_s);
-  const BebopLimits& lim = params.limits;
   std::mt19937_64 estimate_rng(world::derive_seed(options.seed, 7));
   for (int i = 0; i < n_steps; ++i) {
     const double t = plant.time();
@@ -36,13 +36,15 @@ ClosedLoopResult run_closed_loop(const plan::MpcParams& params, const StateVecto
                                                      walkers[w].v, walkers[w].semi_axes,
                                                      walkers[w].yaw, params.num_stages,
                                                      params.dt_s));
+    const InputVector lin_u0 = next_linearization_u0(*mpc);
     InputVector u;
     mpc->step(state, goal, obstacles, &u);
     const plan::MpcInfo& info = mpc->info();
     ++out.steps;
     if (info.fallback) ++out.fallbacks;
     if (info.relaxed_to_free_response) ++out.relaxed_to_free_response;
-    if (!command_within_bounds(u, lim)) ++out.commands_out_of_bounds;
+    out.max_unclamped_input_excess =
+        std::fmax(out.max_unclamped_input_excess, unclamped_input_excess(*mpc, lin_u0));
     if (!info.fallback) {
       if (params.fov.enabled && info.min_fov_margin < -info.fov_slack - 1e-3)
         ++out.fov_violations_beyond_slack;

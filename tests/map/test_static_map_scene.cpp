@@ -146,3 +146,27 @@ TEST_CASE("static map scene: a door under a lintel is cleared below the lintel o
   CHECK((door->slabs & lintel) != 0);                               // the lintel's: kept
   CHECK(rig.map->info().num_cleared == 0);
 }
+
+TEST_CASE("static map scene: a wall seen from close by goes on above and below the view") {
+  // 1 m from a wall 3 m high the camera at 1.2 m sees it from ~0.65 to ~1.75 m only: the wall
+  // leaves the image at its top and bottom rows, so its cells take every slab up to the last
+  // and down to the first (a wall that looked 1.1 m high could be climbed over).
+  MapRig rig;
+  sim::Scene scene;
+  scene.add_plane(Vec3::Zero(), Vec3::UnitZ());
+  scene.add_box(Vec3(1.1, 0.0, 1.5), Vec3(0.2, 6.0, 3.0));
+  for (int f = 0; f < 3; ++f) REQUIRE(rig.frame(scene, rig_pose(f / 30.0)) != Status::InvalidInput);
+  const StaticMap& map = *rig.map;
+  const std::uint16_t all = map.slab_mask(0.0, kStaticMapSlabs * map.params().slab_height_m);
+  int reported = 0;
+  for (int i = 0; i < map.slot_count(); ++i) {
+    const StaticCell& c = map.slot(i);
+    if (!map.reported(c)) continue;
+    ++reported;
+    INFO("cell " << c.ix << ", " << c.iy << " slabs " << c.slabs);
+    CHECK(c.slabs == all);
+    CHECK(c.z_min_m == Approx(0.0).margin(1e-12));
+    CHECK(c.z_max_m == Approx(kStaticMapSlabs * map.params().slab_height_m).epsilon(1e-12));
+  }
+  CHECK(reported >= 10);
+}

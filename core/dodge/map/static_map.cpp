@@ -9,6 +9,8 @@
 namespace dodge {
 
 namespace {
+// Rows at the image's top and bottom: a surface with pixels there leaves the view.
+constexpr int kImageEdgeRows = 3;
 
 // A later point of the same frame widens that frame's extent [*frame_lo, *frame_hi] to
 // [lo, hi]; the running means move by the widening times the frame's weight.
@@ -385,7 +387,10 @@ void StaticMap::insert_structures(const CameraIntrinsics& k, int image_height,
           // height for all of them the wall's points would smear toward and away from the MAV).
           double weight = 0.0, weighted_depth = 0.0, z_b_sum = 0.0;
           int slab_pixels[kStaticMapSlabs] = {};
+          int top_pixels = 0, bottom_pixels = 0;
           for (int bb = first; bb <= end; ++bb) {
+            top_pixels += bin_top_pixels_[bb];
+            bottom_pixels += bin_bottom_pixels_[bb];
             const double n = bin_pixels_[bb];
             weight += n;
             weighted_depth += n * bins.center_m(bb);
@@ -394,7 +399,10 @@ void StaticMap::insert_structures(const CameraIntrinsics& k, int image_height,
           }
           const double depth_m = weight > 0.0 ? weighted_depth / weight : bins.center_m(first);
           const double z_b = weight > 0.0 ? z_b_sum / weight : d.p_b.z();
-          insert_structure_point(k, pose, r_wb, u_centre, depth_m, z_b, z_lo, z_hi, slab_pixels);
+          const bool past_top = top_pixels >= params_.min_slab_pixels;
+          const bool past_bottom = bottom_pixels >= params_.min_slab_pixels;
+          insert_structure_point(k, pose, r_wb, u_centre, depth_m, z_b, z_lo, z_hi, slab_pixels,
+                                 past_top, past_bottom);
         }
         b = last;
       }
@@ -405,7 +413,8 @@ void StaticMap::insert_structures(const CameraIntrinsics& k, int image_height,
 void StaticMap::insert_structure_point(const CameraIntrinsics& k, const PoseEstimate& pose,
                                        const Mat3& r_wb, double u_centre, double depth_m,
                                        double z_b, double z_lo, double z_hi,
-                                       const int* slab_pixels) {
+                                       const int* slab_pixels, bool past_top,
+                                       bool past_bottom) {
   // y_B = -(u - cx) d / fx; z_B the pixels' mean height in B (it moves x, y through roll and
   // pitch).
   const Vec3 p_b(depth_m, -(u_centre - k.cx) * depth_m / k.fx, z_b);
@@ -421,6 +430,17 @@ void StaticMap::insert_structure_point(const CameraIntrinsics& k, const PoseEsti
       lo = std::min(lo, s);
       hi = std::max(hi, s);
     }
+  // A surface that leaves the image at its top (bottom) row goes on where the camera cannot
+  // see: up to the last slab (down to the first), or a wall seen from close by would look low
+  // enough to climb over.
+  if (hi >= 0 && past_top) {
+    for (int s = hi; s < kStaticMapSlabs; ++s) slabs = static_cast<std::uint16_t>(slabs | (1u << s));
+    hi = kStaticMapSlabs - 1;
+  }
+  if (hi >= 0 && past_bottom) {
+    for (int s = 0; s <= lo; ++s) slabs = static_cast<std::uint16_t>(slabs | (1u << s));
+    lo = 0;
+  }
   double cell_lo = z_lo, cell_hi = z_hi;
   if (slabs == 0) {
     slabs = slab_mask(z_lo, z_hi);
@@ -442,6 +462,8 @@ void StaticMap::column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
     for (int s = 0; s < kStaticMapSlabs; ++s) bin_slab_pixels_[b][s] = 0;
     bin_pixels_[b] = 0;
     bin_z_b_sum_m_[b] = 0.0;
+    bin_top_pixels_[b] = 0;
+    bin_bottom_pixels_[b] = 0;
   }
   // z_W of a pixel at row v and depth d: p_z + R_20 d + R_21 y_B + R_22 z_B with
   // z_B = -(v - cy) d / fy (eq. 3), y_B at the column's centre.
@@ -460,6 +482,8 @@ void StaticMap::column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
       if (n < 0xffff) ++n;
       ++bin_pixels_[b];
       bin_z_b_sum_m_[b] += z_b;
+      if (v < kImageEdgeRows) ++bin_top_pixels_[b];
+      if (v >= image_height - kImageEdgeRows) ++bin_bottom_pixels_[b];
     }
   }
 }

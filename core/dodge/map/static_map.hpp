@@ -31,7 +31,8 @@
 //     of adjacent POI bins no deeper than surface_run_m is one point at its count-weighted
 //     depth: a surface seen through the depth noise), its
 //     height slabs those with min_slab_pixels of that column's pixels in that bin (the
-//     detection's box when none has); every Confirmed (matched this frame) Static track's footprint
+//     detection's box when none has), and all slabs above (below) them when min_slab_pixels of
+//     those pixels lie in the image's top (bottom) rows: the surface goes on out of view; every Confirmed (matched this frame) Static track's footprint
 //     (its yawed box) rasterised by cell centre, z from its box. A cell seen again widens its
 //     z range (min / max), counts one hit per frame and takes the frame time.
 // Cells with min_hits hits, and hits in min_hit_fraction of the frames that had them in view,
@@ -162,10 +163,11 @@ class StaticMap {
                          const PoseEstimate& pose);
   void insert_static_tracks(const TrackList& tracks, const PoseEstimate& pose);
   // One structure point at depth_m in the column centred on u_centre; slab_pixels: its
-  // pixels per height slab.
+  // pixels per height slab; past_top / past_bottom: its surface leaves the image there.
   void insert_structure_point(const CameraIntrinsics& intrinsics, const PoseEstimate& pose,
                               const Mat3& r_wb, double u_centre, double depth_m, double z_b,
-                              double z_lo, double z_hi, const int* slab_pixels);
+                              double z_lo, double z_hi, const int* slab_pixels, bool past_top,
+                              bool past_bottom);
   // For U-map column col: per depth bin, the pixels in each height slab (at the bin's depth,
   // through the pose), their number and the sum of their heights in B.
   void column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
@@ -191,6 +193,8 @@ class StaticMap {
   std::uint16_t bin_slab_pixels_[kMaxDepthBins][kStaticMapSlabs]{};
   int bin_pixels_[kMaxDepthBins]{};
   double bin_z_b_sum_m_[kMaxDepthBins]{};
+  int bin_top_pixels_[kMaxDepthBins]{};     // of them in the image's top rows
+  int bin_bottom_pixels_[kMaxDepthBins]{};  // and in its bottom rows
 };
 
 }  // namespace dodge

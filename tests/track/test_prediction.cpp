@@ -202,6 +202,37 @@ TEST_CASE("select_relevant returns the K obstacles closest to the MAV over the h
             Status::Ok);
     REQUIRE(out.size() == 6);
   }
+  SECTION("dynamic first: the runner ranks before every settled person, who fill the rest") {
+    // Beside the person at (2.0, 1.5): by clearance alone that person comes first.
+    MavPath path;
+    path.push_back(Vec3(2.0, 1.0, 1.0));
+    PredictedObstacleList all;
+    REQUIRE(tracker.select_relevant(0.5, 25, 0.06, path, 8, all) == Status::Ok);
+    REQUIRE(all.size() == 6);
+    REQUIRE((all[0].p_w[0] - standing[4]).norm() < 0.1);
+    int runner = -1;
+    for (int i = 0; i < all.size(); ++i)
+      if ((all[i].p_w[0] - (runner0 + runner_v * 0.5)).norm() < 0.1) runner = i;
+    REQUIRE(runner > 0);
+    // One slot: the runner.
+    REQUIRE(tracker.select_relevant(0.5, 25, 0.06, path, 1, out, RelevantTracks::DynamicFirst) ==
+            Status::Ok);
+    REQUIRE(out.size() == 1);
+    REQUIRE(out[0].id == all[runner].id);
+    // Every slot: the runner, then the five standing people in their order of clearance.
+    REQUIRE(tracker.select_relevant(0.5, 25, 0.06, path, 8, out, RelevantTracks::DynamicFirst) ==
+            Status::Ok);
+    REQUIRE(out.size() == 6);
+    REQUIRE(out[0].id == all[runner].id);
+    for (int i = 1, j = 0; i < out.size(); ++i, ++j) {
+      if (j == runner) ++j;
+      REQUIRE(out[i].id == all[j].id);
+    }
+    // Not settled for a 1 s age: ranked by clearance alone, as with All.
+    REQUIRE(tracker.select_relevant(0.5, 25, 0.06, path, 8, out, RelevantTracks::DynamicFirst,
+                                    1.0) == Status::Ok);
+    for (int i = 0; i < out.size(); ++i) REQUIRE(out[i].id == all[i].id);
+  }
   SECTION("a planned path per stage changes the ranking") {
     MavPath path;  // the MAV flies toward (2.5, 1.0) and beyond: that person becomes relevant
     for (int k = 0; k <= 25; ++k) path.push_back(Vec3(0.1 * k, 0.04 * k, 1.0));

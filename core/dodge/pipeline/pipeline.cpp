@@ -131,7 +131,7 @@ Status Pipeline::on_control(double t_s, const MavState& state, const Goal& goal,
   // With the map on, settled static tracks reach the MPC as its boxes: the K slots go to the
   // movers (and to static tracks too young for the map).
   const RelevantTracks which =
-      params_.map.enabled ? RelevantTracks::DynamicOnly : RelevantTracks::All;
+      params_.map.enabled ? RelevantTracks::DynamicFirst : RelevantTracks::All;
   info_.select_status = tracker_.select_relevant(t_s, mp.num_stages, mp.dt_s, mav_path_,
                                                  params_.tracker.num_relevant, obstacles_, which,
                                                  params_.map.track_min_static_age_s);

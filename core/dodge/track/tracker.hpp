@@ -28,9 +28,12 @@
 
 namespace dodge {
 
-// Which confirmed tracks select_relevant ranks: all of them, or all but the settled static
-// ones (settled_static, track.hpp), when those reach the planner another way (the static map).
-enum class RelevantTracks : unsigned char { All = 0, DynamicOnly };
+// Which confirmed tracks select_relevant ranks: all of them; all but the settled static ones
+// (settled_static, track.hpp), when those reach the planner another way (the static map); or
+// the others first and the settled static ones only in the slots they leave (DynamicFirst: a
+// pillar keeps its chance row and potential, which hold the MAV farther from it than the map's
+// faces, while no walker needs the slot).
+enum class RelevantTracks : unsigned char { All = 0, DynamicOnly, DynamicFirst };
 
 struct TrackerInfo {
   double t_s = 0.0;           // frame time of the latest update
@@ -73,7 +76,8 @@ class Tracker {
   // (selection.hpp), closest first, ties by id. `mav`: one position or one per stage 0..N.
   // InvalidInput (out untouched) as predict(), or for k ∉ [1, kMaxMpcObstacles], an empty,
   // non-finite or wrongly sized path (size must be 1 or num_stages + 1). `which` leaves out
-  // the tracks settled_static(track, settled_static_age_s) when DynamicOnly.
+  // the tracks settled_static(track, settled_static_age_s) when DynamicOnly, ranks them after
+  // every other track when DynamicFirst.
   Status select_relevant(double t_s, int num_stages, double dt_s, const MavPath& mav, int k,
                          PredictedObstacleList& out,
                          RelevantTracks which = RelevantTracks::All,

@@ -131,28 +131,23 @@ TEST_CASE("beside a box within its heights the face is its vertical plane", "[un
   CHECK(static_face_margin(region.face[0], p_bar) ==
         Approx(0.6 - clearance - c * std::sqrt(2e-4)).epsilon(1e-14));
 
-  SECTION("above the heights grown by the clearance: the closest point's face") {
-    const Vec3 high(0.4, 0.0, 1.7);
-    CHECK_FALSE(box_side_point(low, high, clearance, &side));
-    const StaticFaces r = static_free_region(boxes, high, sigma, c, clearance, 3.0, 4);
+  // p: where the plan is; beside: what box_side_point says; normal: the one face's expected normal.
+  auto one_face = [&](const Vec3& p, bool beside, const Vec3& normal) {
+    CHECK(box_side_point(low, p, clearance, &side) == beside);
+    const StaticFaces r = static_free_region(boxes, p, sigma, c, clearance, 3.0, 4);
     REQUIRE(r.count == 1);
-    CHECK(r.face[0].normal_w.isApprox(Vec3(0.6, 0.0, -0.5).normalized(), 1e-15));
+    CHECK(r.face[0].normal_w.isApprox(normal, 1e-15));
+    CHECK(static_face_margin(r.face[0], p) > 0.0);
+  };
+  SECTION("above the heights grown by the clearance: the closest point's face") {
+    one_face(Vec3(0.4, 0.0, 1.7), false, Vec3(0.6, 0.0, -0.5).normalized());
   }
   SECTION("over the footprint: the top's face") {
-    const Vec3 over(1.1, 0.0, 1.5);
-    CHECK_FALSE(box_side_point(low, over, clearance, &side));
-    const StaticFaces r = static_free_region(boxes, over, sigma, c, clearance, 3.0, 4);
-    REQUIRE(r.count == 1);
-    CHECK(r.face[0].normal_w == Vec3(0, 0, -1));
+    one_face(Vec3(1.1, 0.0, 1.7), false, Vec3(0, 0, -1));
   }
   SECTION("nearer than the clearance beside it, above its top: the closest point's face") {
     // The vertical plane would cut p_bar off (0.3 m < 0.4 m) where the box is 0.5 m away.
-    const Vec3 near(0.7, 0.0, 1.6);
-    REQUIRE(box_side_point(low, near, clearance, &side));
-    const StaticFaces r = static_free_region(boxes, near, sigma, c, clearance, 3.0, 4);
-    REQUIRE(r.count == 1);
-    CHECK(r.face[0].normal_w.isApprox(Vec3(0.3, 0.0, -0.4).normalized(), 1e-15));
-    CHECK(static_face_margin(r.face[0], near) > 0.0);
+    one_face(Vec3(0.7, 0.0, 1.6), true, Vec3(0.3, 0.0, -0.4).normalized());
   }
 }
 

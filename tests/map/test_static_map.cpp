@@ -480,3 +480,27 @@ TEST_CASE("static map: a cell's occupied part is the mean of its frames' extents
   CHECK(edge->y_hi_m <= 0.25 + 0.01);
   CHECK(edge->y_hi_m >= 0.25 - 0.03);
 }
+
+TEST_CASE("static map: structure_around tells a wall's end from a pillar") {
+  MapRig rig;
+  sim::Scene scene;
+  scene.add_plane(Vec3::Zero(), Vec3::UnitZ());
+  add_wall(scene, 3.0, -2.0, 0.0);                               // a wall ending at y = 0, 3 m ahead
+  scene.add_box(Vec3(2.5, 1.5, 1.5), Vec3(0.4, 0.4, 3.0));       // a pillar, floor to ceiling
+  for (int f = 0; f < 3; ++f) REQUIRE(rig.frame(scene, rig_pose(f / 30.0)) != Status::InvalidInput);
+  const StaticMap& map = *rig.map;
+  // The pillar is a structure (taller than structure_min_height_m): its cells are structure.
+  const StaticCell* pillar = rig.cell_at(2.25, 1.5);  // its face at x = 2.3
+  REQUIRE(pillar != nullptr);
+  CHECK(pillar->from_structure);
+  // A track on the pillar (0.4 m): its structure cells (its face and the side the camera sees)
+  // lie inside its own footprint grown by the gap only.
+  CHECK_FALSE(map.structure_around(Vec3(2.5, 1.5, 0.9), 0.2 + 0.15, 0.2 + 0.5));
+  // A track on the wall's last 0.4 m: the wall goes on beside it.
+  CHECK(map.structure_around(Vec3(3.05, -0.2, 0.9), 0.2 + 0.15, 0.2 + 0.5));
+  // Nothing there at all.
+  CHECK_FALSE(map.structure_around(Vec3(1.0, 3.0, 0.9), 0.35, 0.7));
+  // Bad input: false.
+  CHECK_FALSE(map.structure_around(Vec3(NAN, 0.0, 0.0), 0.35, 0.7));
+  CHECK_FALSE(map.structure_around(Vec3(3.05, -0.2, 0.9), 0.7, 0.35));
+}

@@ -338,7 +338,28 @@ void StaticMap::observe(double x_w, double y_w, double z_lo_m, double z_hi_m,
     widen_frame_extent(y_lo, y_hi, &cell.frame_y_lo_m, &cell.frame_y_hi_m, cell.frame_weight,
                        &cell.y_lo_m, &cell.y_hi_m);
   }
+  if (!whole_square) cell.from_structure = true;
   cell.last_seen_t_s = t_s_;
+}
+
+bool StaticMap::structure_around(const Vec3& p_w, double inner_half_m, double outer_half_m) const {
+  if (!all_finite(p_w) || !(inner_half_m >= 0.0) || !(outer_half_m >= inner_half_m)) return false;
+  if (!(std::fabs(p_w.x()) <= kMaxStaticMapCoordinateM && std::fabs(p_w.y()) <= kMaxStaticMapCoordinateM))
+    return false;
+  const double s = params_.cell_size_m;
+  const double reach = std::fmin(outer_half_m, 0.5 * kMaxStructureScanCells * s);
+  const auto ix0 = static_cast<std::int32_t>(std::floor((p_w.x() - reach) / s));
+  const auto iy0 = static_cast<std::int32_t>(std::floor((p_w.y() - reach) / s));
+  const auto ix1 = static_cast<std::int32_t>(std::floor((p_w.x() + reach) / s));
+  const auto iy1 = static_cast<std::int32_t>(std::floor((p_w.y() + reach) / s));
+  for (std::int32_t iy = iy0; iy <= iy1; ++iy)
+    for (std::int32_t ix = ix0; ix <= ix1; ++ix) {
+      const StaticCell& c = cells_[slot_of(ix, iy)];
+      if (!(c.occupied && c.ix == ix && c.iy == iy && c.from_structure && reported(c))) continue;
+      const double dx = std::fabs((ix + 0.5) * s - p_w.x()), dy = std::fabs((iy + 0.5) * s - p_w.y());
+      if (std::fmax(dx, dy) > inner_half_m && std::fmax(dx, dy) <= outer_half_m) return true;
+    }
+  return false;
 }
 
 Status StaticMap::boxes_near(const Vec3& p_w, double radius_m, StaticBoxList* out) const {

@@ -61,6 +61,8 @@ namespace dodge {
 inline constexpr int kMaxStaticMapSlots = kMaxStaticMapSide * kMaxStaticMapSide;
 // Positions the map accepts (|x|, |y| of the pose): keys floor(x / cell) stay inside int32.
 inline constexpr double kMaxStaticMapCoordinateM = 1.0e5;
+// Cells per side structure_near looks at, at most.
+inline constexpr int kMaxStructureScanCells = 64;
 
 struct StaticCell {
   bool occupied = false;
@@ -79,6 +81,7 @@ struct StaticCell {
   long last_hit_frame = -1;     // the map's frame counter at that frame (one hit per frame)
   int hits = 0;                 // frames that saw it occupied
   int views = 0;                // later frames that had it in view (and did not see through it)
+  bool from_structure = false;  // a structure point fell in it (not only a track's footprint)
 };
 
 struct StaticMapInfo {
@@ -117,6 +120,14 @@ class StaticMap {
   // slot. CapacityExceeded when more than kMaxStaticBoxes qualify (the nearest kept);
   // InvalidInput (out untouched) for a non-finite p_w or radius_m <= 0.
   Status boxes_near(const Vec3& p_w, double radius_m, StaticBoxList* out) const;
+
+  // Whether a reported cell that a structure point fell in has its centre outside the square
+  // of half side inner_half_m around p_w and inside the one of outer_half_m (horizontally): a
+  // static track there is a piece of a wall the detector saw narrow (its end, cut by the
+  // image's edge), the wall going on beside it; a pillar tall enough to be a structure has its
+  // structure cells inside its own footprint only. False for a non-finite p_w or sizes not
+  // 0 <= inner <= outer. At most kMaxStructureScanCells cells per side are looked at.
+  bool structure_around(const Vec3& p_w, double inner_half_m, double outer_half_m) const;
 
   // Forgets every cell and the time; keeps the parameters.
   void reset();

@@ -8,6 +8,14 @@
 
 namespace dodge {
 
+namespace {
+// A settled static track with the map's structure cells in the ring from this far beyond its
+// footprint (past a pillar's own structure cells and the pose noise around them) ...
+constexpr double kWallPieceGapM = 0.15;
+// ... to this far is a piece of a wall that goes on beside it (structure_around).
+constexpr double kWallPieceReachM = 0.5;
+}  // namespace
+
 plan::FovParams fov_from_camera(const CameraIntrinsics& k, int width, int height,
                                 const plan::FovParams& base) {
   plan::FovParams fov = base;
@@ -128,14 +136,17 @@ Status Pipeline::on_control(double t_s, const MavState& state, const Goal& goal,
   } else {
     mav_path_.push_back(all_finite(state.x) ? Vec3(state.x.segment<3>(kPx)) : Vec3::Zero());
   }
-  // With the map on, settled static tracks reach the MPC as its boxes: the K slots go to the
-  // movers (and to static tracks too young for the map).
+  // With the map on, settled static tracks are in its boxes too: the K slots go to the movers
+  // first and the settled static tracks fill what is left (their chance rows and potential
+  // keep the MAV farther from a pillar a person may step out from than the map's faces), but
+  // a piece of a mapped wall is left to the map.
   const RelevantTracks which =
       params_.map.enabled ? RelevantTracks::DynamicFirst : RelevantTracks::All;
   info_.select_status = tracker_.select_relevant(t_s, mp.num_stages, mp.dt_s, mav_path_,
                                                  params_.tracker.num_relevant, obstacles_, which,
                                                  params_.map.track_min_static_age_s);
   if (info_.select_status != Status::Ok) obstacles_.clear();
+  if (params_.map.enabled) leave_wall_pieces_to_map();
   info_.num_obstacles = obstacles_.size();
   if (params_.map.enabled) {
     // Around where the MAV is now (its state, else where the ranking put it).
@@ -160,6 +171,22 @@ Status Pipeline::on_control(double t_s, const MavState& state, const Goal& goal,
   const Status s = mpc_.step(state, target, obstacles_, statics_, &command_);
   *command = command_;
   return info_.control_status = s;
+}
+
+void Pipeline::leave_wall_pieces_to_map() {
+  int kept = 0;
+  for (int i = 0; i < obstacles_.size(); ++i) {
+    const Track* track = nullptr;
+    for (const Track& t : tracker_.tracks())
+      if (t.id == obstacles_[i].id) track = &t;
+    const bool wall_piece =
+        track != nullptr && settled_static(*track, params_.map.track_min_static_age_s) &&
+        map_.structure_around(track->x.segment<3>(kTrackP),
+                              0.5 * track->x.segment<2>(kTrackS).maxCoeff() + kWallPieceGapM,
+                              0.5 * track->x.segment<2>(kTrackS).maxCoeff() + kWallPieceReachM);
+    if (!wall_piece) obstacles_[kept++] = obstacles_[i];
+  }
+  while (obstacles_.size() > kept) obstacles_.erase_at(obstacles_.size() - 1);
 }
 
 }  // namespace dodge

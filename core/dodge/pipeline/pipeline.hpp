@@ -9,8 +9,9 @@
 // on_depth: detections (UDepthDetector::detect) and tracks (Tracker::update) from one frame and
 // the camera pose it was taken at, then the static map (StaticMap::update: structure
 // footprints from the U-map and the static tracks) when params().map.enabled. on_control: the K most relevant tracks predicted over the
-// horizon from time t (Tracker::select_relevant, ranked against the last plan; only the
-// Dynamic ones when the map is enabled, the static ones being in it), the map's boxes within
+// horizon from time t (Tracker::select_relevant, ranked against the last plan; with the map
+// enabled the moving ones first, settled static ones only in the slots left and never a
+// piece of a mapped wall: StaticMap::structure_around), the map's boxes within
 // map.query_radius_m of the MAV (StaticMap::boxes_near), the MPC's waypoint toward the goal
 // round the mapped obstacles (RoutePlanner, when route.enabled), one MPC step avoiding both,
 // the command and the plan. No clocks, threads or allocation; identical calls give
@@ -118,6 +119,9 @@ class Pipeline {
   const plan::CcMpc& mpc() const { return mpc_; }
 
  private:
+  // Drops from obstacles_ the settled static tracks that are pieces of mapped walls.
+  void leave_wall_pieces_to_map();
+
   PipelineParams params_;
   Status init_status_ = Status::Ok;
   UDepthDetector detector_;

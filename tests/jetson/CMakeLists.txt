@@ -53,11 +53,21 @@ endif()
 if(TARGET dodge-onboard AND TARGET dodge-log-export AND TARGET dodge_port_host AND NOT CMAKE_CROSSCOMPILING)
   add_executable(make_test_sequence make_test_sequence.cpp)
   target_link_libraries(make_test_sequence PRIVATE dodge_port_host)
+  add_executable(check_commands_clear check_commands_clear.cpp)
+  target_link_libraries(check_commands_clear PRIVATE dodge_port_host dodge::core)
   add_test(NAME dodge_onboard_dry_run
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dry_run_test.sh $<TARGET_FILE_DIR:dodge-onboard>
                    ${CMAKE_CURRENT_BINARY_DIR}/dry_run)
   set_tests_properties(dodge_onboard_dry_run PROPERTIES LABELS unit TIMEOUT 120)
+  # The same with the static map on a partition sequence that dodge-sim renders in the test.
+  if(TARGET dodge-sim)
+    add_test(NAME dodge_onboard_dry_run_partition
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dry_run_partition_test.sh $<TARGET_FILE_DIR:dodge-onboard>
+                     $<TARGET_FILE:dodge-sim> ${PROJECT_SOURCE_DIR}/harness/scenarios
+                     ${CMAKE_CURRENT_BINARY_DIR}/dry_run_partition)
+    set_tests_properties(dodge_onboard_dry_run_partition PROPERTIES LABELS unit TIMEOUT 120)
+  endif()
   # The script finds every program in one directory.
-  set_target_properties(make_test_sequence dodge-onboard dodge-fake-bebop dodge-log-export
+  set_target_properties(make_test_sequence check_commands_clear dodge-onboard dodge-fake-bebop dodge-log-export
                         PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endif()

@@ -481,7 +481,7 @@ TEST_CASE("static map: a cell's occupied part is the mean of its frames' extents
   CHECK(edge->y_hi_m >= 0.25 - 0.03);
 }
 
-TEST_CASE("static map: structure_around tells a wall's end from a pillar") {
+TEST_CASE("static map: structure_cells_around tells a wall's end from a pillar") {
   MapRig rig;
   sim::Scene scene;
   scene.add_plane(Vec3::Zero(), Vec3::UnitZ());
@@ -495,12 +495,12 @@ TEST_CASE("static map: structure_around tells a wall's end from a pillar") {
   CHECK(pillar->from_structure);
   // A track on the pillar (0.4 m): its structure cells (its face and the side the camera sees)
   // lie inside its own footprint grown by the gap only.
-  CHECK_FALSE(map.structure_around(Vec3(2.5, 1.5, 0.9), 0.2 + 0.15, 0.2 + 0.5));
+  CHECK(map.structure_cells_around(Vec3(2.5, 1.5, 0.9), 0.2 + 0.15, 0.2 + 0.6) < 4);
   // A track on the wall's last 0.4 m: the wall goes on beside it.
-  CHECK(map.structure_around(Vec3(3.05, -0.2, 0.9), 0.2 + 0.15, 0.2 + 0.5));
+  CHECK(map.structure_cells_around(Vec3(3.05, -0.2, 0.9), 0.2 + 0.15, 0.2 + 0.6) >= 4);
   // Nothing there at all.
-  CHECK_FALSE(map.structure_around(Vec3(1.0, 3.0, 0.9), 0.35, 0.7));
-  // Bad input: false.
-  CHECK_FALSE(map.structure_around(Vec3(NAN, 0.0, 0.0), 0.35, 0.7));
-  CHECK_FALSE(map.structure_around(Vec3(3.05, -0.2, 0.9), 0.7, 0.35));
+  CHECK(map.structure_cells_around(Vec3(1.0, 3.0, 0.9), 0.35, 0.8) == 0);
+  // Bad input: none.
+  CHECK(map.structure_cells_around(Vec3(NAN, 0.0, 0.0), 0.35, 0.8) == 0);
+  CHECK(map.structure_cells_around(Vec3(3.05, -0.2, 0.9), 0.8, 0.35) == 0);
 }

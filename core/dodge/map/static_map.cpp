@@ -215,10 +215,11 @@ std::uint16_t StaticMap::slabs_seen_through(const StaticCell& cell, const DepthI
   int beyond_all = 0, nearer_all = 0;
   // A row's height at the cell: linear in the row between the cell's top and bottom.
   const double dz_dv = v_hi > v_lo ? (cell.z_min_m - cell.z_max_m) / (v_bottom - v_top) : 0.0;
+  // Heights within [z_min, z_max): the slabs slab_mask gave the cell's extent.
+  const double z_below_top = std::nextafter(cell.z_max_m, cell.z_min_m);
   for (int v = row_first; v <= row_last; ++v) {
-    // Within [z_min, z_max): the slabs slab_mask gave the cell's extent.
     const double z_m = cell.z_max_m + (v - v_top) * dz_dv;
-    const int slab = slab_of(std::fmax(cell.z_min_m, std::fmin(z_m, std::nextafter(cell.z_max_m, cell.z_min_m))));
+    const int slab = slab_of(std::fmax(cell.z_min_m, std::fmin(z_m, z_below_top)));
     const std::uint16_t* row = frame.data + static_cast<long>(v) * frame.stride;
     const std::uint8_t* row_bins = u_map.pixel_bins_row(v);
     for (int uu = u_first; uu <= u_last; ++uu) {
@@ -342,10 +343,12 @@ void StaticMap::observe(double x_w, double y_w, double z_lo_m, double z_hi_m,
   cell.last_seen_t_s = t_s_;
 }
 
-bool StaticMap::structure_around(const Vec3& p_w, double inner_half_m, double outer_half_m) const {
-  if (!all_finite(p_w) || !(inner_half_m >= 0.0) || !(outer_half_m >= inner_half_m)) return false;
+int StaticMap::structure_cells_around(const Vec3& p_w, double inner_half_m,
+                                      double outer_half_m) const {
+  if (!all_finite(p_w) || !(inner_half_m >= 0.0) || !(outer_half_m >= inner_half_m)) return 0;
   if (!(std::fabs(p_w.x()) <= kMaxStaticMapCoordinateM && std::fabs(p_w.y()) <= kMaxStaticMapCoordinateM))
-    return false;
+    return 0;
+  int count = 0;
   const double s = params_.cell_size_m;
   const double reach = std::fmin(outer_half_m, 0.5 * kMaxStructureScanCells * s);
   const auto ix0 = static_cast<std::int32_t>(std::floor((p_w.x() - reach) / s));
@@ -357,9 +360,9 @@ bool StaticMap::structure_around(const Vec3& p_w, double inner_half_m, double ou
       const StaticCell& c = cells_[slot_of(ix, iy)];
       if (!(c.occupied && c.ix == ix && c.iy == iy && c.from_structure && reported(c))) continue;
       const double dx = std::fabs((ix + 0.5) * s - p_w.x()), dy = std::fabs((iy + 0.5) * s - p_w.y());
-      if (std::fmax(dx, dy) > inner_half_m && std::fmax(dx, dy) <= outer_half_m) return true;
+      if (std::fmax(dx, dy) > inner_half_m && std::fmax(dx, dy) <= outer_half_m) ++count;
     }
-  return false;
+  return count;
 }
 
 Status StaticMap::boxes_near(const Vec3& p_w, double radius_m, StaticBoxList* out) const {

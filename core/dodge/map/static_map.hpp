@@ -121,13 +121,13 @@ class StaticMap {
   // InvalidInput (out untouched) for a non-finite p_w or radius_m <= 0.
   Status boxes_near(const Vec3& p_w, double radius_m, StaticBoxList* out) const;
 
-  // Whether a reported cell that a structure point fell in has its centre outside the square
-  // of half side inner_half_m around p_w and inside the one of outer_half_m (horizontally): a
-  // static track there is a piece of a wall the detector saw narrow (its end, cut by the
-  // image's edge), the wall going on beside it; a pillar tall enough to be a structure has its
-  // structure cells inside its own footprint only. False for a non-finite p_w or sizes not
-  // 0 <= inner <= outer. At most kMaxStructureScanCells cells per side are looked at.
-  bool structure_around(const Vec3& p_w, double inner_half_m, double outer_half_m) const;
+  // The reported cells that a structure point fell in with their centre outside the square of
+  // half side inner_half_m around p_w and inside the one of outer_half_m (horizontally): many
+  // beside a static track make it a piece of a wall the detector saw narrow (its end, cut by
+  // the image's edge), the wall going on beside it; a pillar tall enough to be a structure has
+  // its structure cells in its own footprint, a few beyond it. 0 for a non-finite p_w or sizes
+  // not 0 <= inner <= outer. At most kMaxStructureScanCells cells per side are looked at.
+  int structure_cells_around(const Vec3& p_w, double inner_half_m, double outer_half_m) const;
 
   // Forgets every cell and the time; keeps the parameters.
   void reset();

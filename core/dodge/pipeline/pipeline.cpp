@@ -9,11 +9,13 @@
 namespace dodge {
 
 namespace {
-// A settled static track with the map's structure cells in the ring from this far beyond its
-// footprint (past a pillar's own structure cells and the pose noise around them) ...
+// A settled static track with at least kWallPieceCells of the map's structure cells in the
+// ring from kWallPieceGapM beyond its footprint (past a pillar's own structure cells and the
+// pose noise around them) to kWallPieceReachM is a piece of a wall that goes on beside it
+// (structure_cells_around): a wall's 0.45 m in the ring holds 4 or more cells.
 constexpr double kWallPieceGapM = 0.15;
-// ... to this far is a piece of a wall that goes on beside it (structure_around).
-constexpr double kWallPieceReachM = 0.5;
+constexpr double kWallPieceReachM = 0.6;
+constexpr int kWallPieceCells = 4;
 }  // namespace
 
 plan::FovParams fov_from_camera(const CameraIntrinsics& k, int width, int height,
@@ -181,9 +183,10 @@ void Pipeline::leave_wall_pieces_to_map() {
       if (t.id == obstacles_[i].id) track = &t;
     const bool wall_piece =
         track != nullptr && settled_static(*track, params_.map.track_min_static_age_s) &&
-        map_.structure_around(track->x.segment<3>(kTrackP),
-                              0.5 * track->x.segment<2>(kTrackS).maxCoeff() + kWallPieceGapM,
-                              0.5 * track->x.segment<2>(kTrackS).maxCoeff() + kWallPieceReachM);
+        map_.structure_cells_around(track->x.segment<3>(kTrackP),
+                                    0.5 * track->x.segment<2>(kTrackS).maxCoeff() + kWallPieceGapM,
+                                    0.5 * track->x.segment<2>(kTrackS).maxCoeff() + kWallPieceReachM) >=
+            kWallPieceCells;
     if (!wall_piece) obstacles_[kept++] = obstacles_[i];
   }
   while (obstacles_.size() > kept) obstacles_.erase_at(obstacles_.size() - 1);

@@ -11,7 +11,7 @@
 // footprints from the U-map and the static tracks) when params().map.enabled. on_control: the K most relevant tracks predicted over the
 // horizon from time t (Tracker::select_relevant, ranked against the last plan; with the map
 // enabled the moving ones first, settled static ones only in the slots left and never a
-// piece of a mapped wall: StaticMap::structure_around), the map's boxes within
+// piece of a mapped wall: StaticMap::structure_cells_around), the map's boxes within
 // map.query_radius_m of the MAV (StaticMap::boxes_near), the MPC's waypoint toward the goal
 // round the mapped obstacles (RoutePlanner, when route.enabled), one MPC step avoiding both,
 // the command and the plan. No clocks, threads or allocation; identical calls give

@@ -8,8 +8,9 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties(docs.references PROPERTIES LABELS unit TIMEOUT 60)
 endif()
 
-# docs/parameters.md is generated from the parameter tables (core/dodge/**/*.def).
-if(TARGET dodge-params-doc)
+# docs/parameters.md is generated from the parameter tables (core/dodge/**/*.def). Checked in
+# the host builds: the tables are the same in a cross build, whose generator would need qemu.
+if(TARGET dodge-params-doc AND NOT CMAKE_CROSSCOMPILING)
   add_test(NAME docs.parameters_current
     COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:dodge-params-doc>
       -DCOMMITTED=${PROJECT_SOURCE_DIR}/docs/parameters.md

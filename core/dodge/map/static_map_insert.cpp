@@ -140,6 +140,7 @@ void StaticMap::column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
   const double u_centre = 0.5 * (u_first + u_last);
   for (int v = 0; v < image_height; ++v) {
     const std::uint8_t* row = u_map.pixel_bins_row(v);
+    const bool top_row = v < kImageEdgeRows, bottom_row = v >= image_height - kImageEdgeRows;
     for (int u = u_first; u <= u_last; ++u) {
       const int b = row[u];
       if (b >= n_bins) continue;
@@ -150,8 +151,8 @@ void StaticMap::column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
       if (n < 0xffff) ++n;
       ++bin_pixels_[b];
       bin_z_b_sum_m_[b] += z_b;
-      if (v < kImageEdgeRows) ++bin_top_pixels_[b];
-      if (v >= image_height - kImageEdgeRows) ++bin_bottom_pixels_[b];
+      if (top_row) ++bin_top_pixels_[b];
+      if (bottom_row) ++bin_bottom_pixels_[b];
     }
   }
 }

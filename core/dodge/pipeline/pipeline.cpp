@@ -181,15 +181,16 @@ void Pipeline::leave_wall_pieces_to_map() {
     const Track* track = nullptr;
     for (const Track& t : tracker_.tracks())
       if (t.id == obstacles_[i].id) track = &t;
-    const bool wall_piece =
-        track != nullptr && settled_static(*track, params_.map.track_min_static_age_s) &&
-        map_.structure_cells_around(track->x.segment<3>(kTrackP),
-                                    0.5 * track->x.segment<2>(kTrackS).maxCoeff() + kWallPieceGapM,
-                                    0.5 * track->x.segment<2>(kTrackS).maxCoeff() + kWallPieceReachM) >=
-            kWallPieceCells;
+    bool wall_piece = false;
+    if (track != nullptr && settled_static(*track, params_.map.track_min_static_age_s)) {
+      const double half_m = 0.5 * track->x.segment<2>(kTrackS).maxCoeff();
+      wall_piece = map_.structure_cells_around(track->x.segment<3>(kTrackP),
+                                               half_m + kWallPieceGapM,
+                                               half_m + kWallPieceReachM) >= kWallPieceCells;
+    }
     if (!wall_piece) obstacles_[kept++] = obstacles_[i];
   }
-  while (obstacles_.size() > kept) obstacles_.erase_at(obstacles_.size() - 1);
+  obstacles_.resize(kept);
 }
 
 }  // namespace dodge

@@ -259,8 +259,8 @@ TEST_CASE("the parameters file round-trips and names its mistakes", "[params]") 
   p.detector.obstacle_height_threshold_m = 0.45;
   p.tracker.num_relevant = 3;
   p.tracker.coast_sigma_accel_xy_mps2 = 0.7;
-  p.tracker.max_coast_near_s = 3.5;
-  p.tracker.coast_near_range_m = 1.5;
+  p.tracker.max_coast_s = 3.5;
+  p.tracker.cut_box_shift_min_depth_m = 1.5;
   p.tracker.far_cut_vertical_sigma_m = 0.45;
   p.tracker.side_cut_inner_edge = true;
   p.map.enabled = false;
@@ -286,8 +286,8 @@ TEST_CASE("the parameters file round-trips and names its mistakes", "[params]") 
   CHECK(q.detector.obstacle_height_threshold_m == 0.45);
   CHECK(q.tracker.num_relevant == 3);
   CHECK(q.tracker.coast_sigma_accel_xy_mps2 == 0.7);
-  CHECK(q.tracker.max_coast_near_s == 3.5);
-  CHECK(q.tracker.coast_near_range_m == 1.5);
+  CHECK(q.tracker.max_coast_s == 3.5);
+  CHECK(q.tracker.cut_box_shift_min_depth_m == 1.5);
   CHECK(q.tracker.far_cut_vertical_sigma_m == 0.45);
   CHECK(q.tracker.side_cut_inner_edge);
   CHECK_FALSE(q.map.enabled);
@@ -324,6 +324,11 @@ TEST_CASE("the parameters file round-trips and names its mistakes", "[params]") 
   };
   CHECK_THAT(error_of("detector: {near_mm: 0.3}\n"), Catch::Contains("bad.yaml:1: detector.near_mm: unknown key"));
   CHECK_THAT(error_of("mpc:\n  weights:\n    goal: 1\n"), Catch::Contains(":3: mpc.weights.goal: unknown key"));
+  // The experiments removed in issue 22 (docs/tuning.md) are unknown keys now.
+  for (const char* removed : {"far_cut_range_sigma_m", "cut_box_nominal_width_m", "cut_box_shift_centre",
+                              "max_coast_near_s", "coast_near_range_m"})
+    CHECK_THAT(error_of(std::string("tracker:\n  ") + removed + ": 0\n"),
+               Catch::Contains(std::string("bad.yaml:2: tracker.") + removed + ": unknown key"));
   CHECK_THAT(error_of("tracker: {confirm_hits: many}\n"), Catch::Contains("tracker.confirm_hits: expected a number"));
   CHECK_THAT(error_of("tracker: {prediction_covariance: magic}\n"),
              Catch::Contains("expected one of paper_eq8, exact_kalman, got 'magic'"));

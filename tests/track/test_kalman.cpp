@@ -164,31 +164,6 @@ TEST_CASE("a box cut by the far range limit gets far_cut_vertical_sigma_m on its
   }
 }
 
-TEST_CASE("a box cut by the far range limit gets far_cut_range_sigma_m along its line of sight "
-          "only") {
-  TrackerParams params;
-  params.far_cut_range_sigma_m = 0.3;
-  params.far_cut_vertical_sigma_m = 0.0;  // its own test above
-  Detection d = detection_at(Vec3(3, 4, 1), Vec3(0.4, 0.5, 1.7), 0.2, 0.05);
-  d.yaw_w = std::atan2(4.0, 3.0);  // line of sight along (0.6, 0.8)
-  const MeasurementCovariance whole = measurement_covariance_of(d, params);
-  d.cut.range_far = true;
-  const MeasurementCovariance far = measurement_covariance_of(d, params);
-  const Vec3 along(0.6, 0.8, 0.0), across(-0.8, 0.6, 0.0);
-  const Mat3 extra = far.block<3, 3>(0, 0) - whole.block<3, 3>(0, 0);
-  CHECK(along.dot(extra * along) == Approx(0.09));
-  CHECK(across.dot(extra * across) == Approx(0.0).margin(1e-12));
-  CHECK(extra.row(2).norm() == Approx(0.0).margin(1e-12));  // height untouched
-  SECTION("cut at both range limits: no own front, nothing added") {
-    d.cut.range_near = true;
-    CHECK(measurement_covariance_of(d, params).block<3, 3>(0, 0) == whole.block<3, 3>(0, 0));
-  }
-  SECTION("0 disables") {
-    params.far_cut_range_sigma_m = 0.0;
-    CHECK(measurement_covariance_of(d, params).block<3, 3>(0, 0) == whole.block<3, 3>(0, 0));
-  }
-}
-
 TEST_CASE("a side-cut box's lateral axis is left of its yaw, and zero for an uncut box") {
   Detection d = detection_at(Vec3(3, 1, 1), Vec3(0.4, 0.3, 1.7), 0.1, 0.05);
   d.yaw_w = M_PI / 6.0;

@@ -335,26 +335,6 @@ CutStats walk_in_from_left(const TrackerParams& params) {
 
 }  // namespace
 
-TEST_CASE("a person walking in from the image side: the cut box's centre is moved to its "
-          "inner edge + half a nominal width",
-          "[track]") {
-  TrackerParams params;
-  params.side_cut_inner_edge = false;    // its own test below
-  params.cut_box_nominal_width_m = 0.8;  // off by default (tracker_params.hpp)
-  const CutStats corrected = walk_in_from_left(params);
-  params.cut_box_nominal_width_m = 0.0;  // the raw visible centre
-  const CutStats raw = walk_in_from_left(params);
-  INFO("corrected: v RMSE " << corrected.velocity_rmse << " m/s, p RMSE "
-                            << corrected.position_rmse << " m over " << corrected.samples
-                            << " frames; raw: " << raw.velocity_rmse << " m/s, "
-                            << raw.position_rmse << " m");
-  REQUIRE(corrected.samples >= 20);
-  CHECK(corrected.velocity_rmse < 0.25);
-  CHECK(corrected.position_rmse < 0.1);
-  CHECK(raw.velocity_rmse > 2.0 * corrected.velocity_rmse);  // what the correction is for
-  CHECK(raw.position_rmse > 2.0 * corrected.position_rmse);
-}
-
 TEST_CASE("a person walking in from the image side: side_cut_inner_edge measures the cut box "
           "as its inner edge + half the track's width",
           "[track]") {
@@ -373,14 +353,8 @@ TEST_CASE("a person walking in from the image side: side_cut_inner_edge measures
   CHECK(inner_edge.position_rmse < 0.06);
 }
 
-TEST_CASE("side cut: which side, the shift along the camera's horizontal y, σ on that axis only",
-          "[track]") {
-  TrackerParams params;
-  params.cut_box_nominal_width_m = 0.8;
+TEST_CASE("side cut: which image side cuts the box, from the detector's BoxCut", "[track]") {
   Detection d;
-  d.size_w = Vec3(0.4, 0.3, 1.7);
-  d.sigma_p_w = Mat3::Identity() * 0.01;
-  d.sigma_s = Mat3::Identity() * 0.01;
   d.u_left = 0;  // the pixels do not matter: the detector's BoxCut does
   d.u_right = 100;
   CHECK(side_cut_of(d.cut) == 0);  // not flagged by the detector
@@ -394,53 +368,6 @@ TEST_CASE("side cut: which side, the shift along the camera's horizontal y, σ o
   d.cut.left = d.cut.right = false;
   d.cut.bottom = true;
   CHECK(side_cut_of(d.cut) == 0);  // cut at the top or bottom only
-  d.cut.bottom = false;
-  d.cut.left = true;
-
-  // Box straight ahead of a camera yawed 90° (line of sight W's +y, its left W's −x). Left
-  // cut → shift of ½(0.8 − 0.3) = 0.25 m along −x.
-  d.yaw_w = deg_to_rad(90.0);
-  MeasurementVector z = measurement_of(d);
-  MeasurementCovariance r = measurement_covariance_of(d, params);
-  const MeasurementVector z0 = z;
-  const MeasurementCovariance r0 = r;
-  correct_side_cut(d, params, z, r);
-  CHECK(z(0) == Approx(z0(0) - 0.25));
-  CHECK(z(1) == Approx(z0(1)).margin(1e-12));
-  CHECK(z(2) == z0(2));
-  CHECK(r(0, 0) == Approx(r0(0, 0) + 0.125 * 0.125));
-  CHECK(r(1, 1) == Approx(r0(1, 1)).margin(1e-12));
-  CHECK(r(2, 2) == r0(2, 2));
-  CHECK(r.block<3, 3>(3, 3) == r0.block<3, 3>(3, 3));
-  z = z0;
-  d.cut.left = false;
-  d.cut.right = true;
-  correct_side_cut(d, params, z, r);
-  CHECK(z(0) == Approx(z0(0) + 0.25));
-  SECTION("off axis, the shift is across the box's line of sight: its range is unchanged") {
-    d.yaw_w = deg_to_rad(90.0 + 40.0);  // at the image's left border
-    z = z0;
-    correct_side_cut(d, params, z, r);
-    const Vec3 los(std::cos(d.yaw_w), std::sin(d.yaw_w), 0.0);
-    CHECK(los.dot(z.head<3>() - z0.head<3>()) == Approx(0.0).margin(1e-12));
-    CHECK((z.head<3>() - z0.head<3>()).norm() == Approx(0.25));
-  }
-  SECTION("nearer than cut_box_shift_min_depth_m: not moved") {
-    params.cut_box_shift_min_depth_m = 2.0;
-    d.p_b = Vec3(1.5, 0.0, 0.0);
-    z = z0;
-    r = r0;
-    correct_side_cut(d, params, z, r);
-    CHECK(z == z0);
-    CHECK(r == r0);
-  }
-  // Visible part already as wide as the nominal width: nothing to move.
-  d.size_w(1) = 0.9;
-  z = z0;
-  r = r0;
-  correct_side_cut(d, params, z, r);
-  CHECK(z == z0);
-  CHECK(r == r0);
 }
 
 TEST_CASE("a person whose feet drop out of the image keeps its height and centre (cut extents "

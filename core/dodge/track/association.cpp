@@ -13,7 +13,6 @@ bool make_measurements(const DetectionList& detections, const TrackerParams& par
     const Detection& d = detections[j];
     out.z[j] = measurement_of(d);
     out.r[j] = measurement_covariance_of(d, params);
-    correct_side_cut(d, params, out.z[j], out.r[j]);
     out.usable[j] = !d.structure;
     out.inner_edge_axis[j] = side_cut_inner_edge_axis(d, params);
     out.visible_w[j] = d.size_w(1);

@@ -22,8 +22,8 @@ struct MeasurementSet {
   double visible_w[kMaxDetections] = {};
 };
 // False when some R is not positive definite (validated inputs always are).
-// Boxes cut by the left or right image border get the side-cut correction (kalman.hpp,
-// correct_side_cut).
+// A box cut by the left or right image border keeps its visible centre here; the inner-edge
+// axis (kalman.hpp, side_cut_inner_edge_axis) moves it per track.
 bool make_measurements(const DetectionList& detections, const TrackerParams& params,
                        MeasurementSet& out);
 

@@ -18,13 +18,6 @@ MeasurementCovariance measurement_covariance_of(const Detection& d, const Tracke
     const double extra = params.cut_box_size_sigma_m * params.cut_box_size_sigma_m;
     for (int i = 3; i < 6; ++i) r(i, i) += extra;
   }
-  if (d.cut.range_far && !d.cut.range_near && params.far_cut_range_sigma_m > 0.0) {
-    // The front of a box at the far limit wanders with the noise there (bound_cut_sizes):
-    // its range, along the horizontal line of sight (yaw_w), is a weak measurement.
-    const Vec3 n(std::cos(d.yaw_w), std::sin(d.yaw_w), 0.0);
-    const double s = params.far_cut_range_sigma_m;
-    r.block<3, 3>(0, 0) += (s * s) * (n * n.transpose());
-  }
   if (d.cut.range_far && !d.cut.range_near && params.far_cut_vertical_sigma_m > 0.0) {
     // The visible cap's middle moves with the tilt of the depth plane that cuts it.
     r(2, 2) += params.far_cut_vertical_sigma_m * params.far_cut_vertical_sigma_m;
@@ -33,25 +26,6 @@ MeasurementCovariance measurement_covariance_of(const Detection& d, const Tracke
 }
 
 int side_cut_of(const BoxCut& cut) { return cut.left == cut.right ? 0 : (cut.left ? 1 : -1); }
-
-void correct_side_cut(const Detection& d, const TrackerParams& params, MeasurementVector& z,
-                      MeasurementCovariance& r) {
-  const int side = side_cut_of(d.cut);
-  if (side == 0) return;
-  // Near the camera the visible part is the person's near surface, not a slice of nominal
-  // width, and the shift would move an obstacle the MAV is passing away from it.
-  if (d.p_b.x() < params.cut_box_shift_min_depth_m) return;
-  const double delta = 0.5 * std::fmax(0.0, params.cut_box_nominal_width_m - d.size_w(1));
-  if (!(delta > 0.0)) return;
-  // The box's own lateral axis, left of its line of sight (yaw_w): eq. 2 measures the width
-  // across that line, and the hidden part lies along it. Not the camera's y axis: at the image
-  // border (~43° off axis) that would also move the obstacle ~0.7 δ farther away.
-  const Vec3 n = static_cast<double>(side) * Vec3(-std::sin(d.yaw_w), std::cos(d.yaw_w), 0.0);
-  // Not moved (cut_box_shift_centre off): the visible centre is then off by up to δ, so its σ.
-  if (params.cut_box_shift_centre) z.head<3>() += delta * n;
-  const double sigma = params.cut_box_shift_centre ? 0.5 * delta : delta;
-  r.block<3, 3>(0, 0) += (sigma * sigma) * (n * n.transpose());
-}
 
 void bound_cut_sizes(const Detection& d, const TrackerParams& params, const TrackVector& x,
                      MeasurementVector& z) {

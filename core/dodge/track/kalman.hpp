@@ -14,8 +14,7 @@ namespace dodge {
 MeasurementVector measurement_of(const Detection& detection);
 // R = blockdiag(Σp_W, Σs); a box cut by the image border or the range limit (Detection::cut)
 // gets params.cut_box_size_sigma_m² added to its size variances, and one cut by the far range
-// limit params.far_cut_range_sigma_m² along its horizontal line of sight (yaw_w) and
-// params.far_cut_vertical_sigma_m² to its vertical position.
+// limit params.far_cut_vertical_sigma_m² to its vertical position.
 MeasurementCovariance measurement_covariance_of(const Detection& detection,
                                                 const TrackerParams& params);
 
@@ -23,13 +22,6 @@ MeasurementCovariance measurement_covariance_of(const Detection& detection,
 // towards the camera's +y), −1 its right, 0 neither or both (then no side is the obstacle's
 // own edge).
 int side_cut_of(const BoxCut& cut);
-// The side-cut correction of tracker_params.hpp (cut_box_nominal_width_m) applied to z and R:
-// with δ = ½ max(0, w_nominal − w_visible) and n = side · the box's horizontal lateral axis
-// (left of its line of sight yaw_w: the axis along which eq. 2 measures its width),
-// p ← p + δ n and Σp ← Σp + (δ/2)² n nᵀ, side = side_cut_of(detection.cut). Nothing changes
-// for side = 0 or a box nearer than cut_box_shift_min_depth_m.
-void correct_side_cut(const Detection& detection, const TrackerParams& params,
-                      MeasurementVector& z, MeasurementCovariance& r);
 
 // A cut box's extent along its cut axis is a lower bound, not a measurement: a person half in
 // view is not half as wide. Repeated at 60 Hz, even with cut_box_size_sigma_m the cut sizes

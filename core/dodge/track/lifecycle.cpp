@@ -71,17 +71,6 @@ bool lifecycle_expired(const Track& t, const TrackerParams& params) {
   return t.unmatched_in_fov_s > params.max_coast_in_fov_s;
 }
 
-bool lifecycle_expired(const Track& t, const TrackerParams& params, const Vec3& camera_p_w) {
-  if (t.status == TrackStatus::Tentative || !(params.max_coast_near_s > params.max_coast_s) ||
-      !(t.unmatched_s > params.max_coast_s))
-    return lifecycle_expired(t, params);
-  // Out of the view beside or below the MAV: it cannot be seen again from here (§III-B).
-  const double range = std::hypot(t.x(kTrackP + 0) - camera_p_w.x(), t.x(kTrackP + 1) - camera_p_w.y());
-  if (!(range < params.coast_near_range_m)) return true;
-  if (t.unmatched_s > params.max_coast_near_s) return true;
-  return t.unmatched_in_fov_s > params.max_coast_in_fov_s;
-}
-
 void update_motion_label(const TrackerParams& params, Track& t) {
   const double speed = std::hypot(t.x(kTrackV + 0), t.x(kTrackV + 1));
   if (t.motion == MotionLabel::Static && speed > params.dynamic_speed_on_mps)

@@ -20,9 +20,6 @@ void lifecycle_frame(bool matched, bool predicted_in_view, double t_s, double dt
 // True when the track is to be deleted: a tentative one that cannot be confirmed any more, a
 // confirmed one unmatched for longer than max_coast_s, or max_coast_in_fov_s in view.
 bool lifecycle_expired(const Track& track, const TrackerParams& params);
-// The same, with a confirmed track predicted within coast_near_range_m (horizontal) of the
-// camera at camera_p_w kept up to max_coast_near_s instead of max_coast_s (when that is longer).
-bool lifecycle_expired(const Track& track, const TrackerParams& params, const Vec3& camera_p_w);
 
 // Static/dynamic from the horizontal speed, with the on/off hysteresis band.
 void update_motion_label(const TrackerParams& params, Track& track);

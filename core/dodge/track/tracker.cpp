@@ -193,7 +193,7 @@ Status Tracker::update(const DetectionList& detections, const PoseEstimate& pose
 
   // Delete the expired tracks (erase keeps the others in id order).
   for (int i = tracks_.size() - 1; i >= 0; --i) {
-    if (lifecycle_expired(tracks_[i], params_, pose.p_w)) {
+    if (lifecycle_expired(tracks_[i], params_)) {
       tracks_.erase_at(i);
       ++info.num_deleted;
     }

@@ -59,6 +59,11 @@ add_library(dodge_onboard_config STATIC config/onboard_config.cpp)
 target_link_libraries(dodge_onboard_config PUBLIC dodge_onboard dodge_params)
 target_compile_options(dodge_onboard_config PRIVATE ${DODGE_JETSON_WARNINGS})
 
+# The onboard section's keys as Markdown, for port_jetson/README.md (tests/jetson checks it).
+add_executable(dodge-onboard-params-doc tools/dodge_onboard_params_doc.cpp)
+target_link_libraries(dodge-onboard-params-doc PRIVATE dodge_onboard_config)
+target_compile_options(dodge-onboard-params-doc PRIVATE ${DODGE_JETSON_WARNINGS})
+
 # The fake drone as a program, for bench dry runs.
 add_executable(dodge-fake-bebop tools/dodge_fake_bebop.cpp)
 target_link_libraries(dodge-fake-bebop PRIVATE dodge_fake_bebop)

@@ -4,6 +4,7 @@ include(cmake/yaml_cpp.cmake)
 add_library(dodge_params STATIC
   dodge/params/yaml_reader.cpp
   dodge/params/param_text.cpp
+  dodge/params/table_doc.cpp
 )
 # The parameters file covers PipelineParams, which exists once core/dodge/pipeline has landed.
 if(EXISTS ${PROJECT_SOURCE_DIR}/core/dodge/pipeline/CMakeLists.txt)

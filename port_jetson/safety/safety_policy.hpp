@@ -13,15 +13,23 @@
 #include <cstdint>
 
 #include "bebop/piloting_command.hpp"
+#include "dodge/param/table.hpp"
 #include "dodge/types.hpp"
 
 namespace dodge::onboard {
 
+// The input ages that decide hover and land, declared in safety_thresholds.def.
 struct SafetyThresholds {
-  double hover_depth_age_s = 0.100;
-  double hover_pose_age_s = 0.200;
-  double land_input_age_s = 1.0;
+#include "dodge/param/fields.inc"
+#include "safety/safety_thresholds.def"
+#include "dodge/param/undef.inc"
 };
+
+template <class V, class P> param::IfParams<P, SafetyThresholds> visit_params(V& v, P& p) {
+#include "dodge/param/visit.inc"
+#include "safety/safety_thresholds.def"
+#include "dodge/param/undef.inc"
+}
 
 enum class FlightMode : std::uint8_t { Track, Fallback, Hover, Land };
 

@@ -21,6 +21,15 @@ dodge_add_catch_test(NAME test_onboard_inputs
 dodge_add_catch_test(NAME test_onboard_config
   SOURCES test_onboard_config.cpp
   LIBS dodge_onboard_config)
+# port_jetson/README.md's table of the onboard keys is generated from config/onboard_params.def.
+if(NOT CMAKE_CROSSCOMPILING)
+  add_test(NAME jetson.readme_onboard_keys_current
+    COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:dodge-onboard-params-doc>
+      -DREADME=${PROJECT_SOURCE_DIR}/port_jetson/README.md
+      -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/onboard_keys.md
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_readme_section.cmake)
+  set_tests_properties(jetson.readme_onboard_keys_current PROPERTIES LABELS unit TIMEOUT 60)
+endif()
 if(TARGET dodge_onboard_pipeline)
   dodge_add_catch_test(NAME test_pipeline_planner
     SOURCES test_pipeline_planner.cpp

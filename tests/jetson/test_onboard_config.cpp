@@ -3,7 +3,11 @@
 // still reject what is wrong in its own, naming the file.
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <sstream>
 #include <string>
+#include <type_traits>
+#include <vector>
 
 #include "config/onboard_config.hpp"
 #include "support/temp_dir.hpp"
@@ -133,4 +137,90 @@ TEST_CASE("the pilot's flight envelope sets the MPC's workspace", "[unit]") {
           "mpc.workspace is set too");
     CHECK(params.mpc.dt_s == 0.07);
   }
+}
+
+namespace {
+// Walks the onboard table (config/onboard_params.def) and makes, for every number row, the
+// values just outside its declared range: below a finite lower bound, above a finite upper one,
+// and .inf where the range is open at infinity (a finite parameter).
+class OutOfRange {
+ public:
+  struct Case {
+    std::string key, value;
+  };
+  std::vector<Case> cases;
+  int rows = 0;
+
+  template <class T>
+  void number(const char* key, const T&, const char*, dodge::param::Lower lo, dodge::param::Upper hi,
+              const char*) {
+    ++rows;
+    const double step = std::is_integral_v<T> ? 1.0 : 1e-3;
+    if (std::isfinite(lo.value)) add(key, lo.inclusive ? lo.value - step : lo.value);
+    if (std::isfinite(hi.value)) add(key, hi.inclusive ? hi.value + step : hi.value);
+    else cases.push_back({key, ".inf"});
+  }
+  template <class T>
+  void derived(const char*, const T&, const char*, dodge::param::Lower, dodge::param::Upper,
+               const char*, const char*) {}
+  void flag(const char*, bool, const char*) {}
+  void text(const char*, const std::string&, const char*) {}
+  template <class S> void flat_section(const char*, const S& s, const char*) { visit_params(*this, s); }
+
+ private:
+  void add(const char* key, double v) {
+    std::ostringstream text;
+    text << v;
+    cases.push_back({key, text.str()});
+  }
+};
+}  // namespace
+
+TEST_CASE("every onboard row's range is enforced, naming file, line and key in one line", "[unit]") {
+  OutOfRange walk;
+  visit_params(walk, static_cast<const OnboardConfig&>(OnboardConfig{}));
+  REQUIRE(walk.rows == 15);  // the table's number rows, the three safety thresholds among them
+  REQUIRE(walk.cases.size() >= static_cast<std::size_t>(walk.rows));
+  TempDir dir;
+  for (const OutOfRange::Case& c : walk.cases) {
+    const std::string text = "onboard:\n  " + c.key + ": " + c.value + "\n";
+    INFO(text);
+    OnboardConfig config;
+    config.pose_port = 1234;  // must survive a failed read
+    std::string error;
+    CHECK_FALSE(read_onboard_config(dir.write("r.yaml", text), config, error));
+    CHECK(error.find("r.yaml:2: onboard." + c.key + ": ") != std::string::npos);
+    CHECK(error.find('\n') == std::string::npos);
+    CHECK(config.pose_port == 1234);
+  }
+}
+
+TEST_CASE("onboard values at their bounds and text rows are read as given", "[unit]") {
+  TempDir dir;
+  const std::string path = dir.write("b.yaml",
+                                     "onboard:\n"
+                                     "  drone_address: 10.0.0.7\n"
+                                     "  log_path: ''\n"
+                                     "  pose_port: 65535\n"
+                                     "  d2c_port: 0\n"
+                                     "  camera_cpu: -1\n"
+                                     "  min_battery_percent: 100\n"
+                                     "  hover_depth_age_s: 0.05\n"
+                                     "  land_input_age_s: 2.5\n");
+  OnboardConfig config;
+  std::string error;
+  REQUIRE(read_onboard_config(path, config, error));
+  CHECK(config.drone_address == "10.0.0.7");
+  CHECK(config.log_path.empty());
+  CHECK(config.pose_port == 65535);  // not wrapped: 65536 is the range test's
+  CHECK(config.d2c_port == 0);
+  CHECK(config.camera_cpu == -1);
+  CHECK(config.min_battery_percent == 100);
+  CHECK(config.safety.hover_depth_age_s == 0.05);
+  CHECK(config.safety.land_input_age_s == 2.5);
+  CHECK(config.safety.hover_pose_age_s == dodge::onboard::SafetyThresholds{}.hover_pose_age_s);
+  const std::string inverted = dir.write("i.yaml", "onboard:\n  land_input_age_s: 0.15\n");
+  CHECK_FALSE(read_onboard_config(inverted, config, error));
+  CHECK(error.find("i.yaml:2: onboard.land_input_age_s: must be longer than the hover thresholds") !=
+        std::string::npos);
 }

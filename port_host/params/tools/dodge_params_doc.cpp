@@ -2,95 +2,13 @@
 // from the parameter tables themselves (core/dodge/param/table.hpp): key path, type, unit,
 // range, default and purpose. The ctest docs.parameters_current fails when the committed file
 // differs from this output.
-#include <cctype>
-#include <cmath>
-#include <type_traits>
 #include <iostream>
-#include <string>
 #include <vector>
 
-#include "dodge/params/param_text.hpp"
+#include "dodge/params/table_doc.hpp"
 #include "dodge/pipeline/pipeline.hpp"
 
 namespace {
-
-using dodge::Vec3;
-namespace param = dodge::param;
-namespace params = dodge::params;
-
-struct Row {
-  std::string key, type, unit, range, value, purpose;
-};
-struct Section {
-  std::string path, purpose;
-  std::vector<Row> rows;
-};
-
-// Table cells: a '|' in a purpose (|v|) would end the cell.
-std::string cell(const std::string& text) {
-  std::string out;
-  for (char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
-  return out;
-}
-
-const char* type_name(double) { return "number"; }
-const char* type_name(int) { return "integer"; }
-const char* type_name(const Vec3&) { return "[x, y, z]"; }
-
-// A value, and for angles the same in degrees (to 1e-6 deg).
-template <class T> std::string value_text(const T& x, const std::string& unit) {
-  std::string text = params::plain_value(x);
-  if constexpr (std::is_same_v<T, double>) {
-    if (unit.rfind("rad", 0) == 0 && x != 0.0)
-      text += " (" + params::plain_number(std::round(dodge::rad_to_deg(x) * 1e6) / 1e6) + " deg)";
-  }
-  return text;
-}
-
-class DocWriter {
- public:
-  DocWriter(std::vector<Section>& out, std::string path) : out_(out), path_(std::move(path)) {}
-
-  template <class T>
-  void number(const char* key, const T& x, const char* unit, param::Lower lo, param::Upper hi,
-              const char* purpose) {
-    add({key, type_name(x), unit, params::range_text(lo, hi), value_text(x, unit), purpose});
-  }
-  template <class T>
-  void derived(const char* key, const T& x, const char* unit, param::Lower lo, param::Upper hi,
-               const char* source, const char* purpose) {
-    add({std::string(key), type_name(x), unit, params::range_text(lo, hi),
-         value_text(x, unit), std::string("*derived*, not a key: set from ") + source + "; " + purpose});
-  }
-  void flag(const char* key, bool x, const char* purpose) {
-    add({key, "bool", "", "true, false", x ? "true" : "false", purpose});
-  }
-  template <class E, std::size_t N>
-  void choice(const char* key, E x, const param::EnumName<E> (&names)[N], const char* purpose) {
-    std::string allowed, value;
-    for (const auto& n : names) {
-      allowed += (allowed.empty() ? "" : ", ") + std::string(n.name);
-      if (n.value == x) value = n.name;
-    }
-    add({key, "choice", "", allowed, value, purpose});
-  }
-  template <class S> void section(const char* key, const S& s, const char* purpose) {
-    const std::string path = path_.empty() ? key : path_ + "." + key;
-    out_.push_back(Section{path, purpose, {}});
-    DocWriter sub(out_, path);
-    sub.index_ = out_.size() - 1;
-    visit_params(sub, s);
-  }
-
- private:
-  void add(Row row) {
-    row.key = path_ + "." + row.key;
-    out_[index_].rows.push_back(std::move(row));
-  }
-  std::vector<Section>& out_;
-  std::string path_;
-  std::size_t index_ = 0;
-};
 
 const char* const kPreamble = R"(# Parameters
 
@@ -120,22 +38,11 @@ read and silently replaced by the camera's, and the range was set three times.
 }  // namespace
 
 int main() {
-  std::vector<Section> sections;
-  sections.push_back(Section{"", "", {}});
-  DocWriter root(sections, "");
+  std::vector<dodge::params::DocSection> sections(1);
+  dodge::params::DocWriter root(sections, "");
   const dodge::PipelineParams defaults;
   visit_params(root, defaults);
   std::cout << kPreamble;
-  for (const Section& s : sections) {
-    if (s.rows.empty()) continue;
-    std::string purpose = s.purpose;
-    if (!purpose.empty()) purpose[0] = static_cast<char>(std::toupper(purpose[0]));
-    std::cout << "\n## " << s.path << "\n\n" << purpose << ".\n\n";
-    std::cout << "| key | type | unit | range | default | purpose |\n";
-    std::cout << "| --- | --- | --- | --- | --- | --- |\n";
-    for (const Row& r : s.rows)
-      std::cout << "| `" << r.key << "` | " << r.type << " | " << cell(r.unit) << " | "
-                << cell(r.range) << " | " << cell(r.value) << " | " << cell(r.purpose) << " |\n";
-  }
+  dodge::params::print_doc_sections(std::cout, sections, "##");
   return 0;
 }

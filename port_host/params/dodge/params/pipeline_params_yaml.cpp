@@ -5,65 +5,14 @@
 #include <sstream>
 
 #include "dodge/params/param_text.hpp"
+#include "dodge/params/table_reader.hpp"
 #include "dodge/params/yaml_reader.hpp"
 
 namespace dodge::params {
 namespace {
 
-// The visitors of the parameter tables (core/dodge/param/table.hpp): reading and writing walk
-// the same rows, so they can never disagree about names, and the reader checks each value
-// against its declared range where it stands in the file.
-class Reader {
- public:
-  explicit Reader(MapReader r) : r_(std::move(r)) {}
-  template <class T>
-  void number(const char* key, T& x, const char*, param::Lower lo, param::Upper hi, const char*) {
-    if (!r_.has(key)) return read_absent(key);
-    x = read(key, x, admits_infinity(lo, hi));
-    r_.require(param::in_range(x, lo, hi), key,
-               "expected a value in " + range_text(lo, hi) + ", got " + plain_value(x));
-  }
-  template <class T>
-  void derived(const char* key, T&, const char*, param::Lower, param::Upper, const char* source,
-               const char*) {
-    if (r_.has(key)) r_.fail(key, std::string("is set from ") + source + ": set it there");
-  }
-  void flag(const char* key, bool& x, const char*) { x = r_.boolean(key, x); }
-  template <class E, std::size_t N>
-  void choice(const char* key, E& x, const param::EnumName<E> (&names)[N], const char*) {
-    std::string current;
-    for (const auto& n : names)
-      if (n.value == x) current = n.name;
-    const std::string given = r_.text(key, current);
-    std::string allowed;
-    for (const auto& n : names) {
-      if (given == n.name) {
-        x = n.value;
-        return;
-      }
-      allowed += (allowed.empty() ? "" : ", ") + std::string(n.name);
-    }
-    r_.fail(key, "expected one of " + allowed + ", got '" + given + "'");
-  }
-  template <class S> void section(const char* key, S& s, const char*) {
-    Reader sub(r_.map_or_empty(key));
-    visit_params(sub, s);
-    sub.r_.finish();
-  }
-  MapReader& map() { return r_; }
-
- private:
-  void read_absent(const char* key) { r_.skip(key); }
-  double read(const char* key, double x, bool infinite_ok) {
-    return infinite_ok ? r_.extended_number(key, x) : r_.number(key, x);
-  }
-  int read(const char* key, int x, bool) { return r_.integer(key, x); }
-  Vec3 read(const char* key, const Vec3& x, bool infinite_ok) {
-    return infinite_ok ? r_.extended_vec3(key, x) : r_.vec3(key, x);
-  }
-  MapReader r_;
-};
-
+// The writer walks the same rows as the reader (table_reader.hpp), so the two can never
+// disagree about names.
 class Writer {
  public:
   Writer(std::ostream& out, int indent) : out_(out), pad_(static_cast<std::size_t>(indent), ' ') {}
@@ -110,7 +59,7 @@ void check(Status status, const MapReader& root, const char* section) {
 
 PipelineParams read_pipeline_params(const std::string& path,
                                     const std::vector<std::string>& other_sections) {
-  Reader root(MapReader(load_yaml_file(path), path, ""));
+  TableReader root(MapReader(load_yaml_file(path), path, ""));
   for (const std::string& key : other_sections) root.map().skip(key);
   PipelineParams p;
   visit_params(root, p);

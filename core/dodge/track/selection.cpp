@@ -15,10 +15,12 @@ double predicted_clearance(const PredictedObstacle& o, const MavPath& mav) {
   return best - extent;
 }
 
-void offer_ranked(const PredictedObstacle& o, double clearance, int k, PredictedObstacleList& list,
-                  double (&clearances)[kMaxMpcObstacles]) {
+void offer_ranked(const PredictedObstacle& o, const SelectionKey& key, int k,
+                  PredictedObstacleList& list, SelectionKey (&keys)[kMaxMpcObstacles]) {
   auto before = [&](int i) {  // does the offered obstacle rank before list[i]?
-    return clearance < clearances[i] || (clearance == clearances[i] && o.id < list[i].id);
+    if (key.rank_class != keys[i].rank_class) return key.rank_class < keys[i].rank_class;
+    return key.clearance < keys[i].clearance ||
+           (key.clearance == keys[i].clearance && o.id < list[i].id);
   };
   int pos = list.size();
   while (pos > 0 && before(pos - 1)) --pos;
@@ -26,10 +28,10 @@ void offer_ranked(const PredictedObstacle& o, double clearance, int k, Predicted
   if (list.size() < k) list.resize(list.size() + 1);
   for (int i = list.size() - 1; i > pos; --i) {
     list[i] = list[i - 1];
-    clearances[i] = clearances[i - 1];
+    keys[i] = keys[i - 1];
   }
   list[pos] = o;
-  clearances[pos] = clearance;
+  keys[pos] = key;
 }
 
 }  // namespace dodge

@@ -10,9 +10,17 @@ namespace dodge {
 // one per stage k = 0..N; with fewer, the last one is held.
 double predicted_clearance(const PredictedObstacle& obstacle, const MavPath& mav);
 
-// Keeps `list` the k best of all offered obstacles, sorted by ascending clearance, ties by
-// ascending id (deterministic). `clearances` runs parallel to `list`. 1 ≤ k ≤ capacity.
-void offer_ranked(const PredictedObstacle& obstacle, double clearance, int k,
-                  PredictedObstacleList& list, double (&clearances)[kMaxMpcObstacles]);
+// Where an offered obstacle ranks: by its class first (0 before 1; RelevantTracks::DynamicFirst
+// puts the settled static tracks in class 1, so they only take the slots the others leave),
+// then by ascending clearance, then by ascending id (deterministic).
+struct SelectionKey {
+  int rank_class = 0;
+  double clearance = 0.0;
+};
+
+// Keeps `list` the k best of all offered obstacles, sorted by SelectionKey. `keys` runs
+// parallel to `list`. 1 ≤ k ≤ capacity.
+void offer_ranked(const PredictedObstacle& obstacle, const SelectionKey& key, int k,
+                  PredictedObstacleList& list, SelectionKey (&keys)[kMaxMpcObstacles]);
 
 }  // namespace dodge

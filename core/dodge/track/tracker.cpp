@@ -18,9 +18,6 @@ namespace dodge {
 namespace {
 
 constexpr double kDetectionTimeTolerance_s = 1e-6;
-// Added to a settled static track's clearance for RelevantTracks::DynamicFirst: larger than any
-// clearance between a track and the MAV in a flight.
-constexpr double kSettledRankOffsetM = 1e9;
 
 bool valid_detection(const Detection& d) {
   if (!std::isfinite(d.t_s) || !std::isfinite(d.yaw_w)) return false;
@@ -272,7 +269,7 @@ Status Tracker::select_relevant(double t_s, int num_stages, double dt_s, const M
   for (const Vec3& p : mav)
     if (!all_finite(p)) return Status::InvalidInput;
   out.clear();
-  double clearances[kMaxMpcObstacles] = {};
+  SelectionKey keys[kMaxMpcObstacles] = {};
   PredictedObstacle candidate;
   for (const Track& track : tracks_) {
     if (!track.confirmed()) continue;
@@ -280,11 +277,10 @@ Status Tracker::select_relevant(double t_s, int num_stages, double dt_s, const M
     if (settled && which == RelevantTracks::DynamicOnly) continue;
     const Status status = predict_obstacle(track, t_s, num_stages, dt_s, params_, candidate);
     if (status != Status::Ok) return status;
-    // DynamicFirst: a settled track's key lies beyond every clearance a track can have, so it
-    // only takes a slot no other track wants, ranked among its kind by clearance.
-    const double clearance = predicted_clearance(candidate, mav);
-    offer_ranked(candidate, settled ? clearance + kSettledRankOffsetM : clearance, k, out,
-                 clearances);
+    // DynamicFirst: a settled track only takes a slot no other track wants, ranked among its
+    // kind by clearance.
+    const SelectionKey key{settled ? 1 : 0, predicted_clearance(candidate, mav)};
+    offer_ranked(candidate, key, k, out, keys);
   }
   return Status::Ok;
 }

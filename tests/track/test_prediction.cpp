@@ -233,6 +233,26 @@ TEST_CASE("select_relevant returns the K obstacles closest to the MAV over the h
                                     1.0) == Status::Ok);
     for (int i = 0; i < out.size(); ++i) REQUIRE(out[i].id == all[i].id);
   }
+  SECTION("an excluded track is not ranked: its slot goes to the next one") {
+    // K = 2 by clearance: the runner, then the person at 1.5 m; with that person excluded
+    // (as the pipeline leaves a wall piece to the map) the next closest takes the slot.
+    struct ExcludeNear final : TrackExclusion {
+      Vec3 p;
+      bool excludes(const Track& track) const override { return (track.p_w() - p).norm() < 0.3; }
+    } exclude_person;
+    exclude_person.p = standing[1];
+    MavPath path;
+    path.push_back(mav);
+    PredictedObstacleList three;
+    REQUIRE(tracker.select_relevant(0.5, 25, 0.06, path, 3, three) == Status::Ok);
+    REQUIRE(three.size() == 3);
+    REQUIRE(tracker.select_relevant(0.5, 25, 0.06, path, 2, out, RelevantTracks::DynamicFirst, 0.0,
+                                    &exclude_person) == Status::Ok);
+    REQUIRE(out.size() == 2);
+    REQUIRE(out[0].id == three[0].id);  // the runner
+    REQUIRE(out[1].id == three[2].id);  // the slot of three[1] (standing[1]) refilled
+    REQUIRE((three[1].p_w[0] - standing[1]).norm() < 0.1);
+  }
   SECTION("a planned path per stage changes the ranking") {
     MavPath path;  // the MAV flies toward (2.5, 1.0) and beyond: that person becomes relevant
     for (int k = 0; k <= 25; ++k) path.push_back(Vec3(0.1 * k, 0.04 * k, 1.0));

@@ -16,6 +16,24 @@ namespace {
 constexpr double kWallPieceGapM = 0.15;
 constexpr double kWallPieceReachM = 0.6;
 constexpr int kWallPieceCells = 4;
+
+// Keeps those wall pieces out of the ranking (the map's boxes and faces hold the MAV off the
+// wall), so their slots go to the next tracks.
+class WallPieceExclusion final : public TrackExclusion {
+ public:
+  WallPieceExclusion(const StaticMap& map, double settled_age_s)
+      : map_(map), settled_age_s_(settled_age_s) {}
+  bool excludes(const Track& track) const override {
+    if (!settled_static(track, settled_age_s_)) return false;
+    const double half_m = 0.5 * track.x.segment<2>(kTrackS).maxCoeff();
+    return map_.structure_cells_around(track.x.segment<3>(kTrackP), half_m + kWallPieceGapM,
+                                       half_m + kWallPieceReachM) >= kWallPieceCells;
+  }
+
+ private:
+  const StaticMap& map_;
+  double settled_age_s_;
+};
 }  // namespace
 
 plan::FovParams fov_from_camera(const CameraIntrinsics& k, int width, int height,
@@ -141,14 +159,14 @@ Status Pipeline::on_control(double t_s, const MavState& state, const Goal& goal,
   // With the map on, settled static tracks are in its boxes too: the K slots go to the movers
   // first and the settled static tracks fill what is left (their chance rows and potential
   // keep the MAV farther from a pillar a person may step out from than the map's faces), but
-  // a piece of a mapped wall is left to the map.
+  // a piece of a mapped wall is left to the map and its slot to the next track.
   const RelevantTracks which =
       params_.map.enabled ? RelevantTracks::DynamicFirst : RelevantTracks::All;
-  info_.select_status = tracker_.select_relevant(t_s, mp.num_stages, mp.dt_s, mav_path_,
-                                                 params_.tracker.num_relevant, obstacles_, which,
-                                                 params_.map.track_min_static_age_s);
+  const WallPieceExclusion wall_pieces(map_, params_.map.track_min_static_age_s);
+  info_.select_status = tracker_.select_relevant(
+      t_s, mp.num_stages, mp.dt_s, mav_path_, params_.tracker.num_relevant, obstacles_, which,
+      params_.map.track_min_static_age_s, params_.map.enabled ? &wall_pieces : nullptr);
   if (info_.select_status != Status::Ok) obstacles_.clear();
-  if (params_.map.enabled) leave_wall_pieces_to_map();
   info_.num_obstacles = obstacles_.size();
   if (params_.map.enabled) {
     // Around where the MAV is now (its state, else where the ranking put it).
@@ -173,24 +191,6 @@ Status Pipeline::on_control(double t_s, const MavState& state, const Goal& goal,
   const Status s = mpc_.step(state, target, obstacles_, statics_, &command_);
   *command = command_;
   return info_.control_status = s;
-}
-
-void Pipeline::leave_wall_pieces_to_map() {
-  int kept = 0;
-  for (int i = 0; i < obstacles_.size(); ++i) {
-    const Track* track = nullptr;
-    for (const Track& t : tracker_.tracks())
-      if (t.id == obstacles_[i].id) track = &t;
-    bool wall_piece = false;
-    if (track != nullptr && settled_static(*track, params_.map.track_min_static_age_s)) {
-      const double half_m = 0.5 * track->x.segment<2>(kTrackS).maxCoeff();
-      wall_piece = map_.structure_cells_around(track->x.segment<3>(kTrackP),
-                                               half_m + kWallPieceGapM,
-                                               half_m + kWallPieceReachM) >= kWallPieceCells;
-    }
-    if (!wall_piece) obstacles_[kept++] = obstacles_[i];
-  }
-  obstacles_.resize(kept);
 }
 
 }  // namespace dodge

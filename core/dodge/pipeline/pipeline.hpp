@@ -6,17 +6,17 @@
 //   pipeline.on_depth(frame, pose);                   // every depth frame (60 Hz)
 //   pipeline.on_control(t, state, goal, &command);    // every MPC step (60 ms)
 //
-// on_depth: detections (UDepthDetector::detect) and tracks (Tracker::update) from one frame and
-// the camera pose it was taken at, then the static map (StaticMap::update: structure
-// footprints from the U-map and the static tracks) when params().map.enabled. on_control: the K most relevant tracks predicted over the
-// horizon from time t (Tracker::select_relevant, ranked against the last plan; with the map
-// enabled the moving ones first, settled static ones only in the slots left and never a
-// piece of a mapped wall: StaticMap::structure_cells_around), the map's boxes within
-// map.query_radius_m of the MAV (StaticMap::boxes_near), the MPC's waypoint toward the goal
-// round the mapped obstacles (RoutePlanner, when route.enabled), one MPC step avoiding both,
-// the command and the plan. No clocks, threads or allocation; identical calls give
-// bit-identical results. The command is always finite and within the input bounds, whatever
-// the status.
+// on_depth: detections (UDepthDetector::detect) and tracks (Tracker::update) from one frame and the
+// camera pose it was taken at, then the static map (StaticMap::update: structure footprints from
+// the U-map and the static tracks) when params().map.enabled. on_control: the K most relevant
+// tracks predicted over the horizon from time t (Tracker::select_relevant, ranked against the last
+// plan; with the map enabled the moving ones first, settled static ones only in the slots left and
+// never a piece of a mapped wall, whose slot goes to the next track:
+// StaticMap::structure_cells_around), the map's boxes within map.query_radius_m of the MAV
+// (StaticMap::boxes_near), the MPC's waypoint toward the goal round the mapped obstacles
+// (RoutePlanner, when route.enabled), one MPC step avoiding both, the command and the plan. No
+// clocks, threads or allocation; identical calls give bit-identical results. The command is always
+// finite and within the input bounds, whatever the status.
 #include "dodge/detect/detection.hpp"
 #include "dodge/detect/detector_params.hpp"
 #include "dodge/detect/u_depth_detector.hpp"
@@ -119,9 +119,6 @@ class Pipeline {
   const plan::CcMpc& mpc() const { return mpc_; }
 
  private:
-  // Drops from obstacles_ the settled static tracks that are pieces of mapped walls.
-  void leave_wall_pieces_to_map();
-
   PipelineParams params_;
   Status init_status_ = Status::Ok;
   UDepthDetector detector_;

@@ -262,7 +262,8 @@ Status Tracker::predict(double t_s, int num_stages, double dt_s, PredictedTrackL
 
 Status Tracker::select_relevant(double t_s, int num_stages, double dt_s, const MavPath& mav,
                                 int k, PredictedObstacleList& out,
-                                RelevantTracks which, double settled_static_age_s) const {
+                                RelevantTracks which, double settled_static_age_s,
+                                const TrackExclusion* exclude) const {
   if (validate_prediction(t_s, num_stages, dt_s) != Status::Ok) return Status::InvalidInput;
   if (k < 1 || k > kMaxMpcObstacles) return Status::InvalidInput;
   if (mav.size() != 1 && mav.size() != num_stages + 1) return Status::InvalidInput;
@@ -273,6 +274,7 @@ Status Tracker::select_relevant(double t_s, int num_stages, double dt_s, const M
   PredictedObstacle candidate;
   for (const Track& track : tracks_) {
     if (!track.confirmed()) continue;
+    if (exclude != nullptr && exclude->excludes(track)) continue;
     const bool settled = which != RelevantTracks::All && settled_static(track, settled_static_age_s);
     if (settled && which == RelevantTracks::DynamicOnly) continue;
     const Status status = predict_obstacle(track, t_s, num_stages, dt_s, params_, candidate);

@@ -35,6 +35,17 @@ namespace dodge {
 // faces, while no walker needs the slot).
 enum class RelevantTracks : unsigned char { All = 0, DynamicOnly, DynamicFirst };
 
+// A rule that keeps a confirmed track out of select_relevant's ranking altogether, so the slot
+// it would have taken goes to the next track (the pipeline leaves pieces of mapped walls to the
+// static map). Called once per confirmed track; must not change anything.
+class TrackExclusion {
+ public:
+  virtual bool excludes(const Track& track) const = 0;
+
+ protected:
+  ~TrackExclusion() = default;
+};
+
 struct TrackerInfo {
   double t_s = 0.0;           // frame time of the latest update
   double dt_s = 0.0;          // time since the previous frame (0 for the first)
@@ -77,11 +88,12 @@ class Tracker {
   // InvalidInput (out untouched) as predict(), or for k ∉ [1, kMaxMpcObstacles], an empty,
   // non-finite or wrongly sized path (size must be 1 or num_stages + 1). `which` leaves out
   // the tracks settled_static(track, settled_static_age_s) when DynamicOnly, ranks them after
-  // every other track when DynamicFirst.
+  // every other track when DynamicFirst. A track that `exclude` excludes is not ranked.
   Status select_relevant(double t_s, int num_stages, double dt_s, const MavPath& mav, int k,
                          PredictedObstacleList& out,
                          RelevantTracks which = RelevantTracks::All,
-                         double settled_static_age_s = 0.0) const;
+                         double settled_static_age_s = 0.0,
+                         const TrackExclusion* exclude = nullptr) const;
   // The same for a MAV held at mav_p_w and k = params().num_relevant.
   Status select_relevant(double t_s, int num_stages, double dt_s, const Vec3& mav_p_w,
                          PredictedObstacleList& out) const;

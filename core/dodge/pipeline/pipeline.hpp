@@ -2,7 +2,7 @@
 // Pipeline: the one object a port or the harness calls (docs/design.md "Data flow"). It owns the
 // U-depth detector, the tracker, the static map and the chance-constrained MPC.
 //
-//   Pipeline pipeline(params);                        // ~6 MB: static storage or the heap
+//   Pipeline pipeline(params);                        // ~8 MB: static storage or the heap
 //   pipeline.on_depth(frame, pose);                   // every depth frame (60 Hz)
 //   pipeline.on_control(t, state, goal, &command);    // every MPC step (60 ms)
 //

@@ -109,7 +109,7 @@ TEST_CASE("the half-space toward one box: analytic values", "[unit]") {
   }
 }
 
-TEST_CASE("beside a box within its heights the face is its vertical plane", "[unit]") {
+TEST_CASE("beside a box the face is its vertical plane, over or under it its horizontal one", "[unit]") {
   // A box 0.4 m high (a cell's few slabs) with p_bar 0.6 m beside it and 0.2 m above its top.
   const StaticBox low = make_box(Vec3(1.0, -1.0, 0.8), Vec3(1.2, 1.0, 1.2), 3);
   const Mat3 sigma = Mat3::Identity() * 1e-4;
@@ -117,7 +117,7 @@ TEST_CASE("beside a box within its heights the face is its vertical plane", "[un
   const double clearance = 0.4;
   const Vec3 p_bar(0.4, 0.0, 1.4);
   BoxClosestPoint side;
-  REQUIRE(box_side_point(low, p_bar, clearance, &side));
+  REQUIRE(box_side_point(low, p_bar, &side));
   CHECK(side.point_w.isApprox(Vec3(1.0, 0.0, 1.2), 1e-15));
   CHECK(side.outward_normal_w == Vec3(-1, 0, 0));
   CHECK(side.distance_m == Approx(0.6).epsilon(1e-15));
@@ -131,16 +131,36 @@ TEST_CASE("beside a box within its heights the face is its vertical plane", "[un
   CHECK(static_face_margin(region.face[0], p_bar) ==
         Approx(0.6 - clearance - c * std::sqrt(2e-4)).epsilon(1e-14));
 
+  // Its top is 0.2 m below p_bar, nearer than the clearance: the vertical plane wins.
+  BoxClosestPoint level;
+  REQUIRE(box_level_point(low, p_bar, &level));
+  CHECK(level.distance_m == Approx(0.2).epsilon(1e-12));
+  CHECK_FALSE(box_level_point(low, Vec3(0.4, 0.0, 1.0), &level));  // within its heights
+
   // p: where the plan is; beside: what box_side_point says; normal: the one face's expected normal.
   auto one_face = [&](const Vec3& p, bool beside, const Vec3& normal) {
-    CHECK(box_side_point(low, p, clearance, &side) == beside);
+    CHECK(box_side_point(low, p, &side) == beside);
     const StaticFaces r = static_free_region(boxes, p, sigma, c, clearance, 3.0, 4);
     REQUIRE(r.count == 1);
     CHECK(r.face[0].normal_w.isApprox(normal, 1e-15));
     CHECK(static_face_margin(r.face[0], p) > 0.0);
   };
-  SECTION("above the heights grown by the clearance: the closest point's face") {
-    one_face(Vec3(0.4, 0.0, 1.7), false, Vec3(0.6, 0.0, -0.5).normalized());
+  SECTION("above the heights grown by the clearance: of side and top, the side's larger margin") {
+    // Side: 0.6 - 0.4 - 0.027 = 0.17 m; top: 0.5 - 0.4 - 0.027 = 0.07 m.
+    one_face(Vec3(0.4, 0.0, 1.7), true, Vec3(1, 0, 0));
+  }
+  SECTION("far above it: the top's larger margin") {
+    // Side: 1.0 - 0.43 = 0.57 m; top: 1.3 - 0.43 = 0.87 m.
+    one_face(Vec3(0.0, 0.0, 2.5), true, Vec3(0, 0, -1));
+  }
+  SECTION("under its edge, nearer than the clearance beside it: the bottom's plane") {
+    // A lintel ahead of a plan that passes under it: the closest point's face would tilt by
+    // 63 degrees toward the plan and stop it in front of the door.
+    REQUIRE(box_level_point(low, Vec3(0.7, 0.0, 0.2), &level));
+    CHECK(level.point_w.isApprox(Vec3(1.0, 0.0, 0.8), 1e-15));
+    CHECK(level.outward_normal_w == Vec3(0, 0, -1));
+    CHECK(level.distance_m == Approx(0.6).epsilon(1e-15));
+    one_face(Vec3(0.7, 0.0, 0.2), true, Vec3(0, 0, 1));
   }
   SECTION("over the footprint: the top's face") {
     one_face(Vec3(1.1, 0.0, 1.7), false, Vec3(0, 0, -1));
@@ -180,23 +200,31 @@ TEST_CASE("static faces keep the inflated boxes out and a clear p_bar in", "[pro
     const StaticHalfSpace& f = region.face[j];
     const StaticBox& b = boxes[f.box_index];
     REQUIRE(f.normal_w.norm() == Approx(1.0).epsilon(1e-12));
-    // p_bar's margin is its distance less the clearance and the chance term: the distance to
-    // the box, or, for a vertical face beside it that keeps p_bar, the horizontal distance.
+    // p_bar's margin is a distance less the clearance and the chance term: to the box, or, for
+    // the box's vertical (horizontal) plane that keeps p_bar, the horizontal (vertical) one.
     const double d = box_closest_point(b, p_bar).distance_m;
-    BoxClosestPoint side;
-    const bool beside = box_side_point(b, p_bar, clearance, &side);
+    BoxClosestPoint side, level;
+    const bool beside = box_side_point(b, p_bar, &side);
+    const bool over_or_under = box_level_point(b, p_bar, &level);
     const Vec3 normal_3d = -box_closest_point(b, p_bar).outward_normal_w;
-    if (f.normal_w.isApprox(normal_3d, 1e-12)) {
+    auto margin_of = [&](bool exists, const BoxClosestPoint& at) {
+      return exists ? at.distance_m - clearance - c * chance_spread(at.outward_normal_w, sigma)
+                    : -INFINITY;
+    };
+    const double side_margin = margin_of(beside, side);
+    const double level_margin = margin_of(over_or_under, level);
+    if (side_margin >= 0.0 || level_margin >= 0.0) {
+      // The vertical plane beside the box or the horizontal one over or under it, whichever
+      // p_bar keeps to by more.
+      const BoxClosestPoint& axis = side_margin >= level_margin ? side : level;
+      REQUIRE(f.normal_w.isApprox(-axis.outward_normal_w, 1e-12));
+      REQUIRE(static_face_margin(f, p_bar) ==
+              Approx(std::fmax(side_margin, level_margin)).margin(1e-12));
+    } else {
+      // Neither: the closest point's face.
+      REQUIRE(f.normal_w.isApprox(normal_3d, 1e-12));
       REQUIRE(static_face_margin(f, p_bar) ==
               Approx(d - clearance - c * chance_spread(f.normal_w, sigma)).margin(1e-12));
-    } else {
-      // Not the closest point's face: only the vertical plane beside the box, when p_bar keeps
-      // to it.
-      REQUIRE(beside);
-      REQUIRE(f.normal_w.isApprox(-side.outward_normal_w, 1e-12));
-      REQUIRE(static_face_margin(f, p_bar) ==
-              Approx(side.distance_m - clearance - c * chance_spread(f.normal_w, sigma)).margin(1e-12));
-      REQUIRE(static_face_margin(f, p_bar) >= 0.0);
     }
     // Every point of the box inflated by the clearance is infeasible: sampled box points moved
     // by anything shorter than the clearance, and the box's lowest corner along n moved by

@@ -47,10 +47,7 @@ BoxClosestPoint box_closest_point(const StaticBox& box, const Vec3& p_w) {
   return out;
 }
 
-bool box_side_point(const StaticBox& box, const Vec3& p_w, double clearance_m,
-                    BoxClosestPoint* out) {
-  if (!(p_w.z() >= box.min_w.z() - clearance_m && p_w.z() <= box.max_w.z() + clearance_m))
-    return false;
+bool box_side_point(const StaticBox& box, const Vec3& p_w, BoxClosestPoint* out) {
   const double dx = p_w.x() - std::fmin(std::fmax(p_w.x(), box.min_w.x()), box.max_w.x());
   const double dy = p_w.y() - std::fmin(std::fmax(p_w.y(), box.min_w.y()), box.max_w.y());
   const double horizontal = std::hypot(dx, dy);
@@ -59,6 +56,16 @@ bool box_side_point(const StaticBox& box, const Vec3& p_w, double clearance_m,
                       std::fmin(std::fmax(p_w.z(), box.min_w.z()), box.max_w.z()));
   out->outward_normal_w = Vec3(dx / horizontal, dy / horizontal, 0.0);
   out->distance_m = horizontal;
+  return true;
+}
+
+bool box_level_point(const StaticBox& box, const Vec3& p_w, BoxClosestPoint* out) {
+  const bool over = p_w.z() > box.max_w.z();
+  if (!over && !(p_w.z() < box.min_w.z())) return false;  // within the box's heights
+  const Vec3 q = p_w.cwiseMax(box.min_w).cwiseMin(box.max_w);
+  out->point_w = q;
+  out->outward_normal_w = Vec3(0.0, 0.0, over ? 1.0 : -1.0);
+  out->distance_m = std::fabs(p_w.z() - q.z());
   return true;
 }
 
@@ -122,13 +129,24 @@ StaticFaces static_free_region(const StaticBoxList& boxes, const Vec3& p_bar_w,
     if (nearest < 0) break;
     BoxClosestPoint closest = box_closest_point(boxes[nearest], p_bar_w);
     StaticHalfSpace face = static_half_space(closest, sigma_p_w, chance_c, clearance_m);
-    // Beside the box within its heights: its vertical plane instead, where p_bar keeps to it.
-    BoxClosestPoint side;
-    if (box_side_point(boxes[nearest], p_bar_w, clearance_m, &side)) {
-      const StaticHalfSpace wall = static_half_space(side, sigma_p_w, chance_c, clearance_m);
-      if (static_face_margin(wall, p_bar_w) >= 0.0) {
-        closest = side;
+    // The box's own vertical or horizontal plane instead, the one p_bar keeps to by more.
+    double best_margin = -INFINITY;
+    BoxClosestPoint axis_point;
+    if (box_side_point(boxes[nearest], p_bar_w, &axis_point)) {
+      const StaticHalfSpace wall = static_half_space(axis_point, sigma_p_w, chance_c, clearance_m);
+      const double margin = static_face_margin(wall, p_bar_w);
+      if (margin >= 0.0) {
+        best_margin = margin;
+        closest = axis_point;
         face = wall;
+      }
+    }
+    if (box_level_point(boxes[nearest], p_bar_w, &axis_point)) {
+      const StaticHalfSpace level = static_half_space(axis_point, sigma_p_w, chance_c, clearance_m);
+      const double margin = static_face_margin(level, p_bar_w);
+      if (margin >= 0.0 && margin > best_margin) {
+        closest = axis_point;
+        face = level;
       }
     }
     face.box_index = nearest;

@@ -7,8 +7,10 @@
 // One face: the box B nearest to p_bar, q its closest point to p_bar and n the unit direction
 // from p_bar toward B (q - p_bar normalised; p_bar inside or on B: minus the outward normal of
 // B's nearest face). B is convex and q its closest point, so all of B lies in n^T x >= n^T q.
-// Beside B within its heights, q may be the closest point of B's footprint and n horizontal
-// (box_side_point): B's prism over its footprint, and so B, still lies beyond the plane.
+// Where p_bar keeps to it, q may instead be the closest point of B's footprint with n
+// horizontal (box_side_point: B's prism over its footprint, and so B, lies beyond the plane)
+// or of B's top or bottom with n vertical (box_level_point): faces along which the plan can
+// slide past a wall or under a lintel; the nearest point's face is tilted toward the plan.
 // The face keeps the MAV's ball of radius r (plus a margin) on the near side, with the MAV's
 // Gaussian position uncertainty Sigma_k handled as the moving obstacles' chance rows are:
 //   n^T p <= n^T q - (r + margin) - c sqrt(2 n^T Sigma_k n),   c = erfinv(1 - 2 delta)
@@ -33,13 +35,17 @@ struct BoxClosestPoint {
 // Closest point of box to p_w (its surface point when p_w is inside).
 BoxClosestPoint box_closest_point(const StaticBox& box, const Vec3& p_w);
 
-// The closest point of the box's footprint, for p_w beside the box within its heights grown by
-// clearance_m (false, out untouched, over or under the footprint or outside those heights):
-// the normal horizontal, distance_m the horizontal distance. Its face is the vertical plane
-// through that point: all of the box's prism over its footprint, so all of the box, lies
+// The closest point of the box's footprint, for p_w beside it (false, out untouched, over or
+// under the footprint): the normal horizontal, distance_m the horizontal distance. Its face is
+// the vertical plane through that point: all of the box's prism over its footprint, so all of
+// the box, lies beyond it.
+bool box_side_point(const StaticBox& box, const Vec3& p_w, BoxClosestPoint* out);
+
+// The closest point of the box's top (p_w above it) or bottom (p_w below it); false, out
+// untouched, within the box's heights. The normal is vertical, distance_m the height
+// difference. Its face is the horizontal plane of that top or bottom: all of the box lies
 // beyond it.
-bool box_side_point(const StaticBox& box, const Vec3& p_w, double clearance_m,
-                    BoxClosestPoint* out);
+bool box_level_point(const StaticBox& box, const Vec3& p_w, BoxClosestPoint* out);
 
 // A half-space normal_w^T p <= offset_m.
 struct StaticHalfSpace {
@@ -76,11 +82,14 @@ StaticHalfSpace static_half_space(const BoxClosestPoint& closest, const Mat3& si
 bool segment_crosses_box(const StaticBox& box, const Vec3& a_w, const Vec3& b_w);
 
 // The free region around p_bar_w: up to max_faces faces, each from the nearest box (signed
-// distance, ties: the lower index) not yet excluded and within search_radius_m. A box that
-// p_bar is beside (box_side_point) gives its vertical plane when p_bar keeps to that plane's
-// face, else the face at its closest point: a wall to fly beside rather than a top to climb
-// over (a box a few slabs high would turn the plan up or down around it), and a p_bar clear of
-// every box by the clearance and the chance term is never cut off.
+// distance, ties: the lower index) not yet excluded and within search_radius_m. Of the box's
+// vertical plane beside it (box_side_point) and its horizontal plane over or under it
+// (box_level_point), the one p_bar keeps to by the larger margin is the face (ties: the
+// vertical); when p_bar keeps to neither, the face at its closest point. A wall is a wall to
+// fly beside rather than a top to climb over (a box a few slabs high would turn the plan up or
+// down around it), a lintel a ceiling to pass under rather than a slope that stops the plan in
+// front of a door, and a p_bar clear of every box by the clearance and the chance term is
+// never cut off.
 StaticFaces static_free_region(const StaticBoxList& boxes, const Vec3& p_bar_w,
                                const Mat3& sigma_p_w, double chance_c, double clearance_m,
                                double search_radius_m, int max_faces);

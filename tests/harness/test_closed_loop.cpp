@@ -133,8 +133,8 @@ TEST_CASE("static_map.csv holds the map's reported cells every second and at the
   run(s, 5, dir.file("run"), true);
   const port::CsvTable t = port::read_csv((fs::path(dir.file("run")) / "static_map.csv").string());
   REQUIRE(t.header == std::vector<std::string>{"frame", "t_s", "ix", "iy", "x_min_m", "y_min_m",
-                                               "x_max_m", "y_max_m", "z_min_m", "z_max_m", "hits",
-                                               "last_seen_t_s"});
+                                               "x_max_m", "y_max_m", "z_min_m", "z_max_m",
+                                               "slabs", "hits", "last_seen_t_s"});
   const auto snapshots = snapshots_of(t);
   // 90 frames at 60 Hz: snapshots at frames 0 (t = 0, an empty map: no rows), 60 (t = 1 s) and
   // the last, 89.

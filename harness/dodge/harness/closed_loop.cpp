@@ -178,7 +178,7 @@ RunResult run_closed_loop(const world::Scenario& scenario, const PipelineParams&
       if (mpc.relaxed_to_free_response) ++result.free_response_relaxation_steps;
       result.static_usage.add(mpc);
       plant.set_command(u);
-      logs.control_call(t, us, outcome, mpc);
+      logs.control_call(t, us, outcome, mpc, pipeline->info().waypoint_w);
       logs.plan(t, outcome, pipeline->plan());
     }
     // The trajectory log at 100 Hz; the separation is checked at every step.

@@ -65,7 +65,7 @@ RunLogs::RunLogs(const std::string& dir)
               {"t_s", "call", "duration_us", "status", "detections", "tracks", "obstacles",
                "qp_iterations", "fallback", "relaxed_state_rows", "relaxed_to_free_response",
                "static_cells", "static_boxes", "static_faces", "static_slack_m",
-               "min_static_margin_m"}),
+               "min_static_margin_m", "waypoint_x", "waypoint_y", "waypoint_z"}),
       static_map_(dir) {}
 
 void RunLogs::trajectory(double t_s, const StateVector& x, const InputVector& u, double nearest_m) {
@@ -88,17 +88,19 @@ void RunLogs::depth_call(double t_s, double us, Status status, int detections, i
                          int static_cells) {
   timing_.row_text({format_number(t_s), "depth", format_number(us), to_string(status),
                     std::to_string(detections), std::to_string(tracks), "", "", "", "", "",
-                    std::to_string(static_cells), "", "", "", ""});
+                    std::to_string(static_cells), "", "", "", "", "", "", ""});
 }
 
 void RunLogs::control_call(double t_s, double us, const std::string& outcome,
-                           const plan::MpcInfo& info) {
+                           const plan::MpcInfo& info, const Vec3& waypoint_w) {
   timing_.row_text({format_number(t_s), "mpc", format_number(us), outcome, "", "",
                     std::to_string(info.num_obstacles), std::to_string(info.qp_iterations),
                     info.fallback ? "1" : "0", std::to_string(info.relaxed_state_rows),
                     info.relaxed_to_free_response ? "1" : "0", "",
                     std::to_string(info.num_static_boxes), std::to_string(info.num_static_faces),
-                    format_number(info.static_slack), format_number(info.min_static_margin)});
+                    format_number(info.static_slack), format_number(info.min_static_margin),
+                    format_number(waypoint_w.x()), format_number(waypoint_w.y()),
+                    format_number(waypoint_w.z())});
 }
 
 void RunLogs::plan(double t_s, const std::string& outcome, const plan::MpcPlan& plan) {

@@ -41,7 +41,9 @@ class RunLogs {
   void depth_call(double t_s, double us, Status status, int detections, int tracks,
                   int static_cells);
   void static_map(double t_s, long frame, const StaticMap& map) { static_map_.frame(t_s, frame, map); }
-  void control_call(double t_s, double us, const std::string& outcome, const plan::MpcInfo& info);
+  // waypoint_w: the goal the MPC was given (the route's waypoint, else the goal).
+  void control_call(double t_s, double us, const std::string& outcome, const plan::MpcInfo& info,
+                    const Vec3& waypoint_w);
   void plan(double t_s, const std::string& outcome, const plan::MpcPlan& plan);
   // Writes the last frame's static map too (StaticMapLog::finish).
   void commit(const StaticMap& final_map);

@@ -14,7 +14,7 @@ std::string in(const std::string& dir, const char* name) {
 StaticMapLog::StaticMapLog(const std::string& dir, double snapshot_period_s)
     : cells_(in(dir, "static_map.csv"),
              {"frame", "t_s", "ix", "iy", "x_min_m", "y_min_m", "x_max_m", "y_max_m", "z_min_m",
-              "z_max_m", "hits", "last_seen_t_s"}),
+              "z_max_m", "slabs", "hits", "last_seen_t_s"}),
       period_s_(snapshot_period_s) {}
 
 void StaticMapLog::frame(double t_s, long frame, const StaticMap& map) {
@@ -42,7 +42,8 @@ void StaticMapLog::write(double t_s, long frame, const StaticMap& map) {
     const StaticBox box = map.box_of(cell, slot);
     cells_.row({static_cast<double>(frame), t_s, static_cast<double>(cell.ix),
                 static_cast<double>(cell.iy), box.min_w.x(), box.min_w.y(), box.max_w.x(),
-                box.max_w.y(), box.min_w.z(), box.max_w.z(), static_cast<double>(cell.hits),
+                box.max_w.y(), box.min_w.z(), box.max_w.z(), static_cast<double>(cell.slabs),
+                static_cast<double>(cell.hits),
                 cell.last_seen_t_s});
   }
 }

@@ -2,8 +2,9 @@
 // static_map.csv of dodge-sim and dodge-replay: the static map's reported cells (StaticMap::
 // reported) as snapshots, one every snapshot_period_s of frame time from the first frame and
 // one of the last frame, so that a 25 s run at 60 Hz writes ~26 maps, not 1500. Columns:
-// frame, t_s, ix, iy, x_min_m, y_min_m, x_max_m, y_max_m, z_min_m, z_max_m, hits,
-// last_seen_t_s (a cell's square in W, its z range and when it was last seen occupied).
+// frame, t_s, ix, iy, x_min_m, y_min_m, x_max_m, y_max_m, z_min_m, z_max_m, slabs, hits,
+// last_seen_t_s (a cell's square in W, its z range, its occupied slabs as a bit mask, its hits
+// and when it was last seen occupied).
 // A snapshot of an empty map writes no row. The file appears only on commit().
 //
 // static_boxes.csv (dodge-replay --goal): per MPC step the boxes handed to the MPC

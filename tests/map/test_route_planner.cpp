@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <random>
 
 #include "dodge/map/route_planner.hpp"
 #include "map/map_rig.hpp"
@@ -74,6 +76,7 @@ TEST_CASE("route parameters: each out-of-range value is refused") {
   CHECK(refused([](RouteParams& p) { p.height_band_m = -0.1; }));
   CHECK(refused([](RouteParams& p) { p.lookahead_m = 0.0; }));
   CHECK(refused([](RouteParams& p) { p.hysteresis = 0.95; }));
+  CHECK(refused([](RouteParams& p) { p.unknown_cost = 0.5; }));
 }
 
 TEST_CASE("route: an empty map or a clear line gives the goal itself, without a search") {
@@ -193,6 +196,59 @@ TEST_CASE("route: a far goal is clamped into the window and the route heads its 
   // Past the wall, the clear line to the window's edge sends the MAV to the goal itself.
   REQUIRE(route.plan(*rig.map, Vec3(4.0, 0.0, 1.2), far_goal, &waypoint) == Status::Ok);
   CHECK(waypoint == far_goal);
+}
+
+TEST_CASE("route: given the known-free space, the way round goes where the camera has seen") {
+  MapRig rig;
+  TrackList tracks;
+  add_wall_tracks(&tracks, 4.0, -1.5, 1.5);
+  fill(rig, tracks);
+  // The camera saw the +y or the -y side free: from (1, +-2.4) along +x, an empty room.
+  sim::Scene floor_only;
+  floor_only.add_plane(Vec3::Zero(), Vec3::UnitZ());
+  sim::DepthNoise noise;
+  noise.enabled = false;
+  std::mt19937_64 rng(1);
+  sim::DepthImage image(kRigWidth, kRigHeight);
+  for (const double side : {1.0, -1.0}) {
+    INFO("seen side " << side);
+    auto free_space = std::make_unique<FreeSpace>();
+    const PoseEstimate pose = rig_pose(0.0, Vec3(1.0, side * 2.4, 1.2));
+    REQUIRE(sim::render(floor_only, rig_intrinsics(), pose, noise, rng, image) == Status::Ok);
+    REQUIRE(free_space->update(image.view(0.0), rig_intrinsics(), pose) == Status::Ok);
+    RoutePlanner route;
+    Vec3 waypoint;
+    REQUIRE(route.plan(*rig.map, kStart, kGoal, &waypoint, free_space.get()) == Status::Ok);
+    CHECK(route.info().unknown_cells > 0);
+    double extreme_y = 0.0;
+    for (const Vec3& p : route.path())
+      if (std::fabs(p.y()) > std::fabs(extreme_y)) extreme_y = p.y();
+    CHECK(extreme_y * side > 1.5);
+  }
+}
+
+TEST_CASE("route: through a door narrower than twice the clearance the waypoint goes on") {
+  // A door 0.8 m wide (y 1.0 .. 1.8) in a wall across a 6.4 m window: every cell of the door
+  // is within the blocked clearance of a jamb. The route goes through it, the cheapest blocked
+  // cells; the MAV in front of it is given a waypoint beyond the wall, not one held in front of
+  // the door.
+  MapRig rig;
+  TrackList tracks;
+  add_wall_tracks(&tracks, 4.0, -4.0, 1.0);
+  add_wall_tracks(&tracks, 4.0, 1.8, 5.0);
+  fill(rig, tracks);
+  RouteParams params;
+  params.window_side_cells = 64;
+  RoutePlanner route(params);
+  Vec3 waypoint;
+  const Vec3 in_front(3.2, 1.4, 1.2);
+  REQUIRE(route.plan(*rig.map, in_front, kGoal, &waypoint) == Status::Ok);
+  CHECK_FALSE(route.info().direct);
+  // Past the blocked band behind the wall (4.1 m + the clearance).
+  CHECK(waypoint.x() > 4.1 + route.params().blocked_clearance_m + 0.05);
+  // From farther back at an angle too.
+  REQUIRE(route.plan(*rig.map, Vec3(2.0, 0.4, 1.2), kGoal, &waypoint) == Status::Ok);
+  CHECK(waypoint.x() > 3.0);
 }
 
 TEST_CASE("route: the previous route's side is kept round a symmetric partition") {

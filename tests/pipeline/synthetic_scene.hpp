@@ -1,7 +1,9 @@
 #pragma once
 // A minimal synthetic depth camera for the pipeline tests: a level camera at the MAV's pose
-// sees axis-aligned boxes (people) as rectangles of constant depth, everything else no data.
-// Enough to exercise detector -> tracker -> MPC without the simulator's renderer.
+// sees axis-aligned boxes (people) as rectangles of constant depth, everything else no data
+// or, with a background, a far wall at that depth (a large room: what the known-free space,
+// core/dodge/map/free_space.hpp, needs to let the MAV fly). Enough to exercise detector ->
+// tracker -> MPC without the simulator's renderer.
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -20,6 +22,9 @@ class SyntheticCamera {
  public:
   SyntheticCamera(const CameraIntrinsics& k, int width, int height)
       : k_(k), width_(width), height_(height), pixels_(static_cast<std::size_t>(width) * height) {}
+
+  // Pixels no box covers read background_mm (0: no data).
+  void set_background_mm(std::uint16_t background_mm) { background_mm_ = background_mm; }
 
   // Renders the boxes seen from the MAV at x (yaw only; roll and pitch ignored) at time t.
   DepthImageView render(const StateVector& x, const std::vector<BoxPerson>& people, double t) {
@@ -43,6 +48,9 @@ class SyntheticCamera {
           if (p == 0 || p > mm) p = mm;
         }
     }
+    if (background_mm_ != 0)
+      for (std::uint16_t& p : pixels_)
+        if (p == 0) p = background_mm_;
     DepthImageView view;
     view.data = pixels_.data();
     view.width = width_;
@@ -66,6 +74,7 @@ class SyntheticCamera {
   CameraIntrinsics k_;
   int width_, height_;
   std::vector<std::uint16_t> pixels_;
+  std::uint16_t background_mm_ = 0;
 };
 
 }  // namespace dodge::test

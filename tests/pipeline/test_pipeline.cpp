@@ -39,6 +39,9 @@ struct Flight {
   double min_plan_separation_m = INFINITY, min_flown_separation_m = INFINITY;
   double camera_rate_hz = 60.0;
   explicit Flight(double rate_hz = 60.0) : camera_rate_hz(rate_hz) {
+    // A large room: its far wall at 9 m, beyond the detector's range, proves the space ahead
+    // free (the MPC flies only where the camera has seen free space, FreeSpace).
+    camera.set_background_mm(9000);
     x[kPz] = 1.5;
     goal.p_w = Vec3(8.0, 0.0, 1.5);
   }
@@ -217,6 +220,7 @@ TEST_CASE("pipeline: a wall ahead fills the static map and reaches on_control as
           "[pipeline]") {
   auto run = [](bool map_enabled) {
     PipelineParams params;
+    params.free_space.constrain_mpc = true;  // the frontier's boxes too
     params.map.enabled = map_enabled;
     auto pipeline = std::make_unique<Pipeline>(params);
     REQUIRE(pipeline->init_status() == Status::Ok);
@@ -249,8 +253,18 @@ TEST_CASE("pipeline: a wall ahead fills the static map and reaches on_control as
     // 4 m of wall face in 0.15 m cells, each within the query radius (4 m) of the MAV.
     CHECK(pipeline->info().num_static_cells >= 20);
     CHECK(pipeline->info().num_static_boxes == pipeline->static_boxes().size());
-    CHECK(pipeline->info().num_static_boxes >= 20);
+    // The map's boxes on the wall, then the known-free space's frontier round the MAV (the
+    // image has no data beside the wall: only the MAV's own disc and the space in front of
+    // the wall are known free).
+    const int frontier = pipeline->info().num_frontier_boxes;
+    CHECK(frontier > 0);
+    CHECK(pipeline->info().num_static_boxes - frontier >= 20);
     for (const StaticBox& b : pipeline->static_boxes()) {
+      if (b.id >= kFrontierBoxIdBase) {
+        const Vec3 c = 0.5 * (b.min_w + b.max_w);
+        CHECK_FALSE(pipeline->free_space().seen_free(c.x(), c.y()));
+        continue;
+      }
       CHECK(b.min_w.x() >= 2.7);
       CHECK(b.max_w.x() <= 3.5);
       CHECK(b.max_w.z() > 2.0);

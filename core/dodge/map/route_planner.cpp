@@ -12,6 +12,8 @@ constexpr std::uint8_t kFree = 0;
 constexpr std::uint8_t kBlocked = 1;  // within blocked_clearance_m of a mapped cell
 constexpr std::uint8_t kMapped = 2;   // a mapped cell itself
 constexpr std::uint8_t kUnseen = 0, kOpen = 1, kClosed = 2;
+// After the search: a route cell or one of its 8 neighbours (the route's corridor).
+constexpr std::uint8_t kCorridor = 3;
 constexpr double kSqrt2 = 1.4142135623730951;
 // Samples per cell along a line of sight: a line cannot step over a cell's corner unseen.
 constexpr double kLineSamplesPerCell = 4.0;
@@ -54,11 +56,13 @@ Vec3 RoutePlanner::cell_centre(int local, double z_m) const {
               z_m);
 }
 
-void RoutePlanner::stamp_costs(const StaticMap& map, double z_lo_m, double z_hi_m) {
+void RoutePlanner::stamp_costs(const StaticMap& map, const FreeSpace* known_free,
+                               double z_lo_m, double z_hi_m) {
   const int side = window_.side, n = side * side;
   std::fill(occupancy_, occupancy_ + n, kFree);
   std::fill(extra_cost_, extra_cost_ + n, 0.0);
   std::fill(preferred_, preferred_ + n, std::uint8_t{0});
+  std::fill(unknown_, unknown_ + n, std::uint8_t{0});
   const double cell = window_.cell_m;
   const int reach = static_cast<int>(std::ceil(params_.proximity_m / cell)) + 1;
   info_.mapped_cells = 0;
@@ -85,9 +89,9 @@ void RoutePlanner::stamp_costs(const StaticMap& map, double z_lo_m, double z_hi_
           extra_cost_[local] = std::max(extra_cost_[local], params_.proximity_cost);
           continue;
         }
-        // Gap between the two squares (cell centres di, dj cells apart).
-        const double gx = cell * std::max(0, std::abs(di) - 1);
-        const double gy = cell * std::max(0, std::abs(dj) - 1);
+        // From this cell's centre, where the MAV would be, to the mapped cell's square.
+        const double gx = cell * std::max(0.0, std::abs(di) - 0.5);
+        const double gy = cell * std::max(0.0, std::abs(dj) - 0.5);
         const double gap = std::sqrt(gx * gx + gy * gy);
         if (gap >= params_.proximity_m) continue;
         if (gap < params_.blocked_clearance_m && occupancy_[local] == kFree)
@@ -97,6 +101,15 @@ void RoutePlanner::stamp_costs(const StaticMap& map, double z_lo_m, double z_hi_
       }
     }
   }
+  info_.unknown_cells = 0;
+  if (known_free != nullptr)
+    for (int local = 0; local < n; ++local) {
+      if (occupancy_[local] != kFree) continue;
+      const Vec3 c = cell_centre(local, 0.0);
+      if (known_free->seen_free(c.x(), c.y())) continue;
+      unknown_[local] = 1;
+      ++info_.unknown_cells;
+    }
   for (int k = 0; k < prev_count_; ++k) {
     const std::int64_t i = static_cast<std::int64_t>(prev_ix_[k]) - window_.ix0;
     const std::int64_t j = static_cast<std::int64_t>(prev_iy_[k]) - window_.iy0;
@@ -105,8 +118,10 @@ void RoutePlanner::stamp_costs(const StaticMap& map, double z_lo_m, double z_hi_
 }
 
 // Unblocked: the line meets no mapped cell, and blocked cells only in one run at its start
-// and one at its end (the MAV or the goal near a wall), not in between.
-bool RoutePlanner::line_unblocked(const Vec3& from_w, const Vec3& to_w) const {
+// and one at its end (the MAV or the goal near a wall), not in between; with in_corridor,
+// blocked cells of the route's corridor count as free (a door narrower than twice the blocked
+// clearance, which the route goes through).
+bool RoutePlanner::line_unblocked(const Vec3& from_w, const Vec3& to_w, bool in_corridor) const {
   const double dx = to_w.x() - from_w.x(), dy = to_w.y() - from_w.y();
   const double length = std::sqrt(dx * dx + dy * dy);
   const int samples =
@@ -118,7 +133,7 @@ bool RoutePlanner::line_unblocked(const Vec3& from_w, const Vec3& to_w) const {
     if (local < 0) continue;  // outside the window: nothing known there
     const std::uint8_t o = occupancy_[local];
     if (o == kMapped) return false;
-    if (o == kBlocked) {
+    if (o == kBlocked && !(in_corridor && state_[local] == kCorridor)) {
       if (left_start_run) in_end_run = true;
     } else {
       if (in_end_run) return false;
@@ -131,6 +146,7 @@ bool RoutePlanner::line_unblocked(const Vec3& from_w, const Vec3& to_w) const {
 double RoutePlanner::step_cost(int to, bool diagonal) const {
   double c = window_.cell_m * (diagonal ? kSqrt2 : 1.0) * (1.0 + extra_cost_[to]);
   if (occupancy_[to] != kFree) c *= params_.blocked_cost;
+  if (unknown_[to]) c *= params_.unknown_cost;
   if (preferred_[to]) c *= 1.0 - params_.hysteresis;
   return c;
 }
@@ -244,7 +260,16 @@ void RoutePlanner::keep_route(int target, const Vec3& mav_p_w, const Vec3& targe
     prev_iy_[k] = window_.iy0 + heap_[k] / window_.side;
     ++prev_count_;
   }
-  // The farthest route cell within lookahead_m that the MAV sees in an unblocked line.
+  // The farthest route cell within lookahead_m that the MAV sees in an unblocked line, the
+  // route's corridor counting as free.
+  const int side = window_.side;
+  for (int k = 0; k < count; ++k) {
+    const int i = heap_[k] % side, j = heap_[k] / side;
+    for (int dj = -1; dj <= 1; ++dj)
+      for (int di = -1; di <= 1; ++di)
+        if (i + di >= 0 && i + di < side && j + dj >= 0 && j + dj < side)
+          state_[(j + dj) * side + (i + di)] = kCorridor;
+  }
   Vec3 best = count > 1 ? cell_centre(heap_[1], goal_z_m) : target_w;
   double along = 0.0;
   for (int k = 1; k < count; ++k) {
@@ -252,13 +277,13 @@ void RoutePlanner::keep_route(int target, const Vec3& mav_p_w, const Vec3& targe
     along += (b - a).head<2>().norm();
     if (along > params_.lookahead_m) break;
     const Vec3 point = heap_[k] == target ? target_w : b;
-    if (line_unblocked(mav_p_w, point)) best = point;
+    if (line_unblocked(mav_p_w, point, true)) best = point;
   }
   *waypoint_w = best;
 }
 
 Status RoutePlanner::plan(const StaticMap& map, const Vec3& mav_p_w, const Vec3& goal_w,
-                          Vec3* waypoint_w) {
+                          Vec3* waypoint_w, const FreeSpace* known_free) {
   if (waypoint_w == nullptr) return Status::InvalidInput;
   if (init_status_ != Status::Ok || !all_finite(mav_p_w) || !all_finite(goal_w) ||
       std::fabs(mav_p_w.x()) > kMaxStaticMapCoordinateM ||
@@ -277,10 +302,11 @@ Status RoutePlanner::plan(const StaticMap& map, const Vec3& mav_p_w, const Vec3&
   target_w.y() = std::clamp(goal_w.y(), lo_y + inset, lo_y + span - inset);
   info_.goal_clamped = target_w.x() != goal_w.x() || target_w.y() != goal_w.y();
 
-  stamp_costs(map, std::min(mav_p_w.z(), goal_w.z()), std::max(mav_p_w.z(), goal_w.z()));
+  stamp_costs(map, known_free, std::min(mav_p_w.z(), goal_w.z()),
+              std::max(mav_p_w.z(), goal_w.z()));
   const int start = local_of(mav_p_w.x(), mav_p_w.y());
   const int target = local_of(target_w.x(), target_w.y());
-  if (start == target || line_unblocked(mav_p_w, target_w)) {
+  if (start == target || line_unblocked(mav_p_w, target_w, false)) {
     info_.direct = true;
     prev_count_ = 0;
     path_.clear();

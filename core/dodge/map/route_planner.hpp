@@ -12,14 +12,18 @@
 //     clamped into it when it lies outside (the route then heads for the window's edge);
 //  2. costs: every reported map cell with an occupied slab within height_band_m of the flight's
 //     altitude band stamps its neighbourhood: blocked within blocked_clearance_m (passable at
-//     blocked_cost), and up to proximity_cost more within proximity_m. Unmapped space is free:
-//     the camera will show it before the MAV gets there;
+//     blocked_cost), and up to proximity_cost more within proximity_m. Unmapped space is free;
+//     given the known-free space (free_space.hpp), a free cell not seen free lately costs
+//     unknown_cost times more: a door the camera sees through is dearer to miss than a wall's
+//     unmapped end is to try;
 //  3. when the straight line from the MAV to the (clamped) goal crosses no blocked cell, the
 //     waypoint is the goal itself and no search runs: open space flies as without a route;
 //  4. otherwise A* from the MAV's cell to the goal's (8-connected, octile heuristic, ties by
 //     cell index, the previous route's cells `hysteresis` cheaper), and the waypoint is the
-//     farthest route cell within lookahead_m of path that the MAV sees in an unblocked line,
-//     at the goal's altitude.
+//     farthest route cell within lookahead_m of path that the MAV sees in an unblocked line
+//     (blocked cells of the route's corridor, its cells and their neighbours, count as free
+//     there: a door narrower than twice blocked_clearance_m is all blocked, and a waypoint
+//     held in front of it would stop the MPC there), at the goal's altitude.
 // Blocked cells that the line starts or ends in (a MAV or goal near a wall) do not break it.
 //
 // Validation: InvalidInput, with *waypoint = goal and nothing else changed, for invalid
@@ -29,6 +33,7 @@
 #include <cstdint>
 
 #include "dodge/fixed_vector.hpp"
+#include "dodge/map/free_space.hpp"
 #include "dodge/map/route_params.hpp"
 #include "dodge/map/static_map.hpp"
 #include "dodge/status.hpp"
@@ -48,6 +53,7 @@ struct RouteInfo {
   int path_cells = 0;         // cells of the route (0 when direct)
   double path_length_m = 0.0; // along the route, from the MAV's cell to the goal's
   int mapped_cells = 0;       // map cells that stamped costs
+  int unknown_cells = 0;      // window cells neither mapped, blocked nor seen free
   Vec3 waypoint_w = Vec3::Zero();
 };
 
@@ -59,8 +65,10 @@ class RoutePlanner {
   Status init_status() const { return init_status_; }
 
   // The waypoint for the MPC toward goal_w from mav_p_w around the map's reported cells
-  // (header comment). Ok, or InvalidInput (see the header).
-  Status plan(const StaticMap& map, const Vec3& mav_p_w, const Vec3& goal_w, Vec3* waypoint_w);
+  // (header comment), with never-seen cells dearer when known_free is given. Ok, or
+  // InvalidInput (see the header).
+  Status plan(const StaticMap& map, const Vec3& mav_p_w, const Vec3& goal_w, Vec3* waypoint_w,
+              const FreeSpace* known_free = nullptr);
 
   // Forgets the previous route (its hysteresis).
   void reset();
@@ -80,8 +88,9 @@ class RoutePlanner {
   Status set_window(const StaticMap& map, const Vec3& mav_p_w);
   int local_of(double x_w, double y_w) const;  // -1 outside the window
   Vec3 cell_centre(int local, double z_m) const;
-  void stamp_costs(const StaticMap& map, double z_lo_m, double z_hi_m);
-  bool line_unblocked(const Vec3& from_w, const Vec3& to_w) const;
+  void stamp_costs(const StaticMap& map, const FreeSpace* known_free, double z_lo_m,
+                   double z_hi_m);
+  bool line_unblocked(const Vec3& from_w, const Vec3& to_w, bool in_corridor) const;
   double step_cost(int to, bool diagonal) const;
   double heuristic(int from, int to) const;
   void search(int start, int target);
@@ -102,6 +111,7 @@ class RoutePlanner {
   std::uint8_t occupancy_[kMaxRouteCells]{};
   double extra_cost_[kMaxRouteCells]{};
   std::uint8_t preferred_[kMaxRouteCells]{};
+  std::uint8_t unknown_[kMaxRouteCells]{};  // free, not seen free lately
   double g_[kMaxRouteCells]{};
   double f_[kMaxRouteCells]{};
   std::int32_t parent_[kMaxRouteCells]{};

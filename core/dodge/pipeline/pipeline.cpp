@@ -55,6 +55,7 @@ PipelineParams with_sensor(const PipelineParams& params) {
   p.tracker.fov_min_range_m = s.min_range_m;
   p.tracker.fov_max_range_m = s.max_range_m;
   p.mpc.fov.range_m = s.max_range_m;
+  p.free_space.max_range_m = s.max_range_m;
   if (validate(s.intrinsics()) == Status::Ok && s.width > 0 && s.height > 0)
     p.mpc.fov = fov_from_camera(s.intrinsics(), s.width, s.height, p.mpc.fov);
   return p;
@@ -64,7 +65,8 @@ Status validate(const PipelineParams& params) {
   if (validate(params.camera) != Status::Ok) return Status::InvalidInput;
   const PipelineParams p = with_sensor(params);
   if (validate(p.detector) != Status::Ok || validate(p.tracker) != Status::Ok ||
-      validate(p.map) != Status::Ok || validate(p.route) != Status::Ok)
+      validate(p.map) != Status::Ok || validate(p.free_space) != Status::Ok ||
+      validate(p.route) != Status::Ok)
     return Status::InvalidInput;
   return plan::validate(p.mpc);
 }
@@ -75,10 +77,12 @@ Pipeline::Pipeline(const PipelineParams& params)
       detector_(params_.detector),
       tracker_(params_.tracker),
       map_(params_.map),
+      free_space_(params_.free_space),
       route_(params_.route),
       mpc_(params_.mpc) {
   if (detector_.configuration_status() != Status::Ok || tracker_.init_status() != Status::Ok ||
-      map_.init_status() != Status::Ok || route_.init_status() != Status::Ok ||
+      map_.init_status() != Status::Ok || free_space_.init_status() != Status::Ok ||
+      route_.init_status() != Status::Ok ||
       mpc_.init_status() != Status::Ok)
     init_status_ = Status::InvalidInput;
 }
@@ -86,6 +90,7 @@ Pipeline::Pipeline(const PipelineParams& params)
 void Pipeline::reset() {
   tracker_.reset();
   map_.reset();
+  free_space_.reset();
   route_.reset();
   mpc_.reset();
   detections_.clear();
@@ -121,6 +126,11 @@ Status Pipeline::on_depth(const DepthImageView& frame, const PoseEstimate& pose)
                      tracker_.tracks(), pose);
     info_.map_status = ms;
     info_.num_static_cells = map_.info().num_reported;
+    if (params_.free_space.enabled) {
+      const Status fs = free_space_.update(frame, params_.camera.intrinsics(), pose);
+      info_.free_space_status = fs;
+      if (fs != Status::Ok && ms == Status::Ok) ms = fs;
+    }
   }
   detections_ = found;
   ++info_.frames;
@@ -173,6 +183,15 @@ Status Pipeline::on_control(double t_s, const MavState& state, const Goal& goal,
     const Vec3 here = all_finite(state.x) ? Vec3(state.x.segment<3>(kPx)) : mav_path_[0];
     info_.statics_status = map_.boxes_near(here, params_.map.query_radius_m, &statics_);
     if (info_.statics_status == Status::InvalidInput) statics_.clear();
+    const FreeSpaceParams& fp = params_.free_space;
+    if (fp.enabled && fp.constrain_mpc) {
+      // The frontier of the seen-free space: the MPC flies where the camera has seen.
+      const int mapped = statics_.size();
+      const Status fs = free_space_.frontier_boxes_near(
+          here, fp.frontier_radius_m, fp.frontier_half_height_m, fp.max_frontier_boxes, &statics_);
+      info_.num_frontier_boxes = statics_.size() - mapped;
+      if (fs != Status::Ok && info_.statics_status == Status::Ok) info_.statics_status = fs;
+    }
     info_.num_static_boxes = statics_.size();
   }
   // The MPC flies toward the route's waypoint; an invalid state or goal goes to the MPC as it
@@ -181,7 +200,9 @@ Status Pipeline::on_control(double t_s, const MavState& state, const Goal& goal,
   if (params_.map.enabled && params_.route.enabled && all_finite(state.x) &&
       all_finite(goal.p_w)) {
     Vec3 waypoint = goal.p_w;
-    info_.route_status = route_.plan(map_, state.x.segment<3>(kPx), goal.p_w, &waypoint);
+    info_.route_status =
+        route_.plan(map_, state.x.segment<3>(kPx), goal.p_w, &waypoint,
+                    params_.free_space.enabled ? &free_space_ : nullptr);
     if (info_.route_status == Status::Ok && waypoint != goal.p_w) {
       target.p_w = waypoint;
       target.has_yaw = false;  // the goal's yaw is for the goal, not for a waypoint

@@ -8,18 +8,20 @@
 //
 // on_depth: detections (UDepthDetector::detect) and tracks (Tracker::update) from one frame and the
 // camera pose it was taken at, then the static map (StaticMap::update: structure footprints from
-// the U-map and the static tracks) when params().map.enabled. on_control: the K most relevant
-// tracks predicted over the horizon from time t (Tracker::select_relevant, ranked against the last
-// plan; with the map enabled the moving ones first, settled static ones only in the slots left and
+// the U-map and the static tracks) and the known-free space (FreeSpace::update, with
+// free_space.enabled too) when params().map.enabled. on_control: the K most relevant tracks
+// predicted over the horizon from time t (Tracker::select_relevant, ranked against the last plan;
+// with the map enabled the moving ones first, settled static ones only in the slots left and
 // never a piece of a mapped wall, whose slot goes to the next track:
 // StaticMap::structure_cells_around), the map's boxes within map.query_radius_m of the MAV
-// (StaticMap::boxes_near), the MPC's waypoint toward the goal round the mapped obstacles
-// (RoutePlanner, when route.enabled), one MPC step avoiding both, the command and the plan. No
-// clocks, threads or allocation; identical calls give bit-identical results. The command is always
-// finite and within the input bounds, whatever the status.
+// (StaticMap::boxes_near), the MPC's waypoint toward the goal round the mapped obstacles, through
+// space seen free where it can (RoutePlanner, when route.enabled), one MPC step avoiding both, the
+// command and the plan. No clocks, threads or allocation; identical calls give bit-identical
+// results. The command is always finite and within the input bounds, whatever the status.
 #include "dodge/detect/detection.hpp"
 #include "dodge/detect/detector_params.hpp"
 #include "dodge/detect/u_depth_detector.hpp"
+#include "dodge/map/free_space.hpp"
 #include "dodge/map/static_map.hpp"
 #include "dodge/map/static_map_params.hpp"
 #include "dodge/map/route_planner.hpp"
@@ -50,7 +52,8 @@ template <class V, class P> param::IfParams<P, PipelineParams> visit_params(V& v
 
 // The parameters with the components' range and FOV fields derived from camera: the
 // detector's near_m and far_m, the tracker's fov_min_range_m and fov_max_range_m, the MPC's
-// fov.range_m and, for a valid camera, its FOV half-angles (fov_from_camera).
+// fov.range_m, the known-free space's max_range_m and, for a valid camera, the MPC's FOV
+// half-angles (fov_from_camera).
 PipelineParams with_sensor(const PipelineParams& params);
 
 // Horizontal and vertical FOV half-angles of the depth image (the smaller side of the principal
@@ -68,6 +71,7 @@ struct PipelineInfo {
   Status control_status = Status::NotReady;  // of the last on_control
   Status select_status = Status::NotReady;
   Status map_status = Status::NotReady;     // of the last StaticMap::update
+  Status free_space_status = Status::NotReady;  // of the last FreeSpace::update
   Status statics_status = Status::NotReady; // of the last StaticMap::boxes_near
   long frames = 0;        // depth frames accepted
   long controls = 0;      // on_control calls
@@ -75,7 +79,8 @@ struct PipelineInfo {
   int num_tracks = 0;
   int num_obstacles = 0;  // fed to the MPC in the last on_control
   int num_static_cells = 0;  // reported cells of the static map after the last frame
-  int num_static_boxes = 0;  // static boxes near the MAV in the last on_control
+  int num_static_boxes = 0;  // static boxes near the MAV in the last on_control (with the frontier's)
+  int num_frontier_boxes = 0;  // of which the known-free space's frontier (FreeSpace)
   Status route_status = Status::NotReady;   // of the last RoutePlanner::plan
   Vec3 waypoint_w = Vec3::Zero();  // the goal the MPC was given in the last on_control
 };
@@ -109,6 +114,7 @@ class Pipeline {
   const PredictedObstacleList& obstacles() const { return obstacles_; }
   const StaticBoxList& static_boxes() const { return statics_; }
   const StaticMap& static_map() const { return map_; }
+  const FreeSpace& free_space() const { return free_space_; }
   const RoutePlanner& route() const { return route_; }
   const plan::MpcPlan& plan() const { return mpc_.plan(); }
   const plan::MpcInfo& mpc_info() const { return mpc_.info(); }
@@ -124,6 +130,7 @@ class Pipeline {
   UDepthDetector detector_;
   Tracker tracker_;
   StaticMap map_;
+  FreeSpace free_space_;
   RoutePlanner route_;
   plan::CcMpc mpc_;
   DetectionList detections_;

@@ -14,6 +14,10 @@ struct StaticBox {
   Vec3 min_w = Vec3::Zero();  // lower corner in W, metres
   Vec3 max_w = Vec3::Zero();  // upper corner, >= min_w in every axis
   int id = -1;                // the source's key (map cell or track id), for logs only
+  // Never-seen space (the known-free space's frontier, core/dodge/map/free_space.hpp), not a
+  // seen object: its faces share the FOV rows' slack and penalty, so a walker's chance row is
+  // not given up for it.
+  bool unknown = false;
 };
 
 // The boxes near the MAV for one MPC step, nearest first.

@@ -102,6 +102,7 @@ Status FreeSpace::frontier_boxes_near(const Vec3& p_w, double radius_m, double h
     b.min_w = Vec3(heap[k].ix * cell, heap[k].iy * cell, p_w.z() - half_height_m);
     b.max_w = Vec3((heap[k].ix + 1) * cell, (heap[k].iy + 1) * cell, p_w.z() + half_height_m);
     b.id = kFrontierBoxIdBase + slot_index(heap[k].ix, heap[k].iy);
+    b.unknown = true;
     out->push_back(b);
   }
   return overflow ? Status::CapacityExceeded : Status::Ok;

@@ -173,7 +173,9 @@ void condense(const MpcProblem& problem, const MpcParams& params, const Lineariz
       if (j >= faces.count) continue;
       const StaticHalfSpace& face = faces.face[j];
       row.head(cols).noalias() = face.normal_w.transpose() * lin.dx_du[k].topRows<3>().leftCols(cols);
-      row(layout.slack_var(VarKind::StaticSlack, layout.static_block(k))) = -1.0;
+      // Never-seen space shares the FOV slack: it yields to a walker's chance row as FOV does.
+      row(face.unknown ? layout.slack_var(VarKind::FovSlack)
+                       : layout.slack_var(VarKind::StaticSlack, layout.static_block(k))) = -1.0;
       out->row_dx0.row(r).noalias() = face.normal_w.transpose() * lin.dx_dx0[k].topRows<3>();
       out->u_base(r) = static_face_margin(face, p);
     }

@@ -49,7 +49,9 @@ MeritValue evaluate_merit(const MpcProblem& problem, const MpcParams& params,
     }
     if (layout.has_static_slack()) {
       double& st = out.slacks[layout.slack_slot(VarKind::StaticSlack, layout.static_block(k))];
-      st = std::fmax(st, -static_faces_margin(problem.static_faces[k], p));
+      st = std::fmax(st, -static_faces_margin(problem.static_faces[k], p, false));
+      double& f = out.slacks[layout.slack_slot(VarKind::FovSlack)];
+      f = std::fmax(f, -static_faces_margin(problem.static_faces[k], p, true));
     }
     if (problem.fov_enabled) {
       double& f = out.slacks[layout.slack_slot(VarKind::FovSlack)];

@@ -76,6 +76,14 @@ double static_faces_margin(const StaticFaces& faces, const Vec3& p_w) {
   return margin;
 }
 
+double static_faces_margin(const StaticFaces& faces, const Vec3& p_w, bool unknown) {
+  double margin = INFINITY;
+  for (int j = 0; j < faces.count; ++j)
+    if (faces.face[j].unknown == unknown)
+      margin = std::fmin(margin, static_face_margin(faces.face[j], p_w));
+  return margin;
+}
+
 bool box_beyond_plane(const StaticBox& box, const Vec3& normal_w, double threshold) {
   // The box's lowest point along n is its corner with min where n > 0, max where n < 0.
   double lowest = 0.0;
@@ -151,6 +159,7 @@ StaticFaces static_free_region(const StaticBoxList& boxes, const Vec3& p_bar_w,
     }
     face.box_index = nearest;
     face.box_id = boxes[nearest].id;
+    face.unknown = boxes[nearest].unknown;
     out.face[out.count++] = face;
     excluded[nearest] = true;
     const double threshold = face.normal_w.dot(closest.point_w);

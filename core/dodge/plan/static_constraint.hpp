@@ -53,6 +53,7 @@ struct StaticHalfSpace {
   double offset_m = 0.0;
   int box_index = -1;  // the box of the list the face was taken from
   int box_id = -1;     // its StaticBox::id (warm start matching, logs)
+  bool unknown = false;  // its StaticBox::unknown: the FOV slack's, not the static slacks'
 };
 
 // The faces of one stage's free region, in the order they were found (nearest box first).
@@ -68,6 +69,8 @@ inline double static_face_margin(const StaticHalfSpace& face, const Vec3& p_w) {
 
 // min over the faces of static_face_margin (+infinity without faces).
 double static_faces_margin(const StaticFaces& faces, const Vec3& p_w);
+// The same over the faces whose `unknown` is the given one.
+double static_faces_margin(const StaticFaces& faces, const Vec3& p_w, bool unknown);
 
 // True when every point of box lies in normal_w^T x >= threshold (up to 1e-9 m of round-off).
 bool box_beyond_plane(const StaticBox& box, const Vec3& normal_w, double threshold);

@@ -5,7 +5,8 @@
 
 Each DIR is what one `dodge-sim --out DIR` wrote (its summary.json). One row per DIR, in the
 order given: scenario (", known" with --known-workspace), seeds, runs, collisions (of them with
-a wall), goals reached, minimum separation over all surfaces and to walkers and objects only.
+a wall), goals reached, mean time to goal (of the runs that reached it), minimum separation
+over all surfaces and to walkers and objects only.
 The table is generated so that it cannot go stale: rerun it on new campaign directories.
 Fails with one line naming the file and the problem, and writes OUT.md only when every DIR was
 read (through a temporary file renamed at the end).
@@ -38,13 +39,16 @@ def row(directory):
         goals = f"{100.0 * s['goal_reached'] / runs:.0f} %" if runs else "—"
         sep = s["min_separation_m"]
         obstacles = s["min_obstacle_separation_m"]
+        time_to_goal = s["mean_time_to_goal_s"]
     except (KeyError, TypeError, ZeroDivisionError) as e:
         fail(f"{path}: missing or malformed field ({e})")
 
     def metres(v):
         return "—" if v is None else f"{v:.3f} m"
 
-    return f"| {name} | {seed_range} | {runs} | {collisions} | {goals} | {metres(sep)} ({metres(obstacles)}) |"
+    seconds = "—" if time_to_goal is None else f"{time_to_goal:.1f} s"
+    return (f"| {name} | {seed_range} | {runs} | {collisions} | {goals} | {seconds} | "
+            f"{metres(sep)} ({metres(obstacles)}) |")
 
 
 def main(argv):
@@ -52,8 +56,9 @@ def main(argv):
         fail("usage: results_table.py OUT.md TITLE DIR...")
     out, title, dirs = argv[1], argv[2], argv[3:]
     lines = [f"## {title}", "",
-             "| scenario | seeds | runs | collisions | goals reached | min separation (obstacles only) |",
-             "| --- | --- | --- | --- | --- | --- |"]
+             "| scenario | seeds | runs | collisions | goals reached | mean time to goal | "
+             "min separation (obstacles only) |",
+             "| --- | --- | --- | --- | --- | --- | --- |"]
     lines += [row(d) for d in dirs]
     tmp = out + ".partial"
     try:

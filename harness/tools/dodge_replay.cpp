@@ -89,7 +89,8 @@ int main(int argc, char** argv) {
       controls = std::make_unique<port::CsvWriter>(
           (fs::path(partial) / "controls.csv").string(),
           std::vector<std::string>{"t_s", "frame", "status", "obstacles", "qp_iterations", "fallback",
-                                   "static_boxes", "static_faces", "static_slack_m", "min_static_margin_m"});
+                                   "static_boxes", "static_faces", "static_slack_m", "min_static_margin_m",
+                                   "waypoint_x", "waypoint_y", "waypoint_z"});
       static_boxes = std::make_unique<harness::StaticBoxLog>(partial);
     }
 
@@ -130,7 +131,10 @@ int main(int argc, char** argv) {
                             std::to_string(info.num_obstacles), std::to_string(info.qp_iterations),
                             info.fallback ? "1" : "0", std::to_string(info.num_static_boxes),
                             std::to_string(info.num_static_faces), port::format_number(info.static_slack),
-                            port::format_number(info.min_static_margin)});
+                            port::format_number(info.min_static_margin),
+                            port::format_number(pipeline->info().waypoint_w.x()),
+                            port::format_number(pipeline->info().waypoint_w.y()),
+                            port::format_number(pipeline->info().waypoint_w.z())});
         static_boxes->step(f.t_s, pipeline->static_boxes());
         static_usage.add(info);
         for (int k = 0; k <= p.num_stages; ++k)

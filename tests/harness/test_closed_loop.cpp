@@ -154,8 +154,11 @@ TEST_CASE("static_map.csv holds the map's reported cells every second and at the
     CHECK(r[6] >= r[4]);
     CHECK(r[7] >= r[5]);
     CHECK(r[8] <= r[9]);
-    CHECK(r[10] >= StaticMapParams{}.min_hits);  // reported cells only
-    CHECK(r[11] <= r[1] + 1e-12);                // seen at or before the snapshot
+    // The slab mask: some slab occupied, within the map's 16 slabs.
+    CHECK(r[10] >= 1.0);
+    CHECK(r[10] < 65536.0);
+    CHECK(r[11] >= StaticMapParams{}.min_hits);  // reported cells only
+    CHECK(r[12] <= r[1] + 1e-12);                // seen at or before the snapshot
     // Within a cell of the cabinet's footprint x [3.5, 4.1], y [-1, 1].
     if (r[6] > 3.5 - cell && r[4] < 4.1 + cell && r[7] > -1.0 - cell && r[5] < 1.0 + cell) {
       ++near_cabinet;
@@ -171,7 +174,8 @@ TEST_CASE("static_map.csv holds the map's reported cells every second and at the
   std::istringstream timing(slurp(fs::path(dir.file("run")) / "timing.csv"));
   std::string line, last_depth;
   std::getline(timing, line);
-  CHECK_THAT(line, Catch::EndsWith(",static_cells,static_boxes,static_faces,static_slack_m,min_static_margin_m"));
+  CHECK_THAT(line, Catch::EndsWith(",static_cells,static_boxes,static_faces,static_slack_m,"
+                                   "min_static_margin_m,waypoint_x,waypoint_y,waypoint_z"));
   while (std::getline(timing, line))
     if (line.find(",depth,") != std::string::npos) last_depth = line;
   std::vector<std::string> depth_fields;
@@ -190,14 +194,14 @@ TEST_CASE("static_map.csv holds the map's reported cells every second and at the
   std::istringstream controls(slurp(fs::path(dir.file("replay")) / "controls.csv"));
   std::getline(controls, line);
   CHECK(line == "t_s,frame,status,obstacles,qp_iterations,fallback,static_boxes,static_faces,"
-                "static_slack_m,min_static_margin_m");
+                "static_slack_m,min_static_margin_m,waypoint_x,waypoint_y,waypoint_z");
   int steps = 0, steps_with_boxes = 0;
   while (std::getline(controls, line)) {
     ++steps;
     std::vector<std::string> f;
     std::stringstream fields(line);
     for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
-    REQUIRE(f.size() == 10);
+    REQUIRE(f.size() == 13);
     if (std::stoi(f[6]) > 0) ++steps_with_boxes;
   }
   CHECK(steps == 25);  // every 60 ms of frame time over 1.5 s

@@ -3,7 +3,8 @@
 // cabinet and a person), the camera flying the straight path toward the cabinet with a small
 // roll and pitch wobble (the pose noise of a recording), so the map's insert and clear steps
 // see structures in most columns. The detector runs untimed before each update; the map is
-// reset (untimed) when the sequence starts over, so every pass maps the same frames.
+// reset (untimed) when the sequence starts over, so every pass maps the same frames; the
+// counters are the first pass's means per frame (structure points inserted, occupied cells).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -89,14 +90,17 @@ void BM_StaticMapUpdate(benchmark::State& state) {
                                   detections, tracks, f.poses[i]);
     benchmark::DoNotOptimize(st);
     benchmark::ClobberMemory();
-    structure_points += map->info().num_structure_points;
-    cells += map->info().num_cells;
+    if (updates < kFrames) {  // the first pass: the same sums however many passes ran
+      structure_points += map->info().num_structure_points;
+      cells += map->info().num_cells;
+    }
     ++updates;
     ++i;
   }
-  if (updates > 0) {
-    state.counters["structure_points"] = static_cast<double>(structure_points) / updates;
-    state.counters["cells"] = static_cast<double>(cells) / updates;
+  const long counted = updates < kFrames ? updates : kFrames;
+  if (counted > 0) {
+    state.counters["structure_points"] = static_cast<double>(structure_points) / counted;
+    state.counters["cells"] = static_cast<double>(cells) / counted;
   }
 }
 

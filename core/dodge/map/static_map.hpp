@@ -179,11 +179,12 @@ class StaticMap {
                               const Mat3& r_wb, double u_centre, double depth_m, double z_b,
                               double z_lo, double z_hi, const int* slab_pixels, bool past_top,
                               bool past_bottom);
-  // For U-map column col: per depth bin, the pixels in each height slab (at the bin's depth,
-  // through the pose), their number and the sum of their heights in B.
+  // For U-map column col: per depth bin of wanted[0 .. n_wanted), the pixels in each height
+  // slab (at the bin's depth, through the pose), their number and the sum of their heights in
+  // B (summed pixel by pixel, rows top down).
   void column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
                         const CameraIntrinsics& intrinsics, const PoseEstimate& pose, int col,
-                        int image_height);
+                        int image_height, const int* wanted, int n_wanted);
   // One observation of the cell holding point (x, y) with heights [z_lo, z_hi].
   // whole_square: the observation covers the cell's square (a footprint), not only the point.
   void observe(double x_w, double y_w, double z_lo_m, double z_hi_m, std::uint16_t slabs,
@@ -206,6 +207,15 @@ class StaticMap {
   double bin_z_b_sum_m_[kMaxDepthBins]{};
   int bin_top_pixels_[kMaxDepthBins]{};     // of them in the image's top rows
   int bin_bottom_pixels_[kMaxDepthBins]{};  // and in its bottom rows
+  // column_bin_slabs' scratch: the bins it counts (indexed by a pixel's bin byte), and per bin
+  // its depth, the constant part of its pixels' z_W, and its current run of rows in one slab
+  // (the run's slab, last row and pixels so far).
+  std::uint8_t bin_wanted_[256]{};
+  double bin_depth_m_[kMaxDepthBins]{};
+  double bin_z_w_base_m_[kMaxDepthBins]{};
+  int bin_run_slab_[kMaxDepthBins]{};
+  int bin_run_end_[kMaxDepthBins]{};
+  int bin_run_pixels_[kMaxDepthBins]{};
 };
 
 }  // namespace dodge

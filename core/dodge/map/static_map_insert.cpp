@@ -3,7 +3,9 @@
 // footprints of settled static tracks.
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
+#include "dodge/map/slab_runs.hpp"
 #include "dodge/map/static_map.hpp"
 
 namespace dodge {
@@ -30,17 +32,19 @@ void StaticMap::insert_structures(const CameraIntrinsics& k, int image_height,
     const int col_last = std::min(u_map.columns() - 1, d.u_right / group);
     for (int c = col_first; c <= col_last; ++c) {
       const double u_centre = 0.5 * (u_map.first_u(c) + u_map.last_u(c));
-      bool slabs_counted = false;
       auto in_structure = [&](int b) {
         const double depth_m = bins.center_m(b);
         return depth_m >= d.d_top_m && depth_m <= d.d_bottom_m && u_map.is_poi(c, b);
       };
+      // The column's pixels are counted for these bins only: no other bin's counts are read.
+      int wanted[kMaxDepthBins];
+      int n_wanted = 0;
+      for (int b = 0; b < u_map.bins(); ++b)
+        if (in_structure(b)) wanted[n_wanted++] = b;
+      if (n_wanted == 0) continue;
+      column_bin_slabs(u_map, bins, k, pose, c, image_height, wanted, n_wanted);
       for (int b = 0; b < u_map.bins(); ++b) {
         if (!in_structure(b)) continue;
-        if (!slabs_counted) {
-          column_bin_slabs(u_map, bins, k, pose, c, image_height);
-          slabs_counted = true;
-        }
         // A run of adjacent POI bins in one column: a vertical surface seen through the depth
         // noise (one point at the run's count-weighted depth, so the noise does not thicken a
         // wall toward the MAV), or, wider than surface_run_m, an object with depth (a table
@@ -124,36 +128,98 @@ void StaticMap::insert_structure_point(const CameraIntrinsics& k, const PoseEsti
 
 void StaticMap::column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
                                  const CameraIntrinsics& k, const PoseEstimate& pose, int col,
-                                 int image_height) {
-  const int n_bins = u_map.bins();
-  for (int b = 0; b < n_bins; ++b) {
-    for (int s = 0; s < kStaticMapSlabs; ++s) bin_slab_pixels_[b][s] = 0;
-    bin_pixels_[b] = 0;
-    bin_z_b_sum_m_[b] = 0.0;
-    bin_top_pixels_[b] = 0;
-    bin_bottom_pixels_[b] = 0;
-  }
+                                 int image_height, const int* wanted, int n_wanted) {
   // z_W of a pixel at row v and depth d: p_z + R_20 d + R_21 y_B + R_22 z_B with
-  // z_B = -(v - cy) d / fy (eq. 3), y_B at the column's centre.
+  // z_B = -(v - cy) d / fy (eq. 3), y_B at the column's centre. Per bin, everything but the
+  // R_22 z_B term is one constant (the same sums in the same order as for each pixel).
   const Mat3 r_wb = pose.q_wb.toRotationMatrix();
   const int u_first = u_map.first_u(col), u_last = u_map.last_u(col);
   const double u_centre = 0.5 * (u_first + u_last);
-  for (int v = 0; v < image_height; ++v) {
-    const std::uint8_t* row = u_map.pixel_bins_row(v);
-    const bool top_row = v < kImageEdgeRows, bottom_row = v >= image_height - kImageEdgeRows;
-    for (int u = u_first; u <= u_last; ++u) {
-      const int b = row[u];
-      if (b >= n_bins) continue;
-      const double d = bins.center_m(b);
-      const double y_b = -(u_centre - k.cx) * d / k.fx, z_b = -(v - k.cy) * d / k.fy;
-      const double z_w = pose.p_w.z() + r_wb(2, 0) * d + r_wb(2, 1) * y_b + r_wb(2, 2) * z_b;
-      std::uint16_t& n = bin_slab_pixels_[b][slab_of(z_w)];
-      if (n < 0xffff) ++n;
-      ++bin_pixels_[b];
-      bin_z_b_sum_m_[b] += z_b;
-      if (top_row) ++bin_top_pixels_[b];
-      if (bottom_row) ++bin_bottom_pixels_[b];
+  const double r22 = r_wb(2, 2);
+  int remaining = 0;  // the wanted bins' pixels of this column not met yet
+  for (int i = 0; i < n_wanted; ++i) {
+    const int b = wanted[i];
+    for (int s = 0; s < kStaticMapSlabs; ++s) bin_slab_pixels_[b][s] = 0;
+    bin_pixels_[b] = u_map.count(col, b);  // the U-map counted the column's pixels per bin
+    bin_z_b_sum_m_[b] = 0.0;
+    bin_top_pixels_[b] = 0;
+    bin_bottom_pixels_[b] = 0;
+    const double d = bins.center_m(b);
+    const double y_b = -(u_centre - k.cx) * d / k.fx;
+    bin_depth_m_[b] = d;
+    bin_z_w_base_m_[b] = pose.p_w.z() + r_wb(2, 0) * d + r_wb(2, 1) * y_b;
+    bin_run_end_[b] = -1;
+    bin_run_pixels_[b] = 0;
+    bin_wanted_[b] = 1;
+    remaining += bin_pixels_[b];
+  }
+  // A bin's slab changes only at a slab boundary of its line z_W(v) (slab_runs.hpp); its
+  // pixels are counted per run and added to the run's slab when the run ends.
+  auto z_b_at = [&](int v, double d) { return -(v - k.cy) * d / k.fy; };
+  auto end_run = [&](int b) {
+    std::uint16_t& n = bin_slab_pixels_[b][bin_run_slab_[b]];
+    n = static_cast<std::uint16_t>(std::min(0xffff, n + bin_run_pixels_[b]));
+    bin_run_pixels_[b] = 0;
+  };
+  auto start_run = [&](int b, int v, double z_b) {
+    const double d = bin_depth_m_[b], base = bin_z_w_base_m_[b];
+    const int slab = slab_of(base + r22 * z_b);
+    const double dz_dv = -r22 * d / k.fy;
+    bin_run_slab_[b] = slab;
+    bin_run_end_[b] = map_detail::slab_run_end(
+        v, slab, base - dz_dv * k.cy, dz_dv, image_height - 1, params_.slab_floor_m,
+        params_.slab_height_m, [&](int row) { return slab_of(base + r22 * z_b_at(row, d)); });
+  };
+  // Rows after the wanted bins' last pixel add nothing. A row of none of them costs its loads
+  // and one test: the column's width is a template constant when it is 1, 2, 4 or 8.
+  auto scan = [&](auto width_constant) {
+    constexpr int kWidth = decltype(width_constant)::value;
+    const int width = kWidth > 0 ? kWidth : u_last - u_first + 1;
+    for (int v = 0; v < image_height && remaining > 0; ++v) {
+      const std::uint8_t* px = u_map.pixel_bins_row(v) + u_first;
+      unsigned any = 0;
+      for (int j = 0; j < width; ++j) any |= bin_wanted_[px[j]];
+      if (any == 0) continue;
+      int last_b = -1;
+      double z_b = 0.0;
+      for (int j = 0; j < width; ++j) {
+        const int b = px[j];
+        if (!bin_wanted_[b]) continue;
+        --remaining;
+        if (b != last_b) {
+          z_b = z_b_at(v, bin_depth_m_[b]);
+          last_b = b;
+          if (v > bin_run_end_[b]) {
+            if (bin_run_pixels_[b] > 0) end_run(b);
+            start_run(b, v, z_b);
+          }
+        }
+        ++bin_run_pixels_[b];
+        bin_z_b_sum_m_[b] += z_b;
+      }
     }
+  };
+  switch (u_last - u_first + 1) {
+    case 1: scan(std::integral_constant<int, 1>{}); break;
+    case 2: scan(std::integral_constant<int, 2>{}); break;
+    case 4: scan(std::integral_constant<int, 4>{}); break;
+    case 8: scan(std::integral_constant<int, 8>{}); break;
+    default: scan(std::integral_constant<int, 0>{}); break;  // a narrower last column
+  }
+  // The image's top and bottom rows (overlapping in an image of fewer than 2 x their rows).
+  auto count_edge_rows = [&](int v_first, int v_end, int* per_bin) {
+    for (int v = std::max(0, v_first); v < std::min(image_height, v_end); ++v) {
+      const std::uint8_t* row = u_map.pixel_bins_row(v);
+      for (int u = u_first; u <= u_last; ++u)
+        if (bin_wanted_[row[u]]) ++per_bin[row[u]];
+    }
+  };
+  count_edge_rows(0, kImageEdgeRows, bin_top_pixels_);
+  count_edge_rows(image_height - kImageEdgeRows, image_height, bin_bottom_pixels_);
+  for (int i = 0; i < n_wanted; ++i) {
+    const int b = wanted[i];
+    if (bin_run_pixels_[b] > 0) end_run(b);
+    bin_wanted_[b] = 0;
   }
 }
 

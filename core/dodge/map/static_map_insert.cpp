@@ -3,9 +3,8 @@
 // footprints of settled static tracks.
 #include <algorithm>
 #include <cmath>
-#include <type_traits>
 
-#include "dodge/map/slab_runs.hpp"
+#include "dodge/map/column_pass.hpp"
 #include "dodge/map/static_map.hpp"
 
 namespace dodge {
@@ -153,7 +152,7 @@ void StaticMap::column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
     bin_wanted_[b] = 1;
     remaining += bin_pixels_[b];
   }
-  // A bin's slab changes only at a slab boundary of its line z_W(v) (slab_runs.hpp); its
+  // A bin's slab changes only at a slab boundary of its line z_W(v) (column_pass.hpp); its
   // pixels are counted per run and added to the run's slab when the run ends.
   auto z_b_at = [&](int v, double d) { return -(v - k.cy) * d / k.fy; };
   auto end_run = [&](int b) {
@@ -171,7 +170,7 @@ void StaticMap::column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
         params_.slab_height_m, [&](int row) { return slab_of(base + r22 * z_b_at(row, d)); });
   };
   // Rows after the wanted bins' last pixel add nothing. A row of none of them costs its loads
-  // and one test: the column's width is a template constant when it is 1, 2, 4 or 8.
+  // and one test.
   auto scan = [&](auto width_constant) {
     constexpr int kWidth = decltype(width_constant)::value;
     const int width = kWidth > 0 ? kWidth : u_last - u_first + 1;
@@ -199,13 +198,7 @@ void StaticMap::column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
       }
     }
   };
-  switch (u_last - u_first + 1) {
-    case 1: scan(std::integral_constant<int, 1>{}); break;
-    case 2: scan(std::integral_constant<int, 2>{}); break;
-    case 4: scan(std::integral_constant<int, 4>{}); break;
-    case 8: scan(std::integral_constant<int, 8>{}); break;
-    default: scan(std::integral_constant<int, 0>{}); break;  // a narrower last column
-  }
+  map_detail::with_column_width(u_last - u_first + 1, scan);
   // The image's top and bottom rows (overlapping in an image of fewer than 2 x their rows).
   auto count_edge_rows = [&](int v_first, int v_end, int* per_bin) {
     for (int v = std::max(0, v_first); v < std::min(image_height, v_end); ++v) {

@@ -1,11 +1,15 @@
 #pragma once
-// Runs of image rows in one height slab, for StaticMap's pixel passes (column_bin_slabs,
-// slabs_seen_through). There a row's height is a line in the row index v evaluated in floating
+// Helpers of StaticMap's pixel passes over one U-map column's rows (column_bin_slabs,
+// slabs_seen_through).
+//
+// Runs of rows in one height slab. In both passes a row's height is a line in the row index v evaluated in floating
 // point; every rounding step is monotone, so the slab of row v is monotone in v and the rows
 // of one slab are a run. slab_run_end predicts where the run ends from the line and keeps the
 // prediction only when the exact slab at its end agrees (a monotone sequence equal at both
 // ends is constant between): the slabs are exactly the per-row formula's, with about two
 // evaluations of it per run instead of one per row.
+#include <type_traits>
+
 #include "dodge/map/static_map_params.hpp"
 
 namespace dodge::map_detail {
@@ -31,6 +35,20 @@ int slab_run_end(int v, int slab, double z0, double dz_dv, int last_row, double 
     e = static_cast<int>(end);
   if (e > v && slab_at(e) != slab) return v;
   return e;
+}
+
+// Calls pass(std::integral_constant<int, W>{}) with W = width when it is 1, 2, 4 or 8 (the
+// column groups the detector allows: a row's pixels then unroll), else with W = 0 (the image's
+// last, narrower column: the pass loops over its width).
+template <class Pass>
+void with_column_width(int width, const Pass& pass) {
+  switch (width) {
+    case 1: pass(std::integral_constant<int, 1>{}); break;
+    case 2: pass(std::integral_constant<int, 2>{}); break;
+    case 4: pass(std::integral_constant<int, 4>{}); break;
+    case 8: pass(std::integral_constant<int, 8>{}); break;
+    default: pass(std::integral_constant<int, 0>{}); break;
+  }
 }
 
 }  // namespace dodge::map_detail

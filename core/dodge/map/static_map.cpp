@@ -79,12 +79,6 @@ StaticBox StaticMap::box_of(const StaticCell& cell, int slot) const {
   return box;
 }
 
-int StaticMap::slab_of(double z_m) const {
-  const double k = std::floor((z_m - params_.slab_floor_m) / params_.slab_height_m);
-  if (!(k > 0.0)) return 0;
-  return k >= kStaticMapSlabs - 1 ? kStaticMapSlabs - 1 : static_cast<int>(k);
-}
-
 std::uint16_t StaticMap::slab_mask(double z_lo_m, double z_hi_m) const {
   // Half-open [lo, hi): a height on a slab's lower boundary does not reach into that slab.
   const double lo_m = std::fmin(z_lo_m, z_hi_m), hi_m = std::fmax(z_lo_m, z_hi_m);

@@ -189,7 +189,14 @@ class StaticMap {
   // whole_square: the observation covers the cell's square (a footprint), not only the point.
   void observe(double x_w, double y_w, double z_lo_m, double z_hi_m, std::uint16_t slabs,
                bool whole_square, const Vec3& mav_p_w);
-  int slab_of(double z_m) const;
+  // floor((z - slab_floor_m) / slab_height_m) within the slabs; inline, as the pixel passes
+  // call it at every run of rows: for x = (z - floor) / h, floor(x) > 0 exactly when x >= 1,
+  // and then it is x truncated.
+  int slab_of(double z_m) const {
+    const double x = (z_m - params_.slab_floor_m) / params_.slab_height_m;
+    if (!(x >= 1.0)) return 0;
+    return x >= kStaticMapSlabs - 1 ? kStaticMapSlabs - 1 : static_cast<int>(x);
+  }
   double centre_distance_m(std::int32_t ix, std::int32_t iy, const Vec3& p_w) const;
 
   StaticMapParams params_;

@@ -155,10 +155,9 @@ void StaticMap::column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
   // A bin's slab changes only at a slab boundary of its line z_W(v) (column_pass.hpp); its
   // pixels are counted per run and added to the run's slab when the run ends.
   auto z_b_at = [&](int v, double d) { return -(v - k.cy) * d / k.fy; };
-  auto end_run = [&](int b) {
+  auto end_run = [&](int b, int pixels) {
     std::uint16_t& n = bin_slab_pixels_[b][bin_run_slab_[b]];
-    n = static_cast<std::uint16_t>(std::min(0xffff, n + bin_run_pixels_[b]));
-    bin_run_pixels_[b] = 0;
+    n = static_cast<std::uint16_t>(std::min(0xffff, n + pixels));
   };
   auto start_run = [&](int b, int v, double z_b) {
     const double d = bin_depth_m_[b], base = bin_z_w_base_m_[b];
@@ -168,35 +167,52 @@ void StaticMap::column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
     bin_run_end_[b] = map_detail::slab_run_end(
         v, slab, base - dz_dv * k.cy, dz_dv, image_height - 1, params_.slab_floor_m,
         params_.slab_height_m, [&](int row) { return slab_of(base + r22 * z_b_at(row, d)); });
+    return bin_run_end_[b];
   };
   // Rows after the wanted bins' last pixel add nothing. A row of none of them costs its loads
-  // and one test.
+  // and one test. The bin of the latest pixel keeps its sum, run and height in locals (a wall
+  // fills most of its rows in one bin): its sum's additions chain through registers.
   auto scan = [&](auto width_constant) {
     constexpr int kWidth = decltype(width_constant)::value;
     const int width = kWidth > 0 ? kWidth : u_last - u_first + 1;
+    int cur_b = -1, cur_row = -1, cur_end = -1, cur_pixels = 0;
+    double cur_sum = 0.0, cur_z_b = 0.0;
+    auto park = [&] {
+      if (cur_b < 0) return;
+      bin_z_b_sum_m_[cur_b] = cur_sum;
+      bin_run_pixels_[cur_b] = cur_pixels;
+    };
     for (int v = 0; v < image_height && remaining > 0; ++v) {
       const std::uint8_t* px = u_map.pixel_bins_row(v) + u_first;
       unsigned any = 0;
       for (int j = 0; j < width; ++j) any |= bin_wanted_[px[j]];
       if (any == 0) continue;
-      int last_b = -1;
-      double z_b = 0.0;
       for (int j = 0; j < width; ++j) {
         const int b = px[j];
         if (!bin_wanted_[b]) continue;
         --remaining;
-        if (b != last_b) {
-          z_b = z_b_at(v, bin_depth_m_[b]);
-          last_b = b;
-          if (v > bin_run_end_[b]) {
-            if (bin_run_pixels_[b] > 0) end_run(b);
-            start_run(b, v, z_b);
+        if (b != cur_b) {
+          park();
+          cur_b = b;
+          cur_sum = bin_z_b_sum_m_[b];
+          cur_pixels = bin_run_pixels_[b];
+          cur_end = bin_run_end_[b];
+          cur_row = -1;
+        }
+        if (v != cur_row) {
+          cur_z_b = z_b_at(v, bin_depth_m_[b]);
+          cur_row = v;
+          if (v > cur_end) {
+            if (cur_pixels > 0) end_run(b, cur_pixels);
+            cur_pixels = 0;
+            cur_end = start_run(b, v, cur_z_b);
           }
         }
-        ++bin_run_pixels_[b];
-        bin_z_b_sum_m_[b] += z_b;
+        ++cur_pixels;
+        cur_sum += cur_z_b;
       }
     }
+    park();
   };
   map_detail::with_column_width(u_last - u_first + 1, scan);
   // The image's top and bottom rows (overlapping in an image of fewer than 2 x their rows).
@@ -211,7 +227,7 @@ void StaticMap::column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
   count_edge_rows(image_height - kImageEdgeRows, image_height, bin_bottom_pixels_);
   for (int i = 0; i < n_wanted; ++i) {
     const int b = wanted[i];
-    if (bin_run_pixels_[b] > 0) end_run(b);
+    if (bin_run_pixels_[b] > 0) end_run(b, bin_run_pixels_[b]);
     bin_wanted_[b] = 0;
   }
 }

@@ -184,6 +184,16 @@ void StaticMap::column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
     };
     for (int v = 0; v < image_height && remaining > 0; ++v) {
       const std::uint8_t* px = u_map.pixel_bins_row(v) + u_first;
+      // The common row: every pixel in the latest pixel's bin, inside its run.
+      bool all_current = v <= cur_end;
+      for (int j = 0; j < width; ++j) all_current &= px[j] == cur_b;
+      if (all_current) {
+        const double z_b = z_b_at(v, bin_depth_m_[cur_b]);
+        for (int j = 0; j < width; ++j) cur_sum += z_b;
+        cur_pixels += width;
+        remaining -= width;
+        continue;
+      }
       unsigned any = 0;
       for (int j = 0; j < width; ++j) any |= bin_wanted_[px[j]];
       if (any == 0) continue;

@@ -2,9 +2,9 @@
 // Helpers of StaticMap's pixel passes over one U-map column's rows (column_bin_slabs,
 // slabs_seen_through).
 //
-// Runs of rows in one height slab. In both passes a row's height is a line in the row index v evaluated in floating
-// point; every rounding step is monotone, so the slab of row v is monotone in v and the rows
-// of one slab are a run. slab_run_end predicts where the run ends from the line and keeps the
+// Runs of rows in one height slab. In both passes a row's height is a line in the row index v
+// evaluated in floating point; every rounding step is monotone, so the slab of row v is
+// monotone in v and the rows of one slab are a run. slab_run_end predicts where the run ends from the line and keeps the
 // prediction only when the exact slab at its end agrees (a monotone sequence equal at both
 // ends is constant between): the slabs are exactly the per-row formula's, with about two
 // evaluations of it per run instead of one per row.
@@ -17,6 +17,8 @@ namespace dodge::map_detail {
 // The last row e in [v, last_row] with rows v..e all in slab `slab` (the exact slab of row v),
 // for heights z(row) ~ z0 + dz_dv row and slab k spanning [floor_m + k h, floor_m + (k + 1) h)
 // (the first slab open below, the last open above). slab_at(row): the exact slab of a row.
+// Where the line is no guide (the formula clamps the height, or the line is off), rows are
+// probed at doubling distances, each probe checked: a few evaluations for any run.
 template <class SlabAt>
 int slab_run_end(int v, int slab, double z0, double dz_dv, int last_row, double floor_m,
                  double h, const SlabAt& slab_at) {
@@ -28,13 +30,17 @@ int slab_run_end(int v, int slab, double z0, double dz_dv, int last_row, double 
     end = (floor_m + slab * h - z0) / dz_dv - 1.0;
   else if (dz_dv > 0.0 && slab < kStaticMapSlabs - 1)
     end = (floor_m + (slab + 1) * h - z0) / dz_dv - 1.0;
-  int e = last_row;  // also for a NaN prediction: checked below like any other
-  if (end < v)
-    e = v;
-  else if (end < last_row)
-    e = static_cast<int>(end);
-  if (e > v && slab_at(e) != slab) return v;
-  return e;
+  if (end >= v + 1.0) {
+    const int e = end < last_row ? static_cast<int>(end) : last_row;
+    if (slab_at(e) == slab) return e;
+  }
+  int good = v;
+  for (int step = 1; good < last_row; step *= 2) {
+    const int probe = last_row - good > step ? good + step : last_row;
+    if (slab_at(probe) != slab) break;
+    good = probe;
+  }
+  return good;
 }
 
 // Calls pass(std::integral_constant<int, W>{}) with W = width when it is 1, 2, 4 or 8 (the

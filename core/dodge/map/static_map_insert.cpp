@@ -184,14 +184,24 @@ void StaticMap::column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
     };
     for (int v = 0; v < image_height && remaining > 0; ++v) {
       const std::uint8_t* px = u_map.pixel_bins_row(v) + u_first;
-      // The common row: every pixel in the latest pixel's bin, inside its run.
-      bool all_current = v <= cur_end;
-      for (int j = 0; j < width; ++j) all_current &= px[j] == cur_b;
-      if (all_current) {
-        const double z_b = z_b_at(v, bin_depth_m_[cur_b]);
-        for (int j = 0; j < width; ++j) cur_sum += z_b;
-        cur_pixels += width;
-        remaining -= width;
+      // The common rows: every pixel in the latest pixel's bin, inside its run (a surface
+      // filling the column), taken in one loop.
+      auto all_current = [&](const std::uint8_t* p) {
+        bool all = true;
+        for (int j = 0; j < width; ++j) all &= p[j] == cur_b;
+        return all;
+      };
+      if (v <= cur_end && all_current(px)) {
+        const double d = bin_depth_m_[cur_b];
+        const int v_first = v;
+        do {
+          const double z_b = z_b_at(v, d);
+          for (int j = 0; j < width; ++j) cur_sum += z_b;
+          ++v;
+        } while (v <= cur_end && v < image_height && all_current(u_map.pixel_bins_row(v) + u_first));
+        cur_pixels += (v - v_first) * width;
+        remaining -= (v - v_first) * width;
+        --v;  // the row loop's ++v
         continue;
       }
       unsigned any = 0;

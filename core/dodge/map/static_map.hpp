@@ -207,22 +207,24 @@ class StaticMap {
   double t_s_ = 0.0;
   long frame_ = 0;
   StaticCell cells_[kMaxStaticMapSlots]{};
-  // column_bin_slabs': per depth bin of one column, its pixels per height slab, its pixels,
-  // and the sum of their heights in B.
+  // column_bin_slabs': per depth bin of one column, its pixels per height slab, its pixels
+  // (bin_z_b_sum_m_ below: the sum of their heights in B).
   std::uint16_t bin_slab_pixels_[kMaxDepthBins][kStaticMapSlabs]{};
   int bin_pixels_[kMaxDepthBins]{};
-  double bin_z_b_sum_m_[kMaxDepthBins]{};
   int bin_top_pixels_[kMaxDepthBins]{};     // of them in the image's top rows
   int bin_bottom_pixels_[kMaxDepthBins]{};  // and in its bottom rows
-  // column_bin_slabs' scratch: the bins it counts (indexed by a pixel's bin byte), and per bin
-  // its depth, the constant part of its pixels' z_W, and its current run of rows in one slab
-  // (the run's slab, last row and pixels so far).
+  // column_bin_slabs' scratch. Per bin (a pixel's bin byte, capped at kMaxDepthBins: the
+  // spare no-bin cell is at most that): whether it is counted; its depth and the constant part
+  // of its pixels' z_W; its current run of rows in one slab (the run's slab, last row and
+  // pixels so far; kNoRun for a bin not counted); and the sum of its pixels' z_B.
+  static constexpr int kNoRun = 0x7fffffff;
   std::uint8_t bin_wanted_[256]{};
-  double bin_depth_m_[kMaxDepthBins]{};
+  double bin_depth_m_[kMaxDepthBins + 1]{};
   double bin_z_w_base_m_[kMaxDepthBins]{};
   int bin_run_slab_[kMaxDepthBins]{};
-  int bin_run_end_[kMaxDepthBins]{};
-  int bin_run_pixels_[kMaxDepthBins]{};
+  int bin_run_end_[kMaxDepthBins + 1]{};
+  std::uint32_t bin_run_pixels_[kMaxDepthBins + 1]{};  // unsigned: uncounted bins wrap harmlessly
+  double bin_z_b_sum_m_[kMaxDepthBins + 1]{};
 };
 
 }  // namespace dodge

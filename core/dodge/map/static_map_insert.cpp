@@ -135,6 +135,7 @@ void StaticMap::column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
   const int u_first = u_map.first_u(col), u_last = u_map.last_u(col);
   const double u_centre = 0.5 * (u_first + u_last);
   const double r22 = r_wb(2, 2);
+  auto z_b_at = [&](int v, double d) { return -(v - k.cy) * d / k.fy; };
   int remaining = 0;  // the wanted bins' pixels of this column not met yet
   for (int i = 0; i < n_wanted; ++i) {
     const int b = wanted[i];
@@ -154,85 +155,44 @@ void StaticMap::column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
   }
   // A bin's slab changes only at a slab boundary of its line z_W(v) (column_pass.hpp); its
   // pixels are counted per run and added to the run's slab when the run ends.
-  auto z_b_at = [&](int v, double d) { return -(v - k.cy) * d / k.fy; };
-  auto end_run = [&](int b, int pixels) {
+  auto end_run = [&](int b) {
     std::uint16_t& n = bin_slab_pixels_[b][bin_run_slab_[b]];
-    n = static_cast<std::uint16_t>(std::min(0xffff, n + pixels));
+    n = static_cast<std::uint16_t>(std::min<std::uint32_t>(0xffff, n + bin_run_pixels_[b]));
+    bin_run_pixels_[b] = 0;
   };
-  auto start_run = [&](int b, int v, double z_b) {
+  auto start_run = [&](int b, int v) {
     const double d = bin_depth_m_[b], base = bin_z_w_base_m_[b];
-    const int slab = slab_of(base + r22 * z_b);
+    const int slab = slab_of(base + r22 * z_b_at(v, d));
     const double dz_dv = -r22 * d / k.fy;
     bin_run_slab_[b] = slab;
     bin_run_end_[b] = map_detail::slab_run_end(
         v, slab, base - dz_dv * k.cy, dz_dv, image_height - 1, params_.slab_floor_m,
         params_.slab_height_m, [&](int row) { return slab_of(base + r22 * z_b_at(row, d)); });
-    return bin_run_end_[b];
   };
-  // Rows after the wanted bins' last pixel add nothing. A row of none of them costs its loads
-  // and one test. The bin of the latest pixel keeps its sum, run and height in locals (a wall
-  // fills most of its rows in one bin): its sum's additions chain through registers.
+  // Rows after the wanted bins' last pixel add nothing; a row of none of them costs its loads
+  // and one test. In the others every pixel takes the same steps, without a branch on its bin
+  // (depth noise makes those unpredictable): the bins not wanted accumulate into their own
+  // entries, never read (their run never starts: bin_run_end_ is kNoRun), and each wanted
+  // bin's z_B still adds up pixel by pixel, rows top down.
   auto scan = [&](auto width_constant) {
     constexpr int kWidth = decltype(width_constant)::value;
     const int width = kWidth > 0 ? kWidth : u_last - u_first + 1;
-    int cur_b = -1, cur_row = -1, cur_end = -1, cur_pixels = 0;
-    double cur_sum = 0.0, cur_z_b = 0.0;
-    auto park = [&] {
-      if (cur_b < 0) return;
-      bin_z_b_sum_m_[cur_b] = cur_sum;
-      bin_run_pixels_[cur_b] = cur_pixels;
-    };
     for (int v = 0; v < image_height && remaining > 0; ++v) {
       const std::uint8_t* px = u_map.pixel_bins_row(v) + u_first;
-      // The common rows: every pixel in the latest pixel's bin, inside its run (a surface
-      // filling the column), taken in one loop.
-      auto all_current = [&](const std::uint8_t* p) {
-        bool all = true;
-        for (int j = 0; j < width; ++j) all &= p[j] == cur_b;
-        return all;
-      };
-      if (v <= cur_end && all_current(px)) {
-        const double d = bin_depth_m_[cur_b];
-        const int v_first = v;
-        do {
-          const double z_b = z_b_at(v, d);
-          for (int j = 0; j < width; ++j) cur_sum += z_b;
-          ++v;
-        } while (v <= cur_end && v < image_height && all_current(u_map.pixel_bins_row(v) + u_first));
-        cur_pixels += (v - v_first) * width;
-        remaining -= (v - v_first) * width;
-        --v;  // the row loop's ++v
-        continue;
-      }
       unsigned any = 0;
       for (int j = 0; j < width; ++j) any |= bin_wanted_[px[j]];
       if (any == 0) continue;
       for (int j = 0; j < width; ++j) {
-        const int b = px[j];
-        if (!bin_wanted_[b]) continue;
-        --remaining;
-        if (b != cur_b) {
-          park();
-          cur_b = b;
-          cur_sum = bin_z_b_sum_m_[b];
-          cur_pixels = bin_run_pixels_[b];
-          cur_end = bin_run_end_[b];
-          cur_row = -1;
+        const int b = std::min<int>(px[j], kMaxDepthBins);
+        if (v > bin_run_end_[b]) {
+          if (bin_run_pixels_[b] > 0) end_run(b);
+          start_run(b, v);
         }
-        if (v != cur_row) {
-          cur_z_b = z_b_at(v, bin_depth_m_[b]);
-          cur_row = v;
-          if (v > cur_end) {
-            if (cur_pixels > 0) end_run(b, cur_pixels);
-            cur_pixels = 0;
-            cur_end = start_run(b, v, cur_z_b);
-          }
-        }
-        ++cur_pixels;
-        cur_sum += cur_z_b;
+        bin_z_b_sum_m_[b] += z_b_at(v, bin_depth_m_[b]);
+        ++bin_run_pixels_[b];
+        remaining -= bin_wanted_[b];
       }
     }
-    park();
   };
   map_detail::with_column_width(u_last - u_first + 1, scan);
   // The image's top and bottom rows (overlapping in an image of fewer than 2 x their rows).
@@ -247,7 +207,8 @@ void StaticMap::column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
   count_edge_rows(image_height - kImageEdgeRows, image_height, bin_bottom_pixels_);
   for (int i = 0; i < n_wanted; ++i) {
     const int b = wanted[i];
-    if (bin_run_pixels_[b] > 0) end_run(b, bin_run_pixels_[b]);
+    if (bin_run_pixels_[b] > 0) end_run(b);
+    bin_run_end_[b] = kNoRun;
     bin_wanted_[b] = 0;
   }
 }

@@ -1,6 +1,6 @@
 # dodge-bench: one Google Benchmark program gathering every component benchmark. Each component
 # adds its own file components/bm_<component>.cpp (BM_Detect, BM_TrackerUpdate, BM_QpSolve,
-# BM_MpcStep, BM_MpcFeedback, BM_PipelineFrame).
+# BM_MpcStep, BM_MpcFeedback, BM_PipelineFrame, BM_StaticMapUpdate).
 find_package(benchmark REQUIRED)
 
 file(GLOB DODGE_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/components/bm_*.cpp)

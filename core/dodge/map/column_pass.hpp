@@ -4,10 +4,10 @@
 //
 // Runs of rows in one height slab. In both passes a row's height is a line in the row index v
 // evaluated in floating point; every rounding step is monotone, so the slab of row v is
-// monotone in v and the rows of one slab are a run. slab_run_end predicts where the run ends from the line and keeps the
-// prediction only when the exact slab at its end agrees (a monotone sequence equal at both
-// ends is constant between): the slabs are exactly the per-row formula's, with about two
-// evaluations of it per run instead of one per row.
+// monotone in v and the rows of one slab are a run. slab_run_end predicts where the run ends
+// from the line and keeps the prediction only when the exact slab at its end agrees (a
+// monotone sequence equal at both ends is constant between): the slabs are exactly the
+// per-row formula's, with about two evaluations of it per run instead of one per row.
 #include <type_traits>
 
 #include "dodge/map/static_map_params.hpp"

@@ -51,7 +51,7 @@ bool nearer(const Nearby& a, const Nearby& b) {
 StaticMap::StaticMap(const StaticMapParams& params)
     : params_(params), init_status_(validate(params)) {
   if (init_status_ == Status::Ok) side_ = params.window_side_cells;
-  std::fill(bin_run_end_, bin_run_end_ + kMaxDepthBins + 1, kNoRun);
+  std::fill(bin_run_end_, bin_run_end_ + 256, kNoRun);
 }
 
 void StaticMap::reset() {

@@ -213,18 +213,17 @@ class StaticMap {
   int bin_pixels_[kMaxDepthBins]{};
   int bin_top_pixels_[kMaxDepthBins]{};     // of them in the image's top rows
   int bin_bottom_pixels_[kMaxDepthBins]{};  // and in its bottom rows
-  // column_bin_slabs' scratch. Per bin (a pixel's bin byte, capped at kMaxDepthBins: the
-  // spare no-bin cell is at most that): whether it is counted; its depth and the constant part
+  // column_bin_slabs' scratch. Per bin (indexed by a pixel's bin byte): whether it is counted; its depth and the constant part
   // of its pixels' z_W; its current run of rows in one slab (the run's slab, last row and
   // pixels so far; kNoRun for a bin not counted); and the sum of its pixels' z_B.
   static constexpr int kNoRun = 0x7fffffff;
   std::uint8_t bin_wanted_[256]{};
-  double bin_depth_m_[kMaxDepthBins + 1]{};
+  double bin_depth_m_[256]{};
   double bin_z_w_base_m_[kMaxDepthBins]{};
   int bin_run_slab_[kMaxDepthBins]{};
-  int bin_run_end_[kMaxDepthBins + 1]{};
-  std::uint32_t bin_run_pixels_[kMaxDepthBins + 1]{};  // unsigned: uncounted bins wrap harmlessly
-  double bin_z_b_sum_m_[kMaxDepthBins + 1]{};
+  int bin_run_end_[256]{};
+  std::uint32_t bin_run_pixels_[256]{};  // unsigned: uncounted bins wrap harmlessly
+  double bin_z_b_sum_m_[256]{};
 };
 
 }  // namespace dodge

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dodge/detect/detector_params.hpp"
 #include "dodge/map/column_pass.hpp"
 #include "dodge/map/static_map.hpp"
 
@@ -179,18 +180,23 @@ void StaticMap::column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
     const int width = kWidth > 0 ? kWidth : u_last - u_first + 1;
     for (int v = 0; v < image_height && remaining > 0; ++v) {
       const std::uint8_t* px = u_map.pixel_bins_row(v) + u_first;
-      unsigned any = 0;
-      for (int j = 0; j < width; ++j) any |= bin_wanted_[px[j]];
-      if (any == 0) continue;
+      int counted[kWidth > 0 ? kWidth : kMaxColumnGroup];
+      int any = 0;
       for (int j = 0; j < width; ++j) {
-        const int b = std::min<int>(px[j], kMaxDepthBins);
+        counted[j] = bin_wanted_[px[j]];
+        any |= counted[j];
+      }
+      if (any == 0) continue;
+      const double t = -(v - k.cy);  // z_B = t d / fy, as z_b_at
+      for (int j = 0; j < width; ++j) {
+        const int b = px[j];
         if (v > bin_run_end_[b]) {
           if (bin_run_pixels_[b] > 0) end_run(b);
           start_run(b, v);
         }
-        bin_z_b_sum_m_[b] += z_b_at(v, bin_depth_m_[b]);
+        bin_z_b_sum_m_[b] += t * bin_depth_m_[b] / k.fy;
         ++bin_run_pixels_[b];
-        remaining -= bin_wanted_[b];
+        remaining -= counted[j];
       }
     }
   };

@@ -51,6 +51,7 @@ bool nearer(const Nearby& a, const Nearby& b) {
 StaticMap::StaticMap(const StaticMapParams& params)
     : params_(params), init_status_(validate(params)) {
   if (init_status_ == Status::Ok) side_ = params.window_side_cells;
+  std::fill(bin_run_end_, bin_run_end_ + 256, kNoRun);
 }
 
 void StaticMap::reset() {
@@ -77,12 +78,6 @@ StaticBox StaticMap::box_of(const StaticCell& cell, int slot) const {
                    std::fmin((cell.iy + 1) * s, cell.y_hi_m + pad), cell.z_max_m);
   box.id = slot;
   return box;
-}
-
-int StaticMap::slab_of(double z_m) const {
-  const double k = std::floor((z_m - params_.slab_floor_m) / params_.slab_height_m);
-  if (!(k > 0.0)) return 0;
-  return k >= kStaticMapSlabs - 1 ? kStaticMapSlabs - 1 : static_cast<int>(k);
 }
 
 std::uint16_t StaticMap::slab_mask(double z_lo_m, double z_hi_m) const {
@@ -175,108 +170,6 @@ Status StaticMap::update(const DepthImageView& frame, const CameraIntrinsics& in
     if (reported(cells_[i])) ++info_.num_reported;
   }
   return info_.status = info_.num_rejected > 0 ? Status::CapacityExceeded : Status::Ok;
-}
-
-std::uint16_t StaticMap::slabs_seen_through(const StaticCell& cell, const DepthImageView& frame,
-                                            const CameraIntrinsics& k, const UDepthMap& u_map,
-                                            const DepthBins& bins, const PoseEstimate& pose,
-                                            const Mat3& r_bw) const {
-  const double s = params_.cell_size_m;
-  // Through the middle of what the cell saw occupied, not of its square: the square's centre
-  // of a jamb's edge cell lies in the door half the time the pose noise has its way.
-  const double x_w = 0.5 * (cell.x_lo_m + cell.x_hi_m), y_w = 0.5 * (cell.y_lo_m + cell.y_hi_m);
-  const Vec3 mid_b = r_bw * (Vec3(x_w, y_w, 0.5 * (cell.z_min_m + cell.z_max_m)) - pose.p_w);
-  if (mid_b.x() < bins.lower_m(0)) return 0;  // behind or nearer than the camera sees
-  const double u = k.cx - k.fx * mid_b.y() / mid_b.x();
-  const long u_px = std::lround(u);
-  if (!(u_px >= 0 && u_px < frame.width)) return 0;  // outside the image's columns
-  const int col = static_cast<int>(u_px) / u_map.column_group();
-  // The cell's rows of this column: its top and bottom through the camera.
-  const Vec3 top_b = r_bw * (Vec3(x_w, y_w, cell.z_max_m) - pose.p_w);
-  const Vec3 bottom_b = r_bw * (Vec3(x_w, y_w, cell.z_min_m) - pose.p_w);
-  if (top_b.x() <= 0.0 || bottom_b.x() <= 0.0) return 0;
-  const double v_top = k.cy - k.fy * top_b.z() / top_b.x();
-  const double v_bottom = k.cy - k.fy * bottom_b.z() / bottom_b.x();
-  const double v_lo = std::fmin(v_top, v_bottom), v_hi = std::fmax(v_top, v_bottom);
-  if (!(v_hi >= -0.5 && v_lo <= frame.height - 0.5)) return 0;  // above or below the view
-  const int row_first = std::max(0, static_cast<int>(std::lround(v_lo)));
-  const int row_last = std::min(frame.height - 1, static_cast<int>(std::lround(v_hi)));
-  // Seen through, slab by slab at its own heights: in a slab's rows of the column, pixels with
-  // data beyond the cell's far side (its half diagonal beyond the centre) by clear_margin_m,
-  // also beyond the detector's range (they still prove the ray free), and fewer than
-  // min_return_pixels obstacle pixels (ones the U-map counted: in range, not ground) at or
-  // before it. No data is not free space. Per slab, so a lintel above a door does not keep the
-  // door's cells from being cleared.
-  const double far_side_m = mid_b.x() + 0.5 * std::sqrt(2.0) * s + params_.clear_margin_m;
-  const double limit_mm = far_side_m * 1000.0;
-  const int u_first = u_map.first_u(col), u_last = u_map.last_u(col);
-  const int no_bin = u_map.bins();
-  int beyond[kStaticMapSlabs] = {}, nearer[kStaticMapSlabs] = {};
-  int beyond_all = 0, nearer_all = 0;
-  // A row's height at the cell: linear in the row between the cell's top and bottom.
-  const double dz_dv = v_hi > v_lo ? (cell.z_min_m - cell.z_max_m) / (v_bottom - v_top) : 0.0;
-  // Heights within [z_min, z_max): the slabs slab_mask gave the cell's extent.
-  const double z_below_top = std::nextafter(cell.z_max_m, cell.z_min_m);
-  for (int v = row_first; v <= row_last; ++v) {
-    const double z_m = cell.z_max_m + (v - v_top) * dz_dv;
-    const int slab = slab_of(std::fmax(cell.z_min_m, std::fmin(z_m, z_below_top)));
-    const std::uint16_t* row = frame.data + static_cast<long>(v) * frame.stride;
-    const std::uint8_t* row_bins = u_map.pixel_bins_row(v);
-    for (int uu = u_first; uu <= u_last; ++uu) {
-      const std::uint16_t d = row[uu];
-      if (d == 0) continue;
-      if (d > limit_mm) {
-        ++beyond[slab];
-        ++beyond_all;
-      } else if (row_bins[uu] < no_bin) {
-        ++nearer[slab];
-        ++nearer_all;
-      }
-    }
-  }
-  // Nothing at or before the cell in any of its rows, and free space beyond: all of it, also
-  // the slabs the view does not judge (out of the image, or the floor just behind them).
-  if (nearer_all < params_.min_return_pixels && beyond_all >= params_.min_return_pixels)
-    return cell.slabs;
-  std::uint16_t through = 0;
-  for (int slab = 0; slab < kStaticMapSlabs; ++slab)
-    if (beyond[slab] >= params_.min_return_pixels && nearer[slab] < params_.min_return_pixels)
-      through = static_cast<std::uint16_t>(through | (1u << slab));
-  return through;
-}
-
-void StaticMap::forget_and_clear(const DepthImageView& frame, const CameraIntrinsics& k,
-                                 const UDepthMap& u_map, const DepthBins& bins,
-                                 const PoseEstimate& pose) {
-  const Mat3 r_bw = pose.q_wb.toRotationMatrix().transpose();
-  for (StaticCell& cell : cells_) {
-    if (!cell.occupied) continue;
-    if (t_s_ - cell.last_seen_t_s > params_.keep_time_s) {
-      cell = StaticCell{};
-      ++info_.num_forgotten;
-      continue;
-    }
-    const std::uint16_t through = slabs_seen_through(cell, frame, k, u_map, bins, pose, r_bw);
-    cell.slabs = static_cast<std::uint16_t>(cell.slabs & ~through);
-    if (cell.slabs == 0) {
-      cell = StaticCell{};
-      ++info_.num_cleared;
-    } else if (in_view(cell, frame, k, bins, pose, r_bw)) {
-      ++cell.views;
-    }
-  }
-}
-
-bool StaticMap::in_view(const StaticCell& cell, const DepthImageView& frame,
-                        const CameraIntrinsics& k, const DepthBins& bins,
-                        const PoseEstimate& pose, const Mat3& r_bw) const {
-  const Vec3 mid_w(0.5 * (cell.x_lo_m + cell.x_hi_m), 0.5 * (cell.y_lo_m + cell.y_hi_m),
-                   0.5 * (cell.z_min_m + cell.z_max_m));
-  const Vec3 mid_b = r_bw * (mid_w - pose.p_w);
-  if (!(mid_b.x() >= bins.lower_m(0) && mid_b.x() < bins.upper_m(bins.count() - 1))) return false;
-  const double u = k.cx - k.fx * mid_b.y() / mid_b.x();
-  const double v = k.cy - k.fy * mid_b.z() / mid_b.x();
-  return u >= 0.0 && u <= frame.width - 1.0 && v >= 0.0 && v <= frame.height - 1.0;
 }
 
 void StaticMap::observe(double x_w, double y_w, double z_lo_m, double z_hi_m,

@@ -179,16 +179,24 @@ class StaticMap {
                               const Mat3& r_wb, double u_centre, double depth_m, double z_b,
                               double z_lo, double z_hi, const int* slab_pixels, bool past_top,
                               bool past_bottom);
-  // For U-map column col: per depth bin, the pixels in each height slab (at the bin's depth,
-  // through the pose), their number and the sum of their heights in B.
+  // For U-map column col: per depth bin of wanted[0 .. n_wanted), the pixels in each height
+  // slab (at the bin's depth, through the pose), their number and the sum of their heights in
+  // B (summed pixel by pixel, rows top down).
   void column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
                         const CameraIntrinsics& intrinsics, const PoseEstimate& pose, int col,
-                        int image_height);
+                        int image_height, const int* wanted, int n_wanted);
   // One observation of the cell holding point (x, y) with heights [z_lo, z_hi].
   // whole_square: the observation covers the cell's square (a footprint), not only the point.
   void observe(double x_w, double y_w, double z_lo_m, double z_hi_m, std::uint16_t slabs,
                bool whole_square, const Vec3& mav_p_w);
-  int slab_of(double z_m) const;
+  // floor((z - slab_floor_m) / slab_height_m) within the slabs; inline, as the pixel passes
+  // call it at every run of rows: for x = (z - floor) / h, floor(x) > 0 exactly when x >= 1,
+  // and then it is x truncated.
+  int slab_of(double z_m) const {
+    const double x = (z_m - params_.slab_floor_m) / params_.slab_height_m;
+    if (!(x >= 1.0)) return 0;
+    return x >= kStaticMapSlabs - 1 ? kStaticMapSlabs - 1 : static_cast<int>(x);
+  }
   double centre_distance_m(std::int32_t ix, std::int32_t iy, const Vec3& p_w) const;
 
   StaticMapParams params_;
@@ -199,13 +207,23 @@ class StaticMap {
   double t_s_ = 0.0;
   long frame_ = 0;
   StaticCell cells_[kMaxStaticMapSlots]{};
-  // column_bin_slabs': per depth bin of one column, its pixels per height slab, its pixels,
-  // and the sum of their heights in B.
+  // column_bin_slabs': per depth bin of one column, its pixels per height slab, its pixels
+  // (bin_z_b_sum_m_ below: the sum of their heights in B).
   std::uint16_t bin_slab_pixels_[kMaxDepthBins][kStaticMapSlabs]{};
   int bin_pixels_[kMaxDepthBins]{};
-  double bin_z_b_sum_m_[kMaxDepthBins]{};
   int bin_top_pixels_[kMaxDepthBins]{};     // of them in the image's top rows
   int bin_bottom_pixels_[kMaxDepthBins]{};  // and in its bottom rows
+  // column_bin_slabs' scratch. Per bin (indexed by a pixel's bin byte): whether it is counted; its depth and the constant part
+  // of its pixels' z_W; its current run of rows in one slab (the run's slab, last row and
+  // pixels so far; kNoRun for a bin not counted); and the sum of its pixels' z_B.
+  static constexpr int kNoRun = 0x7fffffff;
+  std::uint8_t bin_wanted_[256]{};
+  double bin_depth_m_[256]{};
+  double bin_z_w_base_m_[kMaxDepthBins]{};
+  int bin_run_slab_[kMaxDepthBins]{};
+  int bin_run_end_[256]{};
+  std::uint32_t bin_run_pixels_[256]{};  // unsigned: uncounted bins wrap harmlessly
+  double bin_z_b_sum_m_[256]{};
 };
 
 }  // namespace dodge

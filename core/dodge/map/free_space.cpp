@@ -108,30 +108,31 @@ Status FreeSpace::frontier_boxes_near(const Vec3& p_w, double radius_m, double h
   return overflow ? Status::CapacityExceeded : Status::Ok;
 }
 
-double FreeSpace::column_free_length(const DepthImageView& frame, const CameraIntrinsics& k,
-                                     int u, const Mat3& r_wb) const {
+double FreeSpace::column_free_length(const DepthImageView& frame, int u,
+                                     const Vec3& column_w) const {
   const double band = params_.band_half_height_m, range = params_.max_range_m;
-  const double y_per_depth = -(u - k.cx) / k.fx;
-  double reach = 0.0, block = INFINITY;
+  // Squared horizontal distances: one square root per column.
+  double reach_sq = 0.0, block_sq = INFINITY;
   for (int v = 0; v < frame.height; v += params_.row_step_px) {
     const std::uint16_t raw = frame.at(u, v);
     if (raw == 0) continue;  // no data: proves and blocks nothing
     double d = raw * kMetresPerDepthUnit;
     const bool beyond = d > range;
     if (beyond) d = range;
-    // Eq. 3: the pixel's point in B, then its offset from the camera in W.
-    const Vec3 offset_w = r_wb * Vec3(d, y_per_depth * d, -(v - k.cy) * d / k.fy);
-    const double horizontal = std::hypot(offset_w.x(), offset_w.y());
+    // Eq. 3 through the pose: the pixel's offset from the camera in W is d times its ray.
+    const Vec3 offset_w = d * (column_w + row_w_[v]);
+    const double horizontal_sq = offset_w.x() * offset_w.x() + offset_w.y() * offset_w.y();
     const double height = std::fabs(offset_w.z());
     if (height <= band) {
-      reach = std::fmax(reach, horizontal);
-      if (!beyond) block = std::fmin(block, horizontal);
+      reach_sq = std::fmax(reach_sq, horizontal_sq);
+      if (!beyond) block_sq = std::fmin(block_sq, horizontal_sq);
     } else {
       // A straight ray from the camera: it leaves the band at band / height of its length.
-      reach = std::fmax(reach, horizontal * band / height);
+      const double part = band / height;
+      reach_sq = std::fmax(reach_sq, horizontal_sq * part * part);
     }
   }
-  return std::fmax(0.0, std::fmin(reach, block) - params_.end_margin_m);
+  return std::fmax(0.0, std::sqrt(std::fmin(reach_sq, block_sq)) - params_.end_margin_m);
 }
 
 void FreeSpace::mark(std::int32_t ix, std::int32_t iy, const Vec3& camera_w) {
@@ -199,15 +200,18 @@ Status FreeSpace::update(const DepthImageView& frame, const CameraIntrinsics& k,
 
   const Mat3 r_wb = pose.q_wb.toRotationMatrix();
   mark_disc(pose.p_w, params_.own_radius_m);
+  // A pixel's ray in W is its column's part plus its row's (eq. 3 is linear in u and v).
+  for (int v = 0; v < frame.height; v += params_.row_step_px)
+    row_w_[v] = r_wb * Vec3(0.0, 0.0, -(v - k.cy) / k.fy);
   for (int u = 0; u < frame.width; u += params_.column_step_px) {
-    const double length = column_free_length(frame, k, u, r_wb);
+    const Vec3 column_w = r_wb * Vec3(1.0, -(u - k.cx) / k.fx, 0.0);
+    const double length = column_free_length(frame, u, column_w);
     if (!(length > 0.0)) continue;
     // The column's principal-row ray, horizontal in W.
-    const Vec3 ray_w = r_wb * Vec3(1.0, -(u - k.cx) / k.fx, 0.0);
-    const double norm = std::hypot(ray_w.x(), ray_w.y());
+    const double norm = std::hypot(column_w.x(), column_w.y());
     if (!(norm > 1e-6)) continue;  // looking straight up or down
     ++info_.num_rays;
-    mark_ray(pose.p_w, ray_w.x() / norm, ray_w.y() / norm, length);
+    mark_ray(pose.p_w, column_w.x() / norm, column_w.y() / norm, length);
   }
   return info_.status = Status::Ok;
 }

@@ -40,6 +40,8 @@
 // calls give bit-identical grids.
 #include <cstdint>
 
+#include "dodge/capacity.hpp"
+
 #include "dodge/map/free_space_params.hpp"
 #include "dodge/static_obstacle.hpp"
 #include "dodge/status.hpp"
@@ -101,9 +103,9 @@ class FreeSpace {
   const FreeCell& slot(int i) const { return cells_[i]; }
 
  private:
-  // The ray's horizontal free length from the camera (0: nothing proved).
-  double column_free_length(const DepthImageView& frame, const CameraIntrinsics& k, int u,
-                            const Mat3& r_wb) const;
+  // Column u's horizontal free length from the camera (0: nothing proved); column_w: its
+  // part of a pixel's ray in W (row_w_ holds the rows' parts).
+  double column_free_length(const DepthImageView& frame, int u, const Vec3& column_w) const;
   void mark_ray(const Vec3& camera_w, double dx, double dy, double length_m);
   void mark(std::int32_t ix, std::int32_t iy, const Vec3& camera_w);
   void mark_disc(const Vec3& centre_w, double radius_m);
@@ -117,6 +119,7 @@ class FreeSpace {
   bool has_time_ = false;
   double t_s_ = 0.0;
   FreeCell cells_[kMaxFreeSpaceSlots];
+  Vec3 row_w_[kMaxImageHeight];  // per image row, its part of a pixel's ray in W (this frame)
 };
 
 }  // namespace dodge

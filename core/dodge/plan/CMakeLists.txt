@@ -27,8 +27,12 @@ target_sources(dodge_core PRIVATE
 # Which constraint families the MPC's QP has room for (mpc_dims.hpp). PUBLIC: every target that
 # links the core sizes the MPC's arrays the same way.
 option(DODGE_MPC_BRAKING_ROWS "The MPC's braking rows (braking_constraint.hpp): K rows a stage, K slacks" ON)
-if(DODGE_MPC_BRAKING_ROWS)
-  target_compile_definitions(dodge_core PUBLIC DODGE_MPC_BRAKING_ROWS=1)
-else()
-  target_compile_definitions(dodge_core PUBLIC DODGE_MPC_BRAKING_ROWS=0)
-endif()
+option(DODGE_MPC_FOV_ROWS "The MPC's FOV rows (fov.hpp): 5 rows a stage" ON)
+option(DODGE_MPC_STATIC_FACES "The MPC's static faces (static_constraint.hpp): 6 rows a stage, 5 slacks" ON)
+foreach(family DODGE_MPC_BRAKING_ROWS DODGE_MPC_FOV_ROWS DODGE_MPC_STATIC_FACES)
+  if(${family})
+    target_compile_definitions(dodge_core PUBLIC ${family}=1)
+  else()
+    target_compile_definitions(dodge_core PUBLIC ${family}=0)
+  endif()
+endforeach()

@@ -9,6 +9,9 @@ namespace dodge::plan {
 
 Status validate_dims(const MpcParams& params) {
   if (params.braking.enabled && !kMpcDims.braking_rows) return Status::InvalidInput;
+  if (params.fov.enabled && kMpcDims.fov_planes_per_stage == 0) return Status::InvalidInput;
+  if (params.static_obstacles.enabled && kMpcDims.static_faces_per_stage == 0)
+    return Status::InvalidInput;
   if (params.num_stages > kMpcDims.horizon) return Status::InvalidInput;
   return Status::Ok;
 }

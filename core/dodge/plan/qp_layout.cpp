@@ -58,7 +58,7 @@ QpLayout make_layout(const MpcParams& params, int num_stages, int num_obstacles,
   l.num_braking = kMpcDims.braking_rows && params.braking.enabled ? num_obstacles : 0;
   l.slack_static = l.slack_braking + l.num_braking;
   l.num_static_faces = static_faces_per_stage;
-  l.num_fov_planes = params.fov.enabled ? kNumFovPlanes : 0;
+  l.num_fov_planes = params.fov.enabled ? kMpcDims.fov_planes_per_stage : 0;
   l.num_static_slacks = static_faces_per_stage > 0
                             ? (num_stages < kMaxStaticSlacks ? num_stages : kMaxStaticSlacks)
                             : 0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dodge/map/nearest_cells.hpp"
 #include "dodge/math/symmetric.hpp"
 #include "dodge/validate.hpp"
 
@@ -59,19 +60,7 @@ Status FreeSpace::frontier_boxes_near(const Vec3& p_w, double radius_m, double h
       !(2.0 * radius_m + 2.0 * cell <= side_ * cell))
     return Status::InvalidInput;
   if (!has_time_) return Status::Ok;
-  struct Candidate {
-    double distance_m;
-    std::int32_t ix, iy;
-  };
-  // Nearest first, ties by key: a max-heap on that order keeps the max_boxes nearest.
-  auto nearer = [](const Candidate& a, const Candidate& b) {
-    if (a.distance_m != b.distance_m) return a.distance_m < b.distance_m;
-    return a.iy != b.iy ? a.iy < b.iy : a.ix < b.ix;
-  };
-  const int room = std::min(max_boxes, kMaxStaticBoxes - out->size());
-  Candidate heap[kMaxStaticBoxes];
-  int kept = 0;
-  bool overflow = false;
+  NearestCells<kMaxStaticBoxes> nearest(std::min(max_boxes, kMaxStaticBoxes - out->size()));
   const std::int32_t reach = static_cast<std::int32_t>(std::ceil(radius_m / cell)) + 1;
   const std::int32_t cx = key_of(p_w.x(), cell), cy = key_of(p_w.y(), cell);
   for (std::int32_t iy = cy - reach; iy <= cy + reach; ++iy)
@@ -80,32 +69,20 @@ Status FreeSpace::frontier_boxes_near(const Vec3& p_w, double radius_m, double h
       if (!known_free(ix - 1, iy) && !known_free(ix + 1, iy) && !known_free(ix, iy - 1) &&
           !known_free(ix, iy + 1))
         continue;
-      const double dx = std::fmax(0.0, std::fmax(ix * cell - p_w.x(), p_w.x() - (ix + 1) * cell));
-      const double dy = std::fmax(0.0, std::fmax(iy * cell - p_w.y(), p_w.y() - (iy + 1) * cell));
-      const Candidate c{std::hypot(dx, dy), ix, iy};
-      if (c.distance_m > radius_m) continue;
-      if (kept < room) {
-        heap[kept++] = c;
-        std::push_heap(heap, heap + kept, nearer);
-      } else {
-        overflow = true;
-        if (kept > 0 && nearer(c, heap[0])) {
-          std::pop_heap(heap, heap + kept, nearer);
-          heap[kept - 1] = c;
-          std::push_heap(heap, heap + kept, nearer);
-        }
-      }
+      const NearCell c{cell_square_distance_m(ix, iy, cell, p_w), ix, iy, slot_index(ix, iy)};
+      if (c.distance_m <= radius_m) nearest.offer(c);
     }
-  std::sort_heap(heap, heap + kept, nearer);
-  for (int k = 0; k < kept; ++k) {
+  nearest.sort();
+  for (int k = 0; k < nearest.size(); ++k) {
+    const NearCell& c = nearest[k];
     StaticBox b;
-    b.min_w = Vec3(heap[k].ix * cell, heap[k].iy * cell, p_w.z() - half_height_m);
-    b.max_w = Vec3((heap[k].ix + 1) * cell, (heap[k].iy + 1) * cell, p_w.z() + half_height_m);
-    b.id = kFrontierBoxIdBase + slot_index(heap[k].ix, heap[k].iy);
+    b.min_w = Vec3(c.ix * cell, c.iy * cell, p_w.z() - half_height_m);
+    b.max_w = Vec3((c.ix + 1) * cell, (c.iy + 1) * cell, p_w.z() + half_height_m);
+    b.id = kFrontierBoxIdBase + c.slot;
     b.unknown = true;
     out->push_back(b);
   }
-  return overflow ? Status::CapacityExceeded : Status::Ok;
+  return nearest.overflowed() ? Status::CapacityExceeded : Status::Ok;
 }
 
 double FreeSpace::column_free_length(const DepthImageView& frame, int u,

@@ -86,7 +86,7 @@ class FreeSpace {
   bool seen_free(double x_w, double y_w) const;
 
   // Appends to out the frontier cells (header comment) whose square lies within radius_m of
-  // p_w horizontally, nearest first (ties by key), at most max_boxes, each its square from
+  // p_w horizontally, nearest first (ties by key: ix, then iy), at most max_boxes, each its square from
   // p_w.z() - half_height_m to p_w.z() + half_height_m, id kFrontierBoxIdBase + slot.
   // CapacityExceeded when more qualify than fit (max_boxes or out's room: the nearest kept);
   // InvalidInput (out untouched) for a non-finite p_w, radius_m or half_height_m <= 0, or a

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dodge/map/nearest_cells.hpp"
 #include "dodge/math/symmetric.hpp"
 #include "dodge/validate.hpp"
 
@@ -32,18 +33,6 @@ int positive_mod(std::int32_t a, int n) {
 bool finite_detection(const Detection& d) {
   return all_finite(d.p_w) && all_finite(d.size_w) && all_finite(d.p_b) &&
          std::isfinite(d.d_top_m) && std::isfinite(d.d_bottom_m);
-}
-
-// A candidate of boxes_near: its distance and what breaks ties.
-struct Nearby {
-  double distance_m = 0.0;
-  std::int32_t ix = 0, iy = 0;
-  int slot = 0;
-};
-bool nearer(const Nearby& a, const Nearby& b) {
-  if (a.distance_m != b.distance_m) return a.distance_m < b.distance_m;
-  if (a.ix != b.ix) return a.ix < b.ix;
-  return a.iy < b.iy;
 }
 
 }  // namespace
@@ -261,37 +250,21 @@ int StaticMap::structure_cells_around(const Vec3& p_w, double inner_half_m,
 Status StaticMap::boxes_near(const Vec3& p_w, double radius_m, StaticBoxList* out) const {
   if (out == nullptr || !all_finite(p_w) || !(std::isfinite(radius_m) && radius_m > 0.0))
     return Status::InvalidInput;
-  // The kMaxStaticBoxes nearest as a max-heap on distance (the farthest kept one on top).
-  Nearby heap[kMaxStaticBoxes];
-  int kept = 0;
-  bool overflow = false;
-  const double s = params_.cell_size_m;
+  NearestCells<kMaxStaticBoxes> nearest(kMaxStaticBoxes);
   for (int i = 0; i < slot_count(); ++i) {
     const StaticCell& cell = cells_[i];
     if (!reported(cell)) continue;
-    // Horizontal distance from p_w to the cell's square.
-    const double dx = std::fmax(0.0, std::fmax(cell.ix * s - p_w.x(), p_w.x() - (cell.ix + 1) * s));
-    const double dy = std::fmax(0.0, std::fmax(cell.iy * s - p_w.y(), p_w.y() - (cell.iy + 1) * s));
-    const Nearby n{std::hypot(dx, dy), cell.ix, cell.iy, i};
-    if (n.distance_m > radius_m) continue;
-    if (kept < kMaxStaticBoxes) {
-      heap[kept++] = n;
-      std::push_heap(heap, heap + kept, nearer);
-    } else {
-      overflow = true;
-      if (nearer(n, heap[0])) {
-        std::pop_heap(heap, heap + kept, nearer);
-        heap[kept - 1] = n;
-        std::push_heap(heap, heap + kept, nearer);
-      }
-    }
+    const NearCell n{cell_square_distance_m(cell.ix, cell.iy, params_.cell_size_m, p_w), cell.ix,
+                     cell.iy, i};
+    if (n.distance_m <= radius_m) nearest.offer(n);
   }
-  std::sort_heap(heap, heap + kept, nearer);
+  nearest.sort();
+  bool overflow = nearest.overflowed();
   // One box per run of occupied slabs, nearest cells first, while the list has room.
   out->clear();
   StaticBox runs[kStaticMapSlabs];
-  for (int j = 0; j < kept; ++j) {
-    const int n = slab_boxes_of(cells_[heap[j].slot], heap[j].slot, runs, kStaticMapSlabs);
+  for (int j = 0; j < nearest.size(); ++j) {
+    const int n = slab_boxes_of(cells_[nearest[j].slot], nearest[j].slot, runs, kStaticMapSlabs);
     for (int r = 0; r < n; ++r)
       if (!out->push_back(runs[r])) overflow = true;
   }

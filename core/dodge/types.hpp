@@ -66,6 +66,9 @@ struct Goal {
   Vec3 p_w = Vec3::Zero();
   bool has_yaw = false;
   double yaw = 0.0;
+  // Look toward p_w: the yaw reference is the bearing to it, not the plan's direction of motion
+  // (a route's waypoint round a wall: the way ahead in view, so the FOV rows admit it).
+  bool look_toward = false;
 };
 
 }  // namespace dodge

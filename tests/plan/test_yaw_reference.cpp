@@ -32,6 +32,20 @@ TEST_CASE("psi_bar follows the plan's velocity away from the goal and holds near
     CHECK(yaw_reference(params, state_at(Vec3(3.0, 0.0, 1.2), Vec3(0.0, 1.0, 0.0)), goal,
                         previous(0.3)) == Approx(kPi / 2));
   }
+  SECTION("a goal to look toward (a route's waypoint): its bearing, whatever the motion") {
+    Goal waypoint = goal;
+    waypoint.p_w = Vec3(4.0, 1.5, 1.2);
+    waypoint.look_toward = true;
+    // Moving north along a wall, the door 1.5 m to the east-north-east.
+    const StateVector x = state_at(Vec3(2.5, 0.0, 1.2), Vec3(0.0, 1.0, 0.0));
+    CHECK(yaw_reference(params, x, waypoint, previous(0.3)) == Approx(std::atan2(1.5, 1.5)));
+    waypoint.look_toward = false;  // the motion's direction, as for any goal
+    CHECK(yaw_reference(params, x, waypoint, previous(0.3)) == Approx(kPi / 2));
+    // Within the hold distance the hold still wins.
+    waypoint.look_toward = true;
+    CHECK(yaw_reference(params, state_at(Vec3(3.5, 1.2, 1.2), Vec3(0.0, 1.0, 0.0)), waypoint,
+                        previous(0.3)) == Approx(0.3));
+  }
   SECTION("far and slow: the bearing to the goal") {
     CHECK(yaw_reference(params, state_at(Vec3(8.0, -3.0, 1.2), Vec3(0.05, 0.0, 0.0)), goal,
                         previous(0.3)) == Approx(kPi / 2));

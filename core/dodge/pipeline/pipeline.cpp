@@ -206,6 +206,10 @@ Status Pipeline::on_control(double t_s, const MavState& state, const Goal& goal,
     if (info_.route_status == Status::Ok && waypoint != goal.p_w) {
       target.p_w = waypoint;
       target.has_yaw = false;  // the goal's yaw is for the goal, not for a waypoint
+      // The camera on the way round: with the plan's direction of motion as the reference,
+      // the FOV rows keep the plan where the camera looks and the camera looks where the plan
+      // goes, and a door off that line is never turned to.
+      target.look_toward = route_.params().look_toward_waypoint;
     }
   }
   info_.waypoint_w = target.p_w;

@@ -81,6 +81,11 @@ bool box_beyond_plane(const StaticBox& box, const Vec3& normal_w, double thresho
 StaticHalfSpace static_half_space(const BoxClosestPoint& closest, const Mat3& sigma_p_w,
                                   double chance_c, double clearance_m);
 
+// sigma_p_w scaled down, when needed, so that every face's chance term c sqrt(2 n^T S n) is at
+// most max_chance_m: it is at most c sqrt(2 trace S). The far stages' growing Sigma_k would
+// otherwise close a door the MAV fits through (StaticObstacleParams::max_chance_term_m).
+Mat3 bounded_chance_covariance(const Mat3& sigma_p_w, double chance_c, double max_chance_m);
+
 // Whether the segment from a_w to b_w meets the box (slab method; touching counts).
 bool segment_crosses_box(const StaticBox& box, const Vec3& a_w, const Vec3& b_w);
 

@@ -47,6 +47,8 @@ double yaw_reference(const MpcParams& params, const StateVector& x, const Goal& 
   double ref;
   if (d_goal < params.yaw_reference_hold_goal_distance_m) {
     ref = held;
+  } else if (goal.look_toward && d_goal > params.yaw_reference_min_goal_distance_m) {
+    ref = std::atan2(to_goal.y(), to_goal.x());
   } else if (std::hypot(vx, vy) > params.yaw_reference_min_speed_mps) {
     ref = std::atan2(vy, vx);
   } else if (d_goal > params.yaw_reference_min_goal_distance_m) {

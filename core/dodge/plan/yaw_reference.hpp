@@ -19,6 +19,8 @@ struct YawReferenceHistory {
 //    has one, else the previous reference. Close to the goal the plan's velocity is the arrival
 //    or an overshoot's correction, and its direction swings by up to 180 deg: following it spun
 //    the MAV beside the goal with its FOV rows (eq. 16) turned away from it;
+//  - else, for a goal to look toward (Goal::look_toward: a route's waypoint) further than
+//    yaw_reference_min_goal_distance_m, the bearing to it;
 //  - else the plan's direction of motion when it is faster than yaw_reference_min_speed_mps;
 //  - else the bearing to the goal when it is further than yaw_reference_min_goal_distance_m (a
 //    goal behind the camera: turn toward it rather than deadlock against the FOV rows);

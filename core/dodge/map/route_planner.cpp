@@ -56,8 +56,7 @@ Vec3 RoutePlanner::cell_centre(int local, double z_m) const {
               z_m);
 }
 
-void RoutePlanner::stamp_costs(const StaticMap& map, const FreeSpace* known_free,
-                               double z_lo_m, double z_hi_m) {
+void RoutePlanner::stamp_costs(const StaticMap& map, double z_lo_m, double z_hi_m) {
   const int side = window_.side, n = side * side;
   std::fill(occupancy_, occupancy_ + n, kFree);
   std::fill(extra_cost_, extra_cost_ + n, 0.0);
@@ -101,19 +100,22 @@ void RoutePlanner::stamp_costs(const StaticMap& map, const FreeSpace* known_free
       }
     }
   }
-  info_.unknown_cells = 0;
-  if (known_free != nullptr)
-    for (int local = 0; local < n; ++local) {
-      if (occupancy_[local] != kFree) continue;
-      const Vec3 c = cell_centre(local, 0.0);
-      if (known_free->seen_free(c.x(), c.y())) continue;
-      unknown_[local] = 1;
-      ++info_.unknown_cells;
-    }
   for (int k = 0; k < prev_count_; ++k) {
     const std::int64_t i = static_cast<std::int64_t>(prev_ix_[k]) - window_.ix0;
     const std::int64_t j = static_cast<std::int64_t>(prev_iy_[k]) - window_.iy0;
     if (i >= 0 && j >= 0 && i < side && j < side) preferred_[j * side + i] = 1;
+  }
+}
+
+void RoutePlanner::stamp_unknown(const FreeSpace& known_free) {
+  const int n = window_.side * window_.side;
+  info_.unknown_cells = 0;
+  for (int local = 0; local < n; ++local) {
+    if (occupancy_[local] != kFree) continue;
+    const Vec3 c = cell_centre(local, 0.0);
+    if (known_free.seen_free(c.x(), c.y())) continue;
+    unknown_[local] = 1;
+    ++info_.unknown_cells;
   }
 }
 
@@ -302,8 +304,7 @@ Status RoutePlanner::plan(const StaticMap& map, const Vec3& mav_p_w, const Vec3&
   target_w.y() = std::clamp(goal_w.y(), lo_y + inset, lo_y + span - inset);
   info_.goal_clamped = target_w.x() != goal_w.x() || target_w.y() != goal_w.y();
 
-  stamp_costs(map, known_free, std::min(mav_p_w.z(), goal_w.z()),
-              std::max(mav_p_w.z(), goal_w.z()));
+  stamp_costs(map, std::min(mav_p_w.z(), goal_w.z()), std::max(mav_p_w.z(), goal_w.z()));
   const int start = local_of(mav_p_w.x(), mav_p_w.y());
   const int target = local_of(target_w.x(), target_w.y());
   if (start == target || line_unblocked(mav_p_w, target_w, false)) {
@@ -312,6 +313,8 @@ Status RoutePlanner::plan(const StaticMap& map, const Vec3& mav_p_w, const Vec3&
     path_.clear();
     *waypoint_w = goal_w;
   } else {
+    // Only the search reads it: a direct line costs nothing of it.
+    if (known_free != nullptr) stamp_unknown(*known_free);
     search(start, target);
     keep_route(target, mav_p_w, target_w, goal_w.z(), waypoint_w);
     // The route's last visible point is the window's edge toward a far goal: head for the

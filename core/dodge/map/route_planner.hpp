@@ -53,7 +53,7 @@ struct RouteInfo {
   int path_cells = 0;         // cells of the route (0 when direct)
   double path_length_m = 0.0; // along the route, from the MAV's cell to the goal's
   int mapped_cells = 0;       // map cells that stamped costs
-  int unknown_cells = 0;      // window cells neither mapped, blocked nor seen free
+  int unknown_cells = 0;      // window cells neither mapped, blocked nor seen free (0: direct)
   Vec3 waypoint_w = Vec3::Zero();
 };
 
@@ -88,8 +88,9 @@ class RoutePlanner {
   Status set_window(const StaticMap& map, const Vec3& mav_p_w);
   int local_of(double x_w, double y_w) const;  // -1 outside the window
   Vec3 cell_centre(int local, double z_m) const;
-  void stamp_costs(const StaticMap& map, const FreeSpace* known_free, double z_lo_m,
-                   double z_hi_m);
+  void stamp_costs(const StaticMap& map, double z_lo_m, double z_hi_m);
+  // Marks the free cells not seen free lately (unknown_), for the search's step costs.
+  void stamp_unknown(const FreeSpace& known_free);
   bool line_unblocked(const Vec3& from_w, const Vec3& to_w, bool in_corridor) const;
   double step_cost(int to, bool diagonal) const;
   double heuristic(int from, int to) const;

@@ -88,7 +88,8 @@ void CcMpc::setup_static_faces(const StaticBoxList& statics) {
     if (!crosses) reference = p_bar;
     // Fixed for the step; the chance term unless StaticObstacleParams::position_uncertainty
     // is off.
-    const Mat3 sigma = bounded_chance_covariance(pb.sigma_mav[k], pb.chance_c, st.max_chance_term_m);
+    const Mat3 sigma =
+        bounded_chance_covariance(pb.sigma_mav[k], pb.chance_c, st.max_chance_term_m);
     faces = static_free_region(statics, reference, sigma,
                                st.position_uncertainty ? pb.chance_c : 0.0, clearance,
                                st.search_radius_m, st.faces_per_stage);

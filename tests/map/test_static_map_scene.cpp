@@ -170,3 +170,102 @@ TEST_CASE("static map scene: a wall seen from close by goes on above and below t
   }
   CHECK(reported >= 10);
 }
+
+TEST_CASE("static map scene: a lintel above the view is kept when the door below it is seen through") {
+  // Lintel cells (2.0 to 3.2 m, as a static track's footprint maps them) at the door's line,
+  // then the camera 1.4 m in front of it at 1.3 m: the image's top row reaches ~2.08 m there,
+  // so only the door's rows under the lintel are in view, and they see the far wall. The slabs
+  // those rows judge go; the lintel's, above the image, stay (a whole-cell clearing would open
+  // the door to the ceiling for the plan).
+  MapRig rig;
+  sim::Scene empty;
+  TrackList tracks;
+  tracks.push_back(static_track(1, Vec3(4.05, 0.05, 2.6), Vec3(0.05, 0.05, 1.2)));
+  REQUIRE(rig.frame(empty, rig_pose(0.0), tracks) == Status::Ok);
+  const std::uint16_t lintel = rig.map->slab_mask(2.2, 3.2);
+  REQUIRE(rig.cell_at(4.05, 0.05) != nullptr);
+  REQUIRE((rig.cell_at(4.05, 0.05)->slabs & lintel) == lintel);
+  sim::Scene scene;
+  scene.add_plane(Vec3::Zero(), Vec3::UnitZ());
+  scene.add_box(Vec3(4.1, -2.6, 1.5), Vec3(0.2, 4.0, 3.0));   // right of the door: y < -0.6
+  scene.add_box(Vec3(4.1, 2.6, 1.5), Vec3(0.2, 4.0, 3.0));    // left of it: y > 0.6
+  scene.add_box(Vec3(4.1, 0.0, 2.55), Vec3(0.2, 1.2, 0.9));   // the lintel, 2.1 to 3 m
+  scene.add_box(Vec3(7.1, 0.0, 1.5), Vec3(0.2, 8.0, 3.0));    // the far wall, through the door
+  REQUIRE(rig.frame(scene, rig_pose(0.1, Vec3(2.65, 0.0, 1.3))) != Status::InvalidInput);
+  const StaticCell* door = rig.cell_at(4.05, 0.05);
+  REQUIRE(door != nullptr);
+  INFO("slabs after " << door->slabs);
+  CHECK((door->slabs & lintel) == lintel);
+  CHECK(rig.map->info().num_cleared == 0);
+}
+
+TEST_CASE("static map scene: a jamb's cell ends where its pixels end, grown along the ray only") {
+  // A wall face on at 4 m with a door from y = -0.6 to 0.6, seen straight on through 10
+  // noiseless frames: the jamb's edge cells end at the door's edge to a pixel (2 px of the
+  // U-map's column at 4 m: 0.019 m), not a point extent (0.05 m) into the door; toward the
+  // camera, along the rays, they hold the face within their point extent.
+  MapRig rig;
+  sim::Scene scene;
+  scene.add_plane(Vec3::Zero(), Vec3::UnitZ());
+  const double face_x = 4.0, edge_y = 0.6;
+  scene.add_box(Vec3(face_x + 0.1, -3.6, 1.5), Vec3(0.2, 6.0, 3.0));  // y < -0.6
+  scene.add_box(Vec3(face_x + 0.1, 3.6, 1.5), Vec3(0.2, 6.0, 3.0));   // y > 0.6
+  for (int f = 0; f < 10; ++f)
+    REQUIRE(rig.frame(scene, rig_pose(f / 60.0)) != Status::InvalidInput);
+  const StaticMap& map = *rig.map;
+  const double pad = map.params().point_extent_m;
+  int edge_cells = 0;
+  for (int i = 0; i < map.slot_count(); ++i) {
+    const StaticCell& c = map.slot(i);
+    if (!map.reported(c)) continue;
+    const StaticBox b = map.box_of(c, i);
+    INFO("cell y [" << b.min_w.y() << ", " << b.max_w.y() << "] x [" << b.min_w.x() << ", "
+                    << b.max_w.x() << "]");
+    CHECK((b.max_w.y() <= -edge_y + 0.02 || b.min_w.y() >= edge_y - 0.02));
+    if (std::fabs(std::fabs(b.min_w.y() + b.max_w.y()) / 2.0 - edge_y) < 0.1 &&
+        b.min_w.x() < face_x) {
+      ++edge_cells;
+      // The face's pixels fall in one depth bin (0.1 m): its centre +- half a bin holds it.
+      CHECK(b.min_w.x() <= face_x + 1e-9);
+      CHECK(b.min_w.x() >= face_x - 2.0 * pad - 1e-9);
+    }
+  }
+  CHECK(edge_cells >= 2);
+}
+
+TEST_CASE("static map scene: a piece of a mapped wall lies on its cells, a person in front does not") {
+  // A partition 6 m wide and 2.2 m high, face on at 3 m, is mapped as structure. Turned 80
+  // degrees left, the camera sees only its left end (~0.8 m wide, under the structure size):
+  // the detector calls it an obstacle, the map knows it. A person 0.6 m in front of the
+  // partition is not on it.
+  MapRig rig;
+  sim::Scene scene;
+  scene.add_plane(Vec3::Zero(), Vec3::UnitZ());
+  scene.add_box(Vec3(3.1, 0.0, 1.1), Vec3(0.2, 6.0, 2.2));
+  for (int f = 0; f < 4; ++f) REQUIRE(rig.frame(scene, rig_pose(f / 60.0)) != Status::InvalidInput);
+  REQUIRE(rig.map->info().num_reported >= 20);
+  const PoseEstimate turned = rig_pose(0.1, Vec3(0.0, 0.0, 1.2), 80.0 * M_PI / 180.0);
+  rig.render(scene, turned, false, 1);
+  rig.detector->detect(rig.image.view(turned.t_s), rig_intrinsics(), turned, rig.detections);
+  int pieces = 0;
+  for (const Detection& d : rig.detections) {
+    if (d.structure) continue;
+    ++pieces;
+    CHECK(rig.map->mapped_structure_fraction(d, rig_intrinsics(), rig.detector->u_map(),
+                                             rig.detector->depth_bins(), turned) >= 0.9);
+  }
+  CHECK(pieces == 1);
+  sim::Scene with_person = scene;
+  with_person.add_box(Vec3(2.25, 0.0, 0.9), Vec3(0.3, 0.5, 1.8));  // face at 2.1 m
+  const PoseEstimate ahead = rig_pose(0.2);
+  rig.render(with_person, ahead, false, 1);
+  rig.detector->detect(rig.image.view(ahead.t_s), rig_intrinsics(), ahead, rig.detections);
+  int people = 0;
+  for (const Detection& d : rig.detections) {
+    if (d.structure) continue;
+    ++people;
+    CHECK(rig.map->mapped_structure_fraction(d, rig_intrinsics(), rig.detector->u_map(),
+                                             rig.detector->depth_bins(), ahead) == 0.0);
+  }
+  CHECK(people == 1);
+}

@@ -58,13 +58,11 @@ int StaticMap::slot_of(std::int32_t ix, std::int32_t iy) const {
 StaticBox StaticMap::box_of(const StaticCell& cell, int slot) const {
   const double s = params_.cell_size_m;
   StaticBox box;
-  // The points' extent grown by point_extent_m (the depth bin a point stands for), within the
-  // square.
-  const double pad = params_.point_extent_m;
-  box.min_w = Vec3(std::fmax(cell.ix * s, cell.x_lo_m - pad),
-                   std::fmax(cell.iy * s, cell.y_lo_m - pad), cell.z_min_m);
-  box.max_w = Vec3(std::fmin((cell.ix + 1) * s, cell.x_hi_m + pad),
-                   std::fmin((cell.iy + 1) * s, cell.y_hi_m + pad), cell.z_max_m);
+  // What was seen occupied (each point grown along its ray, observe()), within the square.
+  box.min_w = Vec3(std::fmax(cell.ix * s, cell.x_lo_m), std::fmax(cell.iy * s, cell.y_lo_m),
+                   cell.z_min_m);
+  box.max_w = Vec3(std::fmin((cell.ix + 1) * s, cell.x_hi_m),
+                   std::fmin((cell.iy + 1) * s, cell.y_hi_m), cell.z_max_m);
   box.id = slot;
   return box;
 }
@@ -161,8 +159,9 @@ Status StaticMap::update(const DepthImageView& frame, const CameraIntrinsics& in
   return info_.status = info_.num_rejected > 0 ? Status::CapacityExceeded : Status::Ok;
 }
 
-void StaticMap::observe(double x_w, double y_w, double z_lo_m, double z_hi_m,
-                        std::uint16_t slabs, bool whole_square, const Vec3& mav_p_w) {
+void StaticMap::observe(double x_w, double y_w, double half_x_m, double half_y_m,
+                        double z_lo_m, double z_hi_m, std::uint16_t slabs, bool whole_square,
+                        const Vec3& mav_p_w) {
   const double s = params_.cell_size_m;
   const auto ix = static_cast<std::int32_t>(std::floor(x_w / s));
   const auto iy = static_cast<std::int32_t>(std::floor(y_w / s));
@@ -190,9 +189,11 @@ void StaticMap::observe(double x_w, double y_w, double z_lo_m, double z_hi_m,
     cell.z_max_m = std::fmax(cell.z_max_m, z_hi_m);
     cell.slabs = static_cast<std::uint16_t>(cell.slabs | slabs);
   }
-  // This observation's extent in the square: the point, or the whole square for a footprint.
-  const double x_lo = whole_square ? ix * s : x_w, x_hi = whole_square ? (ix + 1) * s : x_w;
-  const double y_lo = whole_square ? iy * s : y_w, y_hi = whole_square ? (iy + 1) * s : y_w;
+  // This observation's extent: the point's, or the whole square for a footprint.
+  const double x_lo = whole_square ? ix * s : x_w - half_x_m;
+  const double x_hi = whole_square ? (ix + 1) * s : x_w + half_x_m;
+  const double y_lo = whole_square ? iy * s : y_w - half_y_m;
+  const double y_hi = whole_square ? (iy + 1) * s : y_w + half_y_m;
   if (first_of_frame) {
     // A new frame's extent enters the running mean with weight 1 / min(frames, memory); later
     // points of the same frame move the mean by what they widen that frame's extent.
@@ -245,6 +246,43 @@ int StaticMap::structure_cells_around(const Vec3& p_w, double inner_half_m,
       if (std::fmax(dx, dy) > inner_half_m && std::fmax(dx, dy) <= outer_half_m) ++count;
     }
   return count;
+}
+
+double StaticMap::mapped_structure_fraction(const Detection& d, const CameraIntrinsics& k,
+                                            const UDepthMap& u_map, const DepthBins& bins,
+                                            const PoseEstimate& pose) const {
+  if (!all_finite(pose.p_w) || !(std::fabs(pose.p_w.x()) <= kMaxStaticMapCoordinateM &&
+                                 std::fabs(pose.p_w.y()) <= kMaxStaticMapCoordinateM))
+    return 0.0;
+  const Mat3 r_wb = pose.q_wb.toRotationMatrix();
+  const double s = params_.cell_size_m;
+  const double half_h = 0.5 * std::fabs(d.size_w.z());
+  const std::uint16_t heights = slab_mask(d.p_w.z() - half_h, d.p_w.z() + half_h);
+  const int group = u_map.column_group();
+  const int col_first = std::max(0, d.u_left / group);
+  const int col_last = std::min(u_map.columns() - 1, d.u_right / group);
+  int points = 0, on_structure = 0;
+  for (int c = col_first; c <= col_last; ++c) {
+    const double u_centre = 0.5 * (u_map.first_u(c) + u_map.last_u(c));
+    for (int b = 0; b < u_map.bins(); ++b) {
+      const double depth_m = bins.center_m(b);
+      if (!(depth_m >= d.d_top_m && depth_m <= d.d_bottom_m && u_map.is_poi(c, b))) continue;
+      ++points;
+      const Vec3 p_b(depth_m, -(u_centre - k.cx) * depth_m / k.fx, d.p_b.z());
+      const Vec3 p_w = pose.p_w + r_wb * p_b;
+      const auto ix = static_cast<std::int32_t>(std::floor(p_w.x() / s));
+      const auto iy = static_cast<std::int32_t>(std::floor(p_w.y() / s));
+      bool found = false;
+      for (std::int32_t jy = iy - 1; jy <= iy + 1 && !found; ++jy)
+        for (std::int32_t jx = ix - 1; jx <= ix + 1 && !found; ++jx) {
+          const StaticCell& cell = cells_[slot_of(jx, jy)];
+          found = cell.occupied && cell.ix == jx && cell.iy == jy && cell.from_structure &&
+                  reported(cell) && (cell.slabs & heights) != 0;
+        }
+      on_structure += found;
+    }
+  }
+  return points > 0 ? static_cast<double>(on_structure) / points : 0.0;
 }
 
 Status StaticMap::boxes_near(const Vec3& p_w, double radius_m, StaticBoxList* out) const {

@@ -20,16 +20,19 @@
 // One update(), at the pose's time t:
 //  1. forget: cells not seen occupied for keep_time_s are dropped;
 //  2. clear: a cell whose centre projects into a U-map column, and whose own rows of that
-//     column hold min_return_pixels pixels with data more than clear_margin_m beyond the cell's
-//     far side (beyond the detector's range too: they prove the ray free) and fewer obstacle
-//     pixels at or before it, was seen through and is dropped. Else it is looked through slab
+//     column hold min_return_pixels pixels with data more than clear_margin_m beyond the
+//     cell's far side (beyond the detector's range too: they prove the ray free) and fewer
+//     obstacle pixels at or before it, was seen through and is dropped, when those rows are
+//     all inside the image or at least half its slabs pass the test below (a lintel seen from
+//     close by, the door's rows under it in view, is not). Else it is looked through slab
 //     by slab: an occupied height slab whose own rows pass that test is dropped (a lintel's
 //     slabs stay, the door's below it go), and a cell left without slabs is dropped. Out of
 //     view, nearer than the bins, or without data in its rows: kept;
 //  3. insert: every POI cell of the U-map inside the column and depth range of a structure
 //     detection (its column's centre at its bin's centre depth, through the pose into W; a run
 //     of adjacent POI bins no deeper than surface_run_m is one point at its count-weighted
-//     depth: a surface seen through the depth noise), its
+//     depth: a surface seen through the depth noise; each point stands for point_extent_m
+//     along its ray, the depth's uncertainty, and not across it), its
 //     height slabs those with min_slab_pixels of that column's pixels in that bin (the
 //     detection's box when none has), and all slabs above (below) them when min_slab_pixels of
 //     those pixels lie in the image's top (bottom) rows: the surface goes on out of view; every Confirmed (matched this frame) Static track's footprint
@@ -129,6 +132,16 @@ class StaticMap {
   // not 0 <= inner <= outer. At most kMaxStructureScanCells cells per side are looked at.
   int structure_cells_around(const Vec3& p_w, double inner_half_m, double outer_half_m) const;
 
+  // Of the detection's POI cells of the U-map (its columns and depth range; each a point at
+  // its column's centre, its bin's centre depth and the detection's height in B, through the
+  // pose), the fraction that fall in or beside (one cell) a reported structure cell with an
+  // occupied slab within the detection's heights: near 1 for a piece of a mapped wall that the
+  // image's edges cut to a person's size, near 0 for a person in front of it (0.2 m or more
+  // from its surface). 0 without POI cells or for a non-finite pose.
+  double mapped_structure_fraction(const Detection& detection, const CameraIntrinsics& intrinsics,
+                                   const UDepthMap& u_map, const DepthBins& bins,
+                                   const PoseEstimate& pose) const;
+
   // Forgets every cell and the time; keeps the parameters.
   void reset();
 
@@ -185,10 +198,10 @@ class StaticMap {
   void column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
                         const CameraIntrinsics& intrinsics, const PoseEstimate& pose, int col,
                         int image_height, const int* wanted, int n_wanted);
-  // One observation of the cell holding point (x, y) with heights [z_lo, z_hi].
-  // whole_square: the observation covers the cell's square (a footprint), not only the point.
-  void observe(double x_w, double y_w, double z_lo_m, double z_hi_m, std::uint16_t slabs,
-               bool whole_square, const Vec3& mav_p_w);
+  // One observation of the cell holding point (x, y): [x -+ half_x] x [y -+ half_y] with
+  // heights [z_lo, z_hi]. whole_square: it covers the cell's square (a footprint) instead.
+  void observe(double x_w, double y_w, double half_x_m, double half_y_m, double z_lo_m,
+               double z_hi_m, std::uint16_t slabs, bool whole_square, const Vec3& mav_p_w);
   // floor((z - slab_floor_m) / slab_height_m) within the slabs; inline, as the pixel passes
   // call it at every run of rows: for x = (z - floor) / h, floor(x) > 0 exactly when x >= 1,
   // and then it is x truncated.

@@ -82,14 +82,20 @@ std::uint16_t StaticMap::slabs_seen_through(const StaticCell& cell, const DepthI
     }
   };
   map_detail::with_column_width(u_last - u_first + 1, count);
-  // Nothing at or before the cell in any of its rows, and free space beyond: all of it, also
-  // the slabs the view does not judge (out of the image, or the floor just behind them).
-  if (nearer_all < params_.min_return_pixels && beyond_all >= params_.min_return_pixels)
-    return cell.slabs;
   std::uint16_t through = 0;
   for (int slab = 0; slab < kStaticMapSlabs; ++slab)
     if (beyond[slab] >= params_.min_return_pixels && nearer[slab] < params_.min_return_pixels)
       through = static_cast<std::uint16_t>(through | (1u << slab));
+  // Nothing at or before the cell in any of its rows, and free space beyond: all of it, also
+  // the slabs the view does not judge (the floor just behind them, or above or below the
+  // image) when its rows are all in the image or the slabs seen through are at least half of
+  // its slabs. The door's rows under a lintel seen from close by are not the lintel's.
+  const bool rows_in_image = v_lo >= -0.5 && v_hi <= frame.height - 0.5;
+  const bool most_seen = 2 * __builtin_popcount(static_cast<unsigned>(through & cell.slabs)) >=
+                         __builtin_popcount(static_cast<unsigned>(cell.slabs));
+  if ((rows_in_image || most_seen) && nearer_all < params_.min_return_pixels &&
+      beyond_all >= params_.min_return_pixels)
+    return cell.slabs;
   return through;
 }
 

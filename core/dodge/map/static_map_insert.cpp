@@ -122,7 +122,13 @@ void StaticMap::insert_structure_point(const CameraIntrinsics& k, const PoseEsti
     cell_lo = floor_m + lo * h;
     cell_hi = floor_m + (hi + 1) * h;
   }
-  observe(p_w.x(), p_w.y(), cell_lo, cell_hi, slabs, false, pose.p_w);
+  // The point stands for point_extent_m along its ray (the depth's uncertainty), not across
+  // it: a jamb's edge is where its pixels end, to a pixel.
+  const double ray_x = p_w.x() - pose.p_w.x(), ray_y = p_w.y() - pose.p_w.y();
+  const double ray_len = std::hypot(ray_x, ray_y);
+  const double along = ray_len > 0.0 ? params_.point_extent_m / ray_len : 0.0;
+  observe(p_w.x(), p_w.y(), along * std::fabs(ray_x), along * std::fabs(ray_y), cell_lo, cell_hi,
+          slabs, false, pose.p_w);
   ++info_.num_structure_points;
 }
 
@@ -246,13 +252,13 @@ void StaticMap::insert_static_tracks(const TrackList& tracks, const PoseEstimate
         const double along = c * (x - p.x()) + sn * (y - p.y());
         const double across = -sn * (x - p.x()) + c * (y - p.y());
         if (std::fabs(along) > half_l || std::fabs(across) > half_w) continue;
-        observe(x, y, p.z() - half_h, p.z() + half_h, slabs, true, pose.p_w);
+        observe(x, y, 0.0, 0.0, p.z() - half_h, p.z() + half_h, slabs, true, pose.p_w);
         ++info_.num_track_cells;
         any = true;
       }
     // A footprint smaller than a cell still occupies the cell of its centre.
     if (!any) {
-      observe(p.x(), p.y(), p.z() - half_h, p.z() + half_h, slabs, true, pose.p_w);
+      observe(p.x(), p.y(), 0.0, 0.0, p.z() - half_h, p.z() + half_h, slabs, true, pose.p_w);
       ++info_.num_track_cells;
     }
   }

@@ -114,8 +114,24 @@ Status Pipeline::on_depth(const DepthImageView& frame, const PoseEstimate& pose)
   const Status ds = detector_.detect(frame, params_.camera.intrinsics(), pose, found);
   info_.detect_status = ds;
   if (ds == Status::InvalidInput) return info_.depth_status = ds;
+  // The map as the previous frames left it: a piece of a wall it holds is not a person, and
+  // the tracker does not get it. It is not put in the map either: a person who stood by a
+  // wall would otherwise paint the wall after them, frame by frame, as they walk off.
+  info_.num_structure_from_map = 0;
+  to_track_.clear();
+  for (const Detection& d : found) {
+    const bool on_map =
+        params_.map.enabled && params_.map.structure_from_map && !d.structure &&
+        map_.mapped_structure_fraction(d, params_.camera.intrinsics(), detector_.u_map(),
+                                       detector_.depth_bins(), pose) >=
+            params_.map.structure_from_map_fraction;
+    if (on_map)
+      ++info_.num_structure_from_map;
+    else
+      to_track_.push_back(d);
+  }
   const Status ts =
-      tracker_.update(found, pose, params_.camera.intrinsics(), params_.camera.width,
+      tracker_.update(to_track_, pose, params_.camera.intrinsics(), params_.camera.width,
                       params_.camera.height);
   info_.track_status = ts;
   if (ts == Status::InvalidInput) return info_.depth_status = ts;

@@ -7,7 +7,8 @@
 //   pipeline.on_control(t, state, goal, &command);    // every MPC step (60 ms)
 //
 // on_depth: detections (UDepthDetector::detect) and tracks (Tracker::update) from one frame and the
-// camera pose it was taken at, then the static map (StaticMap::update: structure footprints from
+// camera pose it was taken at (a detection lying on the map's structure cells is a piece of a wall:
+// not tracked, StaticMap::mapped_structure_fraction), then the static map (StaticMap::update: structure footprints from
 // the U-map and the static tracks) and the known-free space (FreeSpace::update, with
 // free_space.enabled too) when params().map.enabled. on_control: the K most relevant tracks
 // predicted over the horizon from time t (Tracker::select_relevant, ranked against the last plan;
@@ -76,6 +77,7 @@ struct PipelineInfo {
   long frames = 0;        // depth frames accepted
   long controls = 0;      // on_control calls
   int num_detections = 0;
+  int num_structure_from_map = 0;  // of which kept from the tracker by the map (map.structure_from_map)
   int num_tracks = 0;
   int num_obstacles = 0;  // fed to the MPC in the last on_control
   int num_static_cells = 0;  // reported cells of the static map after the last frame
@@ -134,6 +136,7 @@ class Pipeline {
   RoutePlanner route_;
   plan::CcMpc mpc_;
   DetectionList detections_;
+  DetectionList to_track_;  // this frame's detections less those on the map's structure
   PredictedObstacleList obstacles_;
   StaticBoxList statics_;
   MavPath mav_path_;

@@ -1,7 +1,7 @@
-// Walls seen only by the camera (issue 18): the shipped partition and l_corridor scenarios flown
-// closed loop with the default pipeline and no known workspace reach the goal without a
-// collision. Full 848 x 480 frames and up to 30 s of 1 kHz plant per run: [slow]. (doorway and
-// furniture are not among them: see docs/tuning.md "2026-12-20: static map, route".)
+// Walls seen only by the camera (issue 18): the shipped partition, l_corridor, doorway and
+// furniture scenarios flown closed loop with the default pipeline and no known workspace reach
+// the goal without a collision. Full 848 x 480 frames and up to 30 s of 1 kHz plant per run:
+// [slow].
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
@@ -25,9 +25,9 @@ world::Scenario shipped(const char* name) {
 
 }  // namespace
 
-TEST_CASE("a partition and a corridor's corner seen only by the camera are flown round",
+TEST_CASE("a partition, a corridor's corner, a door and furniture seen only by the camera",
           "[closed_loop][slow]") {
-  const char* name = GENERATE("partition", "l_corridor");
+  const char* name = GENERATE("partition", "l_corridor", "doorway", "furniture");
   const world::Scenario s = shipped(name);
   const PipelineParams params = pipeline_params_for(s, PipelineParams{});
   // The planner is told no wall: only the floor clearance and the maximum altitude.

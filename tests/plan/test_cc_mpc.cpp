@@ -479,6 +479,48 @@ TEST_CASE("a wall between start and goal: every planned ball stays out of it", "
   CHECK(worst_static_slack < 0.05);
 }
 
+TEST_CASE("static faces' chance term: the estimate's Sigma_0 at every stage, eq. 18's, or none",
+          "[plan]") {
+  // Three MPCs, one step each from the same hover 2 m before the wall with the estimator's
+  // sigma 0.04 m: the same shifted plan, so the same faces, whose offsets differ from the
+  // uncertainty-free ones by exactly c sqrt(2 n^T Sigma n) with the mode's Sigma.
+  MavState s = test::hover_state(Vec3(1.0, 0.0, 1.5));
+  s.gamma = StateCovariance::Identity() * (0.04 * 0.04);
+  const StaticBoxList statics = wall_across_path();
+  auto step = [&](StaticFaceUncertainty mode) {
+    MpcParams params;
+    params.static_obstacles.position_uncertainty = mode;
+    auto mpc = std::make_unique<CcMpc>(params);
+    InputVector u;
+    REQUIRE(mpc->step(s, goal_beyond_wall(), {}, statics, &u) == Status::Ok);
+    return mpc;
+  };
+  const auto off = step(StaticFaceUncertainty::Off);
+  const auto current = step(StaticFaceUncertainty::Current);
+  const auto propagated = step(StaticFaceUncertainty::Propagated);
+  const MpcProblem& pb = current->problem();
+  REQUIRE(pb.sigma_mav[0].isApprox(Mat3::Identity() * 0.0016));
+  REQUIRE(pb.sigma_mav[pb.num_stages].trace() > 2.0 * pb.sigma_mav[0].trace());
+  int compared = 0;
+  for (int k = 1; k <= pb.num_stages; ++k) {
+    const StaticFaces& f0 = off->problem().static_faces[k];
+    const StaticFaces& fc = pb.static_faces[k];
+    const StaticFaces& fp = propagated->problem().static_faces[k];
+    REQUIRE(f0.count == 1);
+    REQUIRE(fc.count == 1);
+    REQUIRE(fp.count == 1);
+    const Vec3 n = f0.face[0].normal_w;
+    if (!(fc.face[0].normal_w == n && fp.face[0].normal_w == n)) continue;
+    ++compared;
+    const double c = pb.chance_c;
+    CHECK(f0.face[0].offset_m - fc.face[0].offset_m ==
+          Approx(c * std::sqrt(2.0 * n.dot(pb.sigma_mav[0] * n))).epsilon(1e-12));
+    CHECK(f0.face[0].offset_m - fp.face[0].offset_m ==
+          Approx(c * std::sqrt(2.0 * n.dot(pb.sigma_mav[k] * n))).epsilon(1e-12));
+  }
+  CHECK(compared >= pb.num_stages / 2);
+}
+
 TEST_CASE("without static faces the MPC is bit-identical to the one without statics", "[plan]") {
   MpcParams params;
   StaticBoxList statics;

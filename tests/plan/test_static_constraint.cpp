@@ -285,23 +285,3 @@ TEST_CASE("a clear p_bar is never cut: placed outside every inflated box", "[pro
   const StaticFaces region = static_free_region(boxes, p_bar, sigma, c, 0.5, 3.0, kMaxStaticFacesPerStage);
   REQUIRE(static_faces_margin(region, p_bar) > 0.0);
 }
-
-TEST_CASE("the faces' chance term is bounded by max_chance_term_m, and only scaled down", "[unit]") {
-  std::mt19937_64 rng(7);
-  const double c = erfinv(1.0 - 2.0 * 0.03);
-  for (int t = 0; t < 50; ++t) {
-    const Mat3 sigma = test::random_covariance(rng, 0.0, 0.3);
-    const double cap = 0.05;
-    const Mat3 bounded = bounded_chance_covariance(sigma, c, cap);
-    // Every direction's chance term within the cap, and never more than before.
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    for (int d = 0; d < 20; ++d) {
-      const Vec3 n = Vec3(u(rng), u(rng), u(rng)).normalized();
-      CHECK(c * chance_spread(n, bounded) <= cap * (1.0 + 1e-12));
-      CHECK(chance_spread(n, bounded) <= chance_spread(n, sigma) * (1.0 + 1e-12));
-    }
-    // A covariance already within the cap is returned as it is; an infinite cap changes nothing.
-    CHECK(bounded_chance_covariance(sigma * 1e-8, c, cap) == sigma * 1e-8);
-    CHECK(bounded_chance_covariance(sigma, c, INFINITY) == sigma);
-  }
-}

@@ -86,12 +86,11 @@ void CcMpc::setup_static_faces(const StaticBoxList& statics) {
         break;
       }
     if (!crosses) reference = p_bar;
-    // Fixed for the step; the chance term unless StaticObstacleParams::position_uncertainty
-    // is off.
-    const Mat3 sigma =
-        bounded_chance_covariance(pb.sigma_mav[k], pb.chance_c, st.max_chance_term_m);
-    faces = static_free_region(statics, reference, sigma,
-                               st.position_uncertainty ? pb.chance_c : 0.0, clearance,
+    // Fixed for the step (StaticObstacleParams::position_uncertainty says which Sigma).
+    const bool propagated = st.position_uncertainty == StaticFaceUncertainty::Propagated;
+    const Mat3& sigma = propagated ? pb.sigma_mav[k] : pb.sigma_mav[0];
+    const bool chance = st.position_uncertainty != StaticFaceUncertainty::Off;
+    faces = static_free_region(statics, reference, sigma, chance ? pb.chance_c : 0.0, clearance,
                                st.search_radius_m, st.faces_per_stage);
     if (faces.count > pb.static_faces_per_stage) pb.static_faces_per_stage = faces.count;
   }

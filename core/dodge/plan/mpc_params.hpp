@@ -72,6 +72,23 @@ template <class V, class P> param::IfParams<P, BrakingParams> visit_params(V& v,
 #include "dodge/param/undef.inc"
 }
 
+// Which MAV position covariance a static face's chance term takes at stage k.
+enum class StaticFaceUncertainty : unsigned char {
+  Off = 0,     // none: the faces keep the radius and margin only
+  // Sigma_0, the estimate's covariance now, at every stage: a mapped wall and the MAV share the
+  // pose estimate, and the estimate's error is what lies between them. The disturbance that
+  // Sigma_k adds over the horizon (eq. 18) is corrected by the next plans against a wall that
+  // does not move; at the horizon's end it would close a 1.2 m door to the 0.8 m MAV.
+  Current,
+  Propagated,  // Sigma_k of eq. 18, as the moving obstacles' chance rows
+};
+
+inline constexpr param::EnumName<StaticFaceUncertainty> kStaticFaceUncertaintyNames[] = {
+    {"off", StaticFaceUncertainty::Off},
+    {"current", StaticFaceUncertainty::Current},
+    {"propagated", StaticFaceUncertainty::Propagated},
+};
+
 // Static obstacles (static_obstacle.hpp): the separating half-spaces of static_constraint.hpp.
 struct StaticObstacleParams {
 #include "dodge/param/fields.inc"

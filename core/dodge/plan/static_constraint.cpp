@@ -101,13 +101,6 @@ StaticHalfSpace static_half_space(const BoxClosestPoint& closest, const Mat3& si
   return face;
 }
 
-Mat3 bounded_chance_covariance(const Mat3& sigma_p_w, double chance_c, double max_chance_m) {
-  const double widest = chance_c * std::sqrt(2.0 * std::fmax(0.0, sigma_p_w.trace()));
-  if (!(widest > max_chance_m)) return sigma_p_w;
-  const double scale = max_chance_m / widest;
-  return sigma_p_w * (scale * scale);
-}
-
 bool segment_crosses_box(const StaticBox& box, const Vec3& a_w, const Vec3& b_w) {
   double t_in = 0.0, t_out = 1.0;
   const Vec3 d = b_w - a_w;

@@ -12,8 +12,9 @@
 // or of B's top or bottom with n vertical (box_level_point): faces along which the plan can
 // slide past a wall or under a lintel; the nearest point's face is tilted toward the plan.
 // The face keeps the MAV's ball of radius r (plus a margin) on the near side, with the MAV's
-// Gaussian position uncertainty Sigma_k handled as the moving obstacles' chance rows are:
-//   n^T p <= n^T q - (r + margin) - c sqrt(2 n^T Sigma_k n),   c = erfinv(1 - 2 delta)
+// Gaussian position uncertainty Sigma handled as the moving obstacles' chance rows are:
+//   n^T p <= n^T q - (r + margin) - c sqrt(2 n^T Sigma n),   c = erfinv(1 - 2 delta)
+// (Sigma: StaticObstacleParams::position_uncertainty, the estimate's Sigma_0 by default)
 // which for a half-space is exact: P(n^T p > n^T q - (r + margin)) <= delta. p_bar itself
 // satisfies it whenever B is farther than (r + margin) plus the chance term, so a clear plan is
 // not cut. Every other box lying entirely in n^T x >= n^T q is separated by the same face and
@@ -80,11 +81,6 @@ bool box_beyond_plane(const StaticBox& box, const Vec3& normal_w, double thresho
 // sigma_p_w the MAV's position covariance at the stage, chance_c = erfinv(1 - 2 delta).
 StaticHalfSpace static_half_space(const BoxClosestPoint& closest, const Mat3& sigma_p_w,
                                   double chance_c, double clearance_m);
-
-// sigma_p_w scaled down, when needed, so that every face's chance term c sqrt(2 n^T S n) is at
-// most max_chance_m: it is at most c sqrt(2 trace S). The far stages' growing Sigma_k would
-// otherwise close a door the MAV fits through (StaticObstacleParams::max_chance_term_m).
-Mat3 bounded_chance_covariance(const Mat3& sigma_p_w, double chance_c, double max_chance_m);
 
 // Whether the segment from a_w to b_w meets the box (slab method; touching counts).
 bool segment_crosses_box(const StaticBox& box, const Vec3& a_w, const Vec3& b_w);

@@ -248,24 +248,39 @@ TEST_CASE("static map scene: a piece of a mapped wall lies on its cells, a perso
   rig.render(scene, turned, false, 1);
   rig.detector->detect(rig.image.view(turned.t_s), rig_intrinsics(), turned, rig.detections);
   int pieces = 0;
-  for (const Detection& d : rig.detections) {
+  for (Detection& d : rig.detections) {
     if (d.structure) continue;
     ++pieces;
     CHECK(rig.map->mapped_structure_fraction(d, rig_intrinsics(), rig.detector->u_map(),
                                              rig.detector->depth_bins(), turned) >= 0.9);
+    d.on_mapped_structure = true;  // as the pipeline marks it
   }
-  CHECK(pieces == 1);
+  REQUIRE(pieces == 1);
+  // Marked so, the piece refreshes the cells it lies on and makes none.
+  const int cells_before = rig.map->info().num_cells;
+  REQUIRE(rig.map->update(rig.image.view(turned.t_s), rig_intrinsics(), rig.detector->u_map(),
+                          rig.detector->depth_bins(), rig.detections, {}, turned) == Status::Ok);
+  CHECK(rig.map->info().num_structure_points > 0);
+  CHECK(rig.map->info().num_new == 0);
+  CHECK(rig.map->info().num_cells == cells_before);
   sim::Scene with_person = scene;
   with_person.add_box(Vec3(2.25, 0.0, 0.9), Vec3(0.3, 0.5, 1.8));  // face at 2.1 m
   const PoseEstimate ahead = rig_pose(0.2);
   rig.render(with_person, ahead, false, 1);
   rig.detector->detect(rig.image.view(ahead.t_s), rig_intrinsics(), ahead, rig.detections);
   int people = 0;
-  for (const Detection& d : rig.detections) {
+  for (Detection& d : rig.detections) {
     if (d.structure) continue;
     ++people;
     CHECK(rig.map->mapped_structure_fraction(d, rig_intrinsics(), rig.detector->u_map(),
                                              rig.detector->depth_bins(), ahead) == 0.0);
+    d.on_mapped_structure = true;  // wrongly: still no cell where nothing was mapped
   }
-  CHECK(people == 1);
+  REQUIRE(people == 1);
+  for (Detection& d : rig.detections) d.structure = false;  // the partition too: only refreshes
+  REQUIRE(rig.map->update(rig.image.view(ahead.t_s), rig_intrinsics(), rig.detector->u_map(),
+                          rig.detector->depth_bins(), rig.detections, {}, ahead) == Status::Ok);
+  CHECK(rig.map->info().num_new == 0);
+  CHECK(rig.cell_at(2.15, 0.0) == nullptr);
+  CHECK(rig.cell_at(2.05, 0.0) == nullptr);
 }

@@ -37,6 +37,10 @@ struct Detection {
 
   BoxCut cut;              // which edges are cut
   bool structure = false;             // larger than a person-scale obstacle (a wall): not tracked
+  // Set by the pipeline, not the detector: a piece of the static map's structure (cut to a
+  // person's size by the image's side, StaticMap::mapped_structure_fraction): not tracked,
+  // and in the map it only refreshes the cells it lies on.
+  bool on_mapped_structure = false;
 };
 
 using DetectionList = FixedVector<Detection, kMaxDetections>;

@@ -19,15 +19,19 @@
 //
 // One update(), at the pose's time t:
 //  1. forget: cells not seen occupied for keep_time_s are dropped;
-//  2. clear: a cell whose centre projects into a U-map column, and whose own rows of that
-//     column hold min_return_pixels pixels with data more than clear_margin_m beyond the
-//     cell's far side (beyond the detector's range too: they prove the ray free) and fewer
-//     obstacle pixels at or before it, was seen through and is dropped, when those rows are
-//     all inside the image or at least half its slabs pass the test below (a lintel seen from
-//     close by, the door's rows under it in view, is not). Else it is looked through slab
+//  2. clear: a cell whose occupied part's middle projects into a U-map column whose rows at
+//     the cell's heights hold min_return_pixels pixels with data more than clear_margin_m
+//     beyond the cell's far side (beyond the detector's range too: they prove the ray free)
+//     and fewer obstacle pixels at or before it, was seen through and is dropped, when those
+//     rows are all inside the image or at least half its slabs pass the test below (a lintel
+//     seen from close by, the door's rows under it in view, is not). Else it is looked through slab
 //     by slab: an occupied height slab whose own rows pass that test is dropped (a lintel's
 //     slabs stay, the door's below it go), and a cell left without slabs is dropped. Out of
-//     view, nearer than the bins, or without data in its rows: kept;
+//     view, nearer than the bins, or without data in its rows: kept. A slab whose rows in the
+//     columns through the two corners of the occupied part at its extreme bearings hold
+//     min_return_pixels obstacle pixels at or before it is kept too: the pose's error now
+//     against the one the cell was mapped with moves a jamb's edge cell's middle into the
+//     door's columns, its whole width rarely;
 //  3. insert: every POI cell of the U-map inside the column and depth range of a structure
 //     detection (its column's centre at its bin's centre depth, through the pose into W; a run
 //     of adjacent POI bins no deeper than surface_run_m is one point at its count-weighted
@@ -35,9 +39,11 @@
 //     along its ray, the depth's uncertainty, and not across it), its
 //     height slabs those with min_slab_pixels of that column's pixels in that bin (the
 //     detection's box when none has), and all slabs above (below) them when min_slab_pixels of
-//     those pixels lie in the image's top (bottom) rows: the surface goes on out of view; every Confirmed (matched this frame) Static track's footprint
-//     (its yawed box) rasterised by cell centre, z from its box. A cell seen again widens its
-//     z range (min / max), counts one hit per frame and takes the frame time.
+//     those pixels lie in the image's top (bottom) rows: the surface goes on out of view (a
+//     detection marked on_mapped_structure the same way, into cells it finds occupied only);
+//     every Confirmed (matched this frame) Static track's footprint (its yawed box)
+//     rasterised by cell centre, z from its box. A cell seen again widens its z range
+//     (min / max), counts one hit per frame and takes the frame time.
 // Cells with min_hits hits, and hits in min_hit_fraction of the frames that had them in view,
 // are reported (boxes_near, num_reported): one frame's stray POI, or a cell the pose noise
 // spills a jamb's edge into now and then, is noise.
@@ -169,11 +175,21 @@ class StaticMap {
                         const UDepthMap& u_map, const DepthBins& bins,
                         const DetectionList& detections, const TrackList& tracks,
                         const PoseEstimate& pose) const;
-  // The cell's occupied slabs that this frame sees through (see the header comment).
+  // The cell's occupied slabs that this frame sees through (see the header comment): through
+  // the middle of its occupied part, and at neither corner of it at the extreme bearings
+  // anything at or before it.
   std::uint16_t slabs_seen_through(const StaticCell& cell, const DepthImageView& frame,
                                    const CameraIntrinsics& intrinsics, const UDepthMap& u_map,
                                    const DepthBins& bins, const PoseEstimate& pose,
                                    const Mat3& r_bw) const;
+  // The same in the one U-map column through (x_w, y_w) and the cell's rows there, the free
+  // evidence beyond far_side_m along the optical axis; *blocked: the slabs whose rows show
+  // min_return_pixels obstacle pixels at or before it.
+  std::uint16_t slabs_seen_through_at(const StaticCell& cell, double x_w, double y_w,
+                                      double far_side_m, const DepthImageView& frame,
+                                      const CameraIntrinsics& intrinsics, const UDepthMap& u_map,
+                                      const PoseEstimate& pose, const Mat3& r_bw,
+                                      std::uint16_t* blocked) const;
   // The cell's centre, at its mid height, inside the image and the detector's range.
   bool in_view(const StaticCell& cell, const DepthImageView& frame,
                const CameraIntrinsics& intrinsics, const DepthBins& bins,
@@ -191,7 +207,7 @@ class StaticMap {
   void insert_structure_point(const CameraIntrinsics& intrinsics, const PoseEstimate& pose,
                               const Mat3& r_wb, double u_centre, double depth_m, double z_b,
                               double z_lo, double z_hi, const int* slab_pixels, bool past_top,
-                              bool past_bottom);
+                              bool past_bottom, bool refresh_only);
   // For U-map column col: per depth bin of wanted[0 .. n_wanted), the pixels in each height
   // slab (at the bin's depth, through the pose), their number and the sum of their heights in
   // B (summed pixel by pixel, rows top down).

@@ -18,6 +18,44 @@ std::uint16_t StaticMap::slabs_seen_through(const StaticCell& cell, const DepthI
   const double x_w = 0.5 * (cell.x_lo_m + cell.x_hi_m), y_w = 0.5 * (cell.y_lo_m + cell.y_hi_m);
   const Vec3 mid_b = r_bw * (Vec3(x_w, y_w, 0.5 * (cell.z_min_m + cell.z_max_m)) - pose.p_w);
   if (mid_b.x() < bins.lower_m(0)) return 0;  // behind or nearer than the camera sees
+  // Beyond the cell's far side (its half diagonal beyond the middle) by clear_margin_m.
+  const double far_side_m = mid_b.x() + 0.5 * std::sqrt(2.0) * s + params_.clear_margin_m;
+  std::uint16_t blocked = 0;
+  std::uint16_t through = slabs_seen_through_at(cell, x_w, y_w, far_side_m, frame, k, u_map, pose,
+                                                r_bw, &blocked);
+  if (through == 0) return 0;
+  // Not the slabs that the columns through the two corners of the occupied part at its
+  // extreme bearings show something at or before: the pose's error now against the one the
+  // cell was mapped with moves a jamb's edge cell's middle into the door's columns, its whole
+  // width rarely.
+  const Vec3 corners[4] = {Vec3(cell.x_lo_m, cell.y_lo_m, 0.0), Vec3(cell.x_lo_m, cell.y_hi_m, 0.0),
+                           Vec3(cell.x_hi_m, cell.y_lo_m, 0.0), Vec3(cell.x_hi_m, cell.y_hi_m, 0.0)};
+  int first = 0, last = 0;  // the corners of the largest and smallest bearing (y_B / x_B)
+  double first_tan = -INFINITY, last_tan = INFINITY;
+  for (int i = 0; i < 4; ++i) {
+    const Vec3 b = r_bw * (corners[i] + Vec3(0.0, 0.0, pose.p_w.z()) - pose.p_w);
+    if (!(b.x() > 0.0)) return through;  // the cell straddles the camera's plane: the middle
+    const double t = b.y() / b.x();
+    if (t > first_tan) first_tan = t, first = i;
+    if (t < last_tan) last_tan = t, last = i;
+  }
+  for (int i : {first, last}) {
+    slabs_seen_through_at(cell, corners[i].x(), corners[i].y(), far_side_m, frame, k, u_map, pose,
+                          r_bw, &blocked);
+    through = static_cast<std::uint16_t>(through & ~blocked);
+    if (through == 0) return 0;
+  }
+  return through;
+}
+
+std::uint16_t StaticMap::slabs_seen_through_at(const StaticCell& cell, double x_w, double y_w,
+                                               double far_side_m, const DepthImageView& frame,
+                                               const CameraIntrinsics& k, const UDepthMap& u_map,
+                                               const PoseEstimate& pose, const Mat3& r_bw,
+                                               std::uint16_t* blocked) const {
+  *blocked = 0;
+  const Vec3 mid_b = r_bw * (Vec3(x_w, y_w, 0.5 * (cell.z_min_m + cell.z_max_m)) - pose.p_w);
+  if (!(mid_b.x() > 0.0)) return 0;
   const double u = k.cx - k.fx * mid_b.y() / mid_b.x();
   const long u_px = std::lround(u);
   if (!(u_px >= 0 && u_px < frame.width)) return 0;  // outside the image's columns
@@ -33,12 +71,10 @@ std::uint16_t StaticMap::slabs_seen_through(const StaticCell& cell, const DepthI
   const int row_first = std::max(0, static_cast<int>(std::lround(v_lo)));
   const int row_last = std::min(frame.height - 1, static_cast<int>(std::lround(v_hi)));
   // Seen through, slab by slab at its own heights: in a slab's rows of the column, pixels with
-  // data beyond the cell's far side (its half diagonal beyond the centre) by clear_margin_m,
-  // also beyond the detector's range (they still prove the ray free), and fewer than
+  // data beyond far_side_m, also beyond the detector's range (they still prove the ray free), and fewer than
   // min_return_pixels obstacle pixels (ones the U-map counted: in range, not ground) at or
   // before it. No data is not free space. Per slab, so a lintel above a door does not keep the
   // door's cells from being cleared.
-  const double far_side_m = mid_b.x() + 0.5 * std::sqrt(2.0) * s + params_.clear_margin_m;
   const double limit_mm = far_side_m * 1000.0;
   // A depth in mm d > limit_mm exactly when d > floor(limit_mm) (d an integer <= 65535).
   const int limit_floor_mm =
@@ -83,9 +119,12 @@ std::uint16_t StaticMap::slabs_seen_through(const StaticCell& cell, const DepthI
   };
   map_detail::with_column_width(u_last - u_first + 1, count);
   std::uint16_t through = 0;
-  for (int slab = 0; slab < kStaticMapSlabs; ++slab)
-    if (beyond[slab] >= params_.min_return_pixels && nearer[slab] < params_.min_return_pixels)
+  for (int slab = 0; slab < kStaticMapSlabs; ++slab) {
+    if (nearer[slab] >= params_.min_return_pixels)
+      *blocked = static_cast<std::uint16_t>(*blocked | (1u << slab));
+    else if (beyond[slab] >= params_.min_return_pixels)
       through = static_cast<std::uint16_t>(through | (1u << slab));
+  }
   // Nothing at or before the cell in any of its rows, and free space beyond: all of it, also
   // the slabs the view does not judge (the floor just behind them, or above or below the
   // image) when its rows are all in the image or the slabs seen through are at least half of

@@ -25,7 +25,8 @@ void StaticMap::insert_structures(const CameraIntrinsics& k, int image_height,
   const Mat3 r_wb = pose.q_wb.toRotationMatrix();
   const int group = u_map.column_group();
   for (const Detection& d : detections) {
-    if (!d.structure) continue;
+    if (!d.structure && !d.on_mapped_structure) continue;
+    const bool refresh_only = !d.structure;
     const double half_h = 0.5 * std::fabs(d.size_w.z());
     const double z_lo = d.p_w.z() - half_h, z_hi = d.p_w.z() + half_h;
     const int col_first = std::max(0, d.u_left / group);
@@ -74,7 +75,7 @@ void StaticMap::insert_structures(const CameraIntrinsics& k, int image_height,
           const bool past_top = top_pixels >= params_.min_slab_pixels;
           const bool past_bottom = bottom_pixels >= params_.min_slab_pixels;
           insert_structure_point(k, pose, r_wb, u_centre, depth_m, z_b, z_lo, z_hi, slab_pixels,
-                                 past_top, past_bottom);
+                                 past_top, past_bottom, refresh_only);
         }
         b = last;
       }
@@ -86,7 +87,7 @@ void StaticMap::insert_structure_point(const CameraIntrinsics& k, const PoseEsti
                                        const Mat3& r_wb, double u_centre, double depth_m,
                                        double z_b, double z_lo, double z_hi,
                                        const int* slab_pixels, bool past_top,
-                                       bool past_bottom) {
+                                       bool past_bottom, bool refresh_only) {
   // y_B = -(u - cx) d / fx; z_B the pixels' mean height in B (it moves x, y through roll and
   // pitch).
   const Vec3 p_b(depth_m, -(u_centre - k.cx) * depth_m / k.fx, z_b);
@@ -127,6 +128,15 @@ void StaticMap::insert_structure_point(const CameraIntrinsics& k, const PoseEsti
   const double ray_x = p_w.x() - pose.p_w.x(), ray_y = p_w.y() - pose.p_w.y();
   const double ray_len = std::hypot(ray_x, ray_y);
   const double along = ray_len > 0.0 ? params_.point_extent_m / ray_len : 0.0;
+  if (refresh_only) {
+    // A piece of the mapped structure keeps the cells it lies on, and makes none: a person who
+    // stood by a wall, mapped with it, would otherwise paint the wall after them.
+    const double s = params_.cell_size_m;
+    const auto ix = static_cast<std::int32_t>(std::floor(p_w.x() / s));
+    const auto iy = static_cast<std::int32_t>(std::floor(p_w.y() / s));
+    const StaticCell& cell = cells_[slot_of(ix, iy)];
+    if (!(cell.occupied && cell.ix == ix && cell.iy == iy)) return;
+  }
   observe(p_w.x(), p_w.y(), along * std::fabs(ray_x), along * std::fabs(ray_y), cell_lo, cell_hi,
           slabs, false, pose.p_w);
   ++info_.num_structure_points;

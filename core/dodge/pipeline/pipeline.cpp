@@ -114,18 +114,20 @@ Status Pipeline::on_depth(const DepthImageView& frame, const PoseEstimate& pose)
   const Status ds = detector_.detect(frame, params_.camera.intrinsics(), pose, found);
   info_.detect_status = ds;
   if (ds == Status::InvalidInput) return info_.depth_status = ds;
-  // The map as the previous frames left it: a piece of a wall it holds is not a person, and
-  // the tracker does not get it. It is not put in the map either: a person who stood by a
-  // wall would otherwise paint the wall after them, frame by frame, as they walk off.
+  // The map as the previous frames left it: a piece of a wall it holds, cut by the image's
+  // side, is not a person, and the tracker does not get it; the map refreshes the cells it lies
+  // on with it. A pillar cut only at the top and bottom stays a track: its chance rows keep
+  // the MAV farther from where a person may step out than the map's faces.
   info_.num_structure_from_map = 0;
   to_track_.clear();
-  for (const Detection& d : found) {
-    const bool on_map =
+  for (Detection& d : found) {
+    d.on_mapped_structure =
         params_.map.enabled && params_.map.structure_from_map && !d.structure &&
+        (d.cut.left || d.cut.right) &&
         map_.mapped_structure_fraction(d, params_.camera.intrinsics(), detector_.u_map(),
                                        detector_.depth_bins(), pose) >=
             params_.map.structure_from_map_fraction;
-    if (on_map)
+    if (d.on_mapped_structure)
       ++info_.num_structure_from_map;
     else
       to_track_.push_back(d);

@@ -117,25 +117,41 @@ TEST_CASE("static map scene: a pitched camera maps a near wall on its face, not 
   CHECK(reported >= 10);
 }
 
-TEST_CASE("static map scene: a door under a lintel is cleared below the lintel only") {
-  // Cells at the door's line put in by a static track from the floor to 3 m, then frames of a
-  // wall 4 m ahead with a door 1.2 m wide and 2.1 m high: the cell in the door keeps only the
-  // slabs at the lintel's heights, the jamb's cell stays whole.
-  MapRig rig;
-  sim::Scene empty;
-  TrackList tracks;
-  tracks.push_back(static_track(1, Vec3(4.05, 0.05, 1.5), Vec3(0.05, 0.05, 3.0)));
-  REQUIRE(rig.frame(empty, rig_pose(0.0), tracks) == Status::Ok);
-  const StaticCell* door = rig.cell_at(4.05, 0.05);
-  REQUIRE(door != nullptr);
-  const std::uint16_t all_slabs = door->slabs;
+namespace {
+// A wall 4 m ahead (face at 4.0 m) with a door 1.2 m wide (y -0.6 to 0.6) and 2.1 m high under
+// a lintel up to 3 m, and a far wall seen through the door at 7 m (beyond the detector's 5 m
+// range: still free space).
+sim::Scene door_scene() {
   sim::Scene scene;
   scene.add_plane(Vec3::Zero(), Vec3::UnitZ());
   scene.add_box(Vec3(4.1, -2.6, 1.5), Vec3(0.2, 4.0, 3.0));   // right of the door: y < -0.6
   scene.add_box(Vec3(4.1, 2.6, 1.5), Vec3(0.2, 4.0, 3.0));    // left of it: y > 0.6
   scene.add_box(Vec3(4.1, 0.0, 2.55), Vec3(0.2, 1.2, 0.9));   // the lintel, 2.1 to 3 m
-  // A far wall seen through the door (at 7 m: beyond the detector's 5 m range, still free).
   scene.add_box(Vec3(7.1, 0.0, 1.5), Vec3(0.2, 8.0, 3.0));
+  return scene;
+}
+
+// The cell at the door's line (4.05, 0.05) put in by a static track's footprint over
+// [z_lo, z_hi], from an empty frame.
+void map_door_cell(MapRig* rig, double z_lo, double z_hi) {
+  sim::Scene empty;
+  TrackList tracks;
+  tracks.push_back(
+      static_track(1, Vec3(4.05, 0.05, 0.5 * (z_lo + z_hi)), Vec3(0.05, 0.05, z_hi - z_lo)));
+  REQUIRE(rig->frame(empty, rig_pose(0.0), tracks) == Status::Ok);
+}
+}  // namespace
+
+TEST_CASE("static map scene: a door under a lintel is cleared below the lintel only") {
+  // Cells at the door's line put in by a static track from the floor to 3 m, then frames of a
+  // wall 4 m ahead with a door 1.2 m wide and 2.1 m high: the cell in the door keeps only the
+  // slabs at the lintel's heights, the jamb's cell stays whole.
+  MapRig rig;
+  map_door_cell(&rig, 0.0, 3.0);
+  const StaticCell* door = rig.cell_at(4.05, 0.05);
+  REQUIRE(door != nullptr);
+  const std::uint16_t all_slabs = door->slabs;
+  const sim::Scene scene = door_scene();
   REQUIRE(rig.frame(scene, rig_pose(0.1)) != Status::InvalidInput);
   door = rig.cell_at(4.05, 0.05);
   REQUIRE(door != nullptr);
@@ -178,19 +194,11 @@ TEST_CASE("static map scene: a lintel above the view is kept when the door below
   // those rows judge go; the lintel's, above the image, stay (a whole-cell clearing would open
   // the door to the ceiling for the plan).
   MapRig rig;
-  sim::Scene empty;
-  TrackList tracks;
-  tracks.push_back(static_track(1, Vec3(4.05, 0.05, 2.6), Vec3(0.05, 0.05, 1.2)));
-  REQUIRE(rig.frame(empty, rig_pose(0.0), tracks) == Status::Ok);
+  map_door_cell(&rig, 2.0, 3.2);
   const std::uint16_t lintel = rig.map->slab_mask(2.2, 3.2);
   REQUIRE(rig.cell_at(4.05, 0.05) != nullptr);
   REQUIRE((rig.cell_at(4.05, 0.05)->slabs & lintel) == lintel);
-  sim::Scene scene;
-  scene.add_plane(Vec3::Zero(), Vec3::UnitZ());
-  scene.add_box(Vec3(4.1, -2.6, 1.5), Vec3(0.2, 4.0, 3.0));   // right of the door: y < -0.6
-  scene.add_box(Vec3(4.1, 2.6, 1.5), Vec3(0.2, 4.0, 3.0));    // left of it: y > 0.6
-  scene.add_box(Vec3(4.1, 0.0, 2.55), Vec3(0.2, 1.2, 0.9));   // the lintel, 2.1 to 3 m
-  scene.add_box(Vec3(7.1, 0.0, 1.5), Vec3(0.2, 8.0, 3.0));    // the far wall, through the door
+  const sim::Scene scene = door_scene();
   REQUIRE(rig.frame(scene, rig_pose(0.1, Vec3(2.65, 0.0, 1.3))) != Status::InvalidInput);
   const StaticCell* door = rig.cell_at(4.05, 0.05);
   REQUIRE(door != nullptr);

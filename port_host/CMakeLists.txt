@@ -1,9 +1,10 @@
 # dodge_port_host: the laptop's adapters — depth sequences on disk (dodge's replay layout and
-# TUM RGB-D), CSV pose tracks, atomic CSV logs. The top level adds sim/, params/, world/ and
+# TUM RGB-D), CSV pose tracks, atomic CSV logs, progress lines. The top level adds sim/, params/, world/ and
 # png16/ itself (they build on the Jetson too); this file must not.
 add_library(dodge_port_host STATIC
   dodge/port/atomic_file.cpp
   dodge/port/csv_writer.cpp
+  dodge/port/progress_line.cpp
   dodge/port/csv_reader.cpp
   dodge/port/camera_config.cpp
   dodge/port/pose_track.cpp

@@ -31,6 +31,7 @@
 #include "dodge/pipeline/pipeline.hpp"
 #include "dodge/port/atomic_file.hpp"
 #include "dodge/port/depth_sequence.hpp"
+#include "dodge/port/progress_line.hpp"
 #include "dodge/port/state_from_poses.hpp"
 
 namespace {
@@ -130,14 +131,16 @@ int main(int argc, char** argv) {
     const std::size_t n = sequence.frames().size();
     if (n < 2) throw std::runtime_error(opt.input + ": needs at least 2 frames");
     frames.resize(n);
+    dodge::port::ProgressLine progress;
     for (std::size_t i = 0; i < n; ++i) {
       sequence.read_frame(i, frames[i].mm);
       frames[i].pose = sequence.camera_pose_of(i);
       frames[i].t_s = sequence.frames()[i].t_s;
       if (i % 50 == 0 || i + 1 == n)
-        std::fprintf(stderr, "\rdodge-budget: loading frames %zu/%zu", i + 1, n);
+        progress.update(static_cast<long>(i + 1), static_cast<long>(n),
+                        "dodge-budget: loading frames " + std::to_string(i + 1) + "/" +
+                            std::to_string(n));
     }
-    std::fprintf(stderr, "\n");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "dodge-budget: %s\n", e.what());
     return 2;

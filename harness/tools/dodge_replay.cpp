@@ -19,6 +19,7 @@
 #include "dodge/params/pipeline_params_yaml.hpp"
 #include "dodge/port/csv_writer.hpp"
 #include "dodge/port/depth_sequence.hpp"
+#include "dodge/port/progress_line.hpp"
 #include "dodge/port/state_from_poses.hpp"
 
 namespace fs = std::filesystem;
@@ -103,6 +104,7 @@ int main(int argc, char** argv) {
     std::vector<double> depth_us;
     double next_control_t = seq.frames().empty() ? 0.0 : seq.frames().front().t_s;
     const std::size_t n = seq.frames().size();
+    port::ProgressLine progress;
     for (std::size_t i = 0; i < n; ++i) {
       const port::FrameRef& f = seq.frames()[i];
       seq.read_frame(i, mm);
@@ -162,9 +164,9 @@ int main(int argc, char** argv) {
         harness::write_overlay((fs::path(partial) / name).string(), view, seq.camera().intrinsics, pose, *pipeline);
       }
       if (n > 100 && (i % 50 == 0 || i + 1 == n))
-        std::fprintf(stderr, "\rdodge-replay: frame %zu/%zu", i + 1, n);
+        progress.update(static_cast<long>(i + 1), static_cast<long>(n),
+                        "dodge-replay: frame " + std::to_string(i + 1) + "/" + std::to_string(n));
     }
-    if (n > 100) std::fputc('\n', stderr);
     logs.commit();
     static_map.finish(pipeline->static_map());
     timing.commit();

@@ -17,7 +17,7 @@ endif()
 if(TARGET dodge_port_host AND DODGE_BUILD_HOST_TOOLS)
   include(${PROJECT_SOURCE_DIR}/harness/cmake/opencv_modules.cmake)
   dodge_add_catch_test(NAME test_port_host
-    SOURCES test_depth_sequence.cpp test_state_from_poses.cpp
+    SOURCES test_depth_sequence.cpp test_state_from_poses.cpp test_progress_line.cpp
     LIBS dodge_port_host dodge::opencv
     LABELS unit)
 endif()

@@ -8,18 +8,21 @@
 #include <mutex>
 #include <thread>
 
+#include "dodge/port/progress_line.hpp"
+
 namespace dodge::harness {
 namespace {
 
-void draw_progress(int done, int total, double elapsed_s, double rtf) {
+void draw_progress(port::ProgressLine& progress, int done, int total, double elapsed_s,
+                   double rtf) {
   const int width = 30;
   const int filled = total ? done * width / total : width;
   const double eta = done ? elapsed_s / done * (total - done) : 0.0;
-  std::fprintf(stderr, "\r[%.*s%*s] %d/%d runs  %.0f s elapsed  eta %.0f s  %.1fx real time ",
-               filled, "##############################", width - filled, "", done, total,
-               elapsed_s, eta, rtf);
-  if (done == total) std::fputc('\n', stderr);
-  std::fflush(stderr);
+  char line[160];
+  std::snprintf(line, sizeof line, "[%.*s%*s] %d/%d runs  %.0f s elapsed  eta %.0f s  %.1fx real time",
+                filled, "##############################", width - filled, "", done, total,
+                elapsed_s, eta, rtf);
+  progress.update(done, total, line);
 }
 
 }  // namespace
@@ -34,7 +37,8 @@ BatchResult run_batch(const world::Scenario& scenario, const PipelineParams& par
   int done = 0;
   std::exception_ptr error;
   const auto start = std::chrono::steady_clock::now();
-  if (options.progress) draw_progress(0, options.runs, 0.0, 0.0);
+  port::ProgressLine progress;
+  if (options.progress) draw_progress(progress, 0, options.runs, 0.0, 0.0);
 
   const auto worker = [&] {
     while (!stop) {
@@ -56,7 +60,7 @@ BatchResult run_batch(const world::Scenario& scenario, const PipelineParams& par
         const double elapsed =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (options.progress)
-          draw_progress(done, options.runs, elapsed, batch.sim_s / std::max(batch.run_wall_s, 1e-9));
+          draw_progress(progress, done, options.runs, elapsed, batch.sim_s / std::max(batch.run_wall_s, 1e-9));
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
         if (!error) error = std::current_exception();

@@ -285,3 +285,21 @@ TEST_CASE("a clear p_bar is never cut: placed outside every inflated box", "[pro
   const StaticFaces region = static_free_region(boxes, p_bar, sigma, c, 0.5, 3.0, kMaxStaticFacesPerStage);
   REQUIRE(static_faces_margin(region, p_bar) > 0.0);
 }
+
+TEST_CASE("static_faces_margin over all faces, the mapped ones or the unknown ones", "[unit]") {
+  StaticFaces faces;
+  faces.count = 2;
+  faces.face[0].normal_w = Vec3::UnitX();  // x <= 2: margin 2 - x
+  faces.face[0].offset_m = 2.0;
+  faces.face[1].normal_w = Vec3::UnitY();  // y <= 1, the frontier's: margin 1 - y
+  faces.face[1].offset_m = 1.0;
+  faces.face[1].unknown = true;
+  const Vec3 p(0.5, 0.25, 1.0);
+  CHECK(static_faces_margin(faces, p) == 0.75);
+  CHECK(static_faces_margin(faces, p, FaceSet::All) == 0.75);
+  CHECK(static_faces_margin(faces, p, FaceSet::Mapped) == 1.5);
+  CHECK(static_faces_margin(faces, p, FaceSet::Unknown) == 0.75);
+  faces.count = 1;
+  CHECK(static_faces_margin(faces, p, FaceSet::Unknown) == INFINITY);
+  CHECK(static_faces_margin(StaticFaces{}, p) == INFINITY);
+}

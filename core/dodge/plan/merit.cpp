@@ -49,9 +49,9 @@ MeritValue evaluate_merit(const MpcProblem& problem, const MpcParams& params,
     }
     if (layout.has_static_slack()) {
       double& st = out.slacks[layout.slack_slot(VarKind::StaticSlack, layout.static_block(k))];
-      st = std::fmax(st, -static_faces_margin(problem.static_faces[k], p, false));
+      st = std::fmax(st, -static_faces_margin(problem.static_faces[k], p, FaceSet::Mapped));
       double& f = out.slacks[layout.slack_slot(VarKind::FovSlack)];
-      f = std::fmax(f, -static_faces_margin(problem.static_faces[k], p, true));
+      f = std::fmax(f, -static_faces_margin(problem.static_faces[k], p, FaceSet::Unknown));
     }
     if (problem.fov_enabled) {
       double& f = out.slacks[layout.slack_slot(VarKind::FovSlack)];

@@ -53,7 +53,7 @@ void report_plan(const MpcProblem& problem, const MpcParams& params, const QpLay
                                      .g);
     }
     if (problem.fov_enabled) fov = std::fmin(fov, fov_margin(problem.fov, p));
-    statics = std::fmin(statics, static_faces_margin(problem.static_faces[k], p, false));
+    statics = std::fmin(statics, static_faces_margin(problem.static_faces[k], p, FaceSet::Mapped));
     for (int s = 0; s < layout.state_rows_per_stage; ++s) {
       // Against the true limits, not the relaxed ones: a relaxation shows here.
       const double v = state_row_value(layout, s, plan.x[k]);

@@ -69,18 +69,13 @@ bool box_level_point(const StaticBox& box, const Vec3& p_w, BoxClosestPoint* out
   return true;
 }
 
-double static_faces_margin(const StaticFaces& faces, const Vec3& p_w) {
+double static_faces_margin(const StaticFaces& faces, const Vec3& p_w, FaceSet which) {
   double margin = INFINITY;
-  for (int j = 0; j < faces.count; ++j)
-    margin = std::fmin(margin, static_face_margin(faces.face[j], p_w));
-  return margin;
-}
-
-double static_faces_margin(const StaticFaces& faces, const Vec3& p_w, bool unknown) {
-  double margin = INFINITY;
-  for (int j = 0; j < faces.count; ++j)
-    if (faces.face[j].unknown == unknown)
+  for (int j = 0; j < faces.count; ++j) {
+    const bool unknown = faces.face[j].unknown;
+    if (which == FaceSet::All || unknown == (which == FaceSet::Unknown))
       margin = std::fmin(margin, static_face_margin(faces.face[j], p_w));
+  }
   return margin;
 }
 

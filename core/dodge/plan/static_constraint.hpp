@@ -68,10 +68,13 @@ inline double static_face_margin(const StaticHalfSpace& face, const Vec3& p_w) {
   return face.offset_m - face.normal_w.dot(p_w);
 }
 
-// min over the faces of static_face_margin (+infinity without faces).
-double static_faces_margin(const StaticFaces& faces, const Vec3& p_w);
-// The same over the faces whose `unknown` is the given one.
-double static_faces_margin(const StaticFaces& faces, const Vec3& p_w, bool unknown);
+// Which of a stage's faces: all, the mapped boxes' (the static slacks') or the never-seen
+// frontier's (`unknown`, the FOV slack's).
+enum class FaceSet : unsigned char { All, Mapped, Unknown };
+
+// min over the faces of the set of static_face_margin (+infinity without such faces).
+double static_faces_margin(const StaticFaces& faces, const Vec3& p_w,
+                           FaceSet which = FaceSet::All);
 
 // True when every point of box lies in normal_w^T x >= threshold (up to 1e-9 m of round-off).
 bool box_beyond_plane(const StaticBox& box, const Vec3& normal_w, double threshold);

@@ -1,6 +1,6 @@
 #pragma once
 // Helpers of StaticMap's pixel passes over one U-map column's rows (column_bin_slabs,
-// slabs_seen_through).
+// slabs_seen_through), and the point a column stands for.
 //
 // Runs of rows in one height slab. In both passes a row's height is a line in the row index v
 // evaluated in floating point; every rounding step is monotone, so the slab of row v is
@@ -11,8 +11,17 @@
 #include <type_traits>
 
 #include "dodge/map/static_map_params.hpp"
+#include "dodge/types.hpp"
 
 namespace dodge::map_detail {
+
+// A U-map column's point in W: its centre u_centre at depth_m and height z_b in B (eq. 3:
+// y_B = -(u - cx) d / fx), through the pose's r_wb and position. What insertion maps and what
+// mapped_structure_fraction looks up.
+inline Vec3 column_point_w(const CameraIntrinsics& k, const PoseEstimate& pose, const Mat3& r_wb,
+                           double u_centre, double depth_m, double z_b) {
+  return pose.p_w + r_wb * Vec3(depth_m, -(u_centre - k.cx) * depth_m / k.fx, z_b);
+}
 
 // The last row e in [v, last_row] with rows v..e all in slab `slab` (the exact slab of row v),
 // for heights z(row) ~ z0 + dz_dv row and slab k spanning [floor_m + k h, floor_m + (k + 1) h)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dodge/map/column_pass.hpp"
 #include "dodge/map/nearest_cells.hpp"
 #include "dodge/math/symmetric.hpp"
 #include "dodge/validate.hpp"
@@ -268,8 +269,7 @@ double StaticMap::mapped_structure_fraction(const Detection& d, const CameraIntr
       const double depth_m = bins.center_m(b);
       if (!(depth_m >= d.d_top_m && depth_m <= d.d_bottom_m && u_map.is_poi(c, b))) continue;
       ++points;
-      const Vec3 p_b(depth_m, -(u_centre - k.cx) * depth_m / k.fx, d.p_b.z());
-      const Vec3 p_w = pose.p_w + r_wb * p_b;
+      const Vec3 p_w = map_detail::column_point_w(k, pose, r_wb, u_centre, depth_m, d.p_b.z());
       const auto ix = static_cast<std::int32_t>(std::floor(p_w.x() / s));
       const auto iy = static_cast<std::int32_t>(std::floor(p_w.y() / s));
       bool found = false;

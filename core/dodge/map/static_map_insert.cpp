@@ -88,10 +88,8 @@ void StaticMap::insert_structure_point(const CameraIntrinsics& k, const PoseEsti
                                        double z_b, double z_lo, double z_hi,
                                        const int* slab_pixels, bool past_top,
                                        bool past_bottom, bool refresh_only) {
-  // y_B = -(u - cx) d / fx; z_B the pixels' mean height in B (it moves x, y through roll and
-  // pitch).
-  const Vec3 p_b(depth_m, -(u_centre - k.cx) * depth_m / k.fx, z_b);
-  const Vec3 p_w = pose.p_w + r_wb * p_b;
+  // z_B the pixels' mean height in B (it moves x, y through roll and pitch).
+  const Vec3 p_w = map_detail::column_point_w(k, pose, r_wb, u_centre, depth_m, z_b);
   // The cell's own heights: the slabs the column's pixels at this depth fell in, so a lintel
   // over a door or a shelf's top does not close the space below it. The detection's box where
   // no slab has enough pixels.

@@ -117,6 +117,51 @@ TEST_CASE("static map scene: a pitched camera maps a near wall on its face, not 
   CHECK(reported >= 10);
 }
 
+TEST_CASE("static map scene: a wall at grazing incidence seen by a tilted camera is mapped along it") {
+  // Flying along a corridor's wall (face at y = 1.5) with the camera turned 16 degrees toward
+  // it and tilted 10 degrees (pitched as when the MAV accelerates, or rolled as when it turns):
+  // its rows meet the wall at distances spread over ~0.5-1 m, so each column's pixels fill
+  // several depth bins and few reach T_POI. Mapped only from its POI cells, the wall ended
+  // ~2.5 m ahead; the runs of candidate cells carry it to the detector's range.
+  const bool roll = GENERATE(false, true);
+  const double tilt = GENERATE(-10.0, 10.0) * M_PI / 180.0;
+  INFO((roll ? "roll " : "pitch ") << tilt * 180.0 / M_PI << " deg");
+  MapRig rig;
+  sim::Scene scene;
+  scene.add_plane(Vec3::Zero(), Vec3::UnitZ());
+  const double face_y = 1.5;
+  scene.add_box(Vec3(4.0, face_y + 0.1, 1.5), Vec3(10.0, 0.2, 3.0));
+  PoseEstimate pose = rig_pose(0.0);
+  pose.q_wb = quaternion_from_euler(
+      EulerZyx{roll ? tilt : 0.0, roll ? 0.0 : tilt, 16.0 * M_PI / 180.0});
+  for (int f = 0; f < 4; ++f) {
+    pose.t_s = f / 30.0;
+    REQUIRE(rig.frame(scene, pose) != Status::InvalidInput);
+  }
+  const StaticMap& map = *rig.map;
+  const double s = map.params().cell_size_m;
+  // In view from x ~0.9 m (the FOV's edge) to ~4.7 m (the 5 m range along the optical axis).
+  bool mapped[64] = {};
+  for (int i = 0; i < map.slot_count(); ++i) {
+    const StaticCell& c = map.slot(i);
+    if (!map.reported(c)) continue;
+    const StaticBox b = map.box_of(c, i);
+    INFO("cell x [" << b.min_w.x() << ", " << b.max_w.x() << "] y [" << b.min_w.y() << ", "
+                    << b.max_w.y() << "]");
+    // On the face: within half a depth bin (0.05 m) and the point extent (0.05 m) along the
+    // ray, never farther into the corridor in front of it.
+    CHECK(b.min_w.y() >= face_y - 0.1);
+    CHECK(b.max_w.y() <= face_y + 0.2 + 1e-9);
+    const int k = static_cast<int>(std::floor(0.5 * (b.min_w.x() + b.max_w.x()) / s));
+    if (k >= 0 && k < 64) mapped[k] = true;
+  }
+  // Along x from 1.5 to 4.5 m: every cell's stretch of the wall.
+  int covered = 0, stretch = 0;
+  for (int k = 15; k < 45; ++k, ++stretch) covered += mapped[k];
+  INFO("covered " << covered << " of " << stretch << " cells from 1.5 to 4.5 m");
+  CHECK(covered >= stretch - 2);
+}
+
 namespace {
 // A wall 4 m ahead (face at 4.0 m) with a door 1.2 m wide (y -0.6 to 0.6) and 2.1 m high under
 // a lintel up to 3 m, and a far wall seen through the door at 7 m (beyond the detector's 5 m

@@ -5,6 +5,7 @@
 
 #include "dodge/map/column_pass.hpp"
 #include "dodge/map/nearest_cells.hpp"
+#include "dodge/map/surface_bins.hpp"
 #include "dodge/math/symmetric.hpp"
 #include "dodge/validate.hpp"
 
@@ -265,9 +266,11 @@ double StaticMap::mapped_structure_fraction(const Detection& d, const CameraIntr
   int points = 0, on_structure = 0;
   for (int c = col_first; c <= col_last; ++c) {
     const double u_centre = 0.5 * (u_map.first_u(c) + u_map.last_u(c));
+    std::uint8_t surface[kMaxDepthBins];
+    if (map_detail::surface_bins(u_map, bins, c, d.d_top_m, d.d_bottom_m, surface) == 0) continue;
     for (int b = 0; b < u_map.bins(); ++b) {
+      if (!surface[b]) continue;
       const double depth_m = bins.center_m(b);
-      if (!(depth_m >= d.d_top_m && depth_m <= d.d_bottom_m && u_map.is_poi(c, b))) continue;
       ++points;
       const Vec3 p_w = map_detail::column_point_w(k, pose, r_wb, u_centre, depth_m, d.p_b.z());
       const auto ix = static_cast<std::int32_t>(std::floor(p_w.x() / s));

@@ -32,9 +32,10 @@
 //     min_return_pixels obstacle pixels at or before it is kept too: the pose's error now
 //     against the one the cell was mapped with moves a jamb's edge cell's middle into the
 //     door's columns, its whole width rarely;
-//  3. insert: every POI cell of the U-map inside the column and depth range of a structure
+//  3. insert: every surface cell (surface_bins.hpp: runs of candidate cells with a POI or
+//     T_POI's pixels together) of the U-map inside the column and depth range of a structure
 //     detection (its column's centre at its bin's centre depth, through the pose into W; a run
-//     of adjacent POI bins no deeper than surface_run_m is one point at its count-weighted
+//     of adjacent surface bins no deeper than surface_run_m is one point at its count-weighted
 //     depth: a surface seen through the depth noise; each point stands for point_extent_m
 //     along its ray, the depth's uncertainty, and not across it), its
 //     height slabs those with min_slab_pixels of that column's pixels in that bin (the
@@ -100,7 +101,7 @@ struct StaticMapInfo {
   bool repeated_timestamp = false;
   int num_cells = 0;                 // occupied slots, reported or not
   int num_reported = 0;              // of which with min_hits hits
-  int num_structure_points = 0;      // POI cells inserted from structures this frame
+  int num_structure_points = 0;      // surface points inserted from structures this frame
   int num_track_cells = 0;           // footprint cells inserted from static tracks this frame
   int num_new = 0;                   // cells created this frame
   int num_forgotten = 0;             // dropped after keep_time_s this frame
@@ -138,12 +139,12 @@ class StaticMap {
   // not 0 <= inner <= outer. At most kMaxStructureScanCells cells per side are looked at.
   int structure_cells_around(const Vec3& p_w, double inner_half_m, double outer_half_m) const;
 
-  // Of the detection's POI cells of the U-map (its columns and depth range; each a point at
+  // Of the detection's surface cells of the U-map (its columns and depth range; each a point at
   // its column's centre, its bin's centre depth and the detection's height in B, through the
   // pose), the fraction that fall in or beside (one cell) a reported structure cell with an
   // occupied slab within the detection's heights: near 1 for a piece of a mapped wall that the
   // image's edges cut to a person's size, near 0 for a person in front of it (0.2 m or more
-  // from its surface). 0 without POI cells or for a non-finite pose.
+  // from its surface). 0 without surface cells or for a non-finite pose.
   double mapped_structure_fraction(const Detection& detection, const CameraIntrinsics& intrinsics,
                                    const UDepthMap& u_map, const DepthBins& bins,
                                    const PoseEstimate& pose) const;

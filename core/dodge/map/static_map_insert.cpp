@@ -1,4 +1,4 @@
-// StaticMap's step 3, insert (static_map.hpp): structure points from the U-map's POI cells of
+// StaticMap's step 3, insert (static_map.hpp): structure points from the U-map's surface cells of
 // each structure detection, with their height slabs from the column's pixels, and the
 // footprints of settled static tracks.
 #include <algorithm>
@@ -7,6 +7,7 @@
 #include "dodge/detect/detector_params.hpp"
 #include "dodge/map/column_pass.hpp"
 #include "dodge/map/static_map.hpp"
+#include "dodge/map/surface_bins.hpp"
 
 namespace dodge {
 
@@ -33,20 +34,19 @@ void StaticMap::insert_structures(const CameraIntrinsics& k, int image_height,
     const int col_last = std::min(u_map.columns() - 1, d.u_right / group);
     for (int c = col_first; c <= col_last; ++c) {
       const double u_centre = 0.5 * (u_map.first_u(c) + u_map.last_u(c));
-      auto in_structure = [&](int b) {
-        const double depth_m = bins.center_m(b);
-        return depth_m >= d.d_top_m && depth_m <= d.d_bottom_m && u_map.is_poi(c, b);
-      };
+      std::uint8_t surface[kMaxDepthBins];
+      if (map_detail::surface_bins(u_map, bins, c, d.d_top_m, d.d_bottom_m, surface) == 0)
+        continue;
+      auto in_structure = [&](int b) { return surface[b] != 0; };
       // The column's pixels are counted for these bins only: no other bin's counts are read.
       int wanted[kMaxDepthBins];
       int n_wanted = 0;
       for (int b = 0; b < u_map.bins(); ++b)
         if (in_structure(b)) wanted[n_wanted++] = b;
-      if (n_wanted == 0) continue;
       column_bin_slabs(u_map, bins, k, pose, c, image_height, wanted, n_wanted);
       for (int b = 0; b < u_map.bins(); ++b) {
         if (!in_structure(b)) continue;
-        // A run of adjacent POI bins in one column: a vertical surface seen through the depth
+        // A run of adjacent surface bins in one column: a vertical surface seen through the depth
         // noise (one point at the run's count-weighted depth, so the noise does not thicken a
         // wall toward the MAV), or, wider than surface_run_m, an object with depth (a table
         // top): each bin a point.

@@ -481,6 +481,37 @@ TEST_CASE("static map: a cell's occupied part is the mean of its frames' extents
   CHECK(edge->y_hi_m >= 0.25 - 0.03);
 }
 
+TEST_CASE("static map: a box's sigma is the pose's over the frames that saw it") {
+  // A wall face on at 3 m, seen from poses with sigma_p 0.04 m for the first ten frames, then
+  // 0.08 m: the cell's pose variance is the running mean of the frames' (weight 1 / frames up
+  // to extent_memory_frames), and boxes_near reports its square root.
+  MapRig rig;
+  sim::Scene scene;
+  scene.add_plane(Vec3::Zero(), Vec3::UnitZ());
+  add_wall(scene, 3.0, -1.0, 1.0);
+  double expected_var = 0.0;
+  for (int f = 0; f < 20; ++f) {
+    PoseEstimate pose = rig_pose(f / 30.0);
+    const double sigma = f < 10 ? 0.04 : 0.08;
+    pose.sigma_p_w = Mat3::Identity() * sigma * sigma;
+    pose.sigma_p_w(2, 2) = 1.0;  // the vertical does not count: the faces that matter are walls
+    REQUIRE(rig.frame(scene, pose) == Status::Ok);
+    const int frames = std::min(f + 1, rig.map->params().extent_memory_frames);
+    expected_var += (sigma * sigma - expected_var) / frames;
+  }
+  const StaticCell* cell = rig.cell_at(2.95, 0.05);
+  REQUIRE(cell != nullptr);
+  REQUIRE(cell->hits == 20);
+  CHECK(cell->pose_var_m2 == Approx(expected_var).epsilon(1e-12));
+  StaticBoxList boxes;
+  REQUIRE(rig.map->boxes_near(Vec3(0.0, 0.0, 1.2), 4.0, &boxes) == Status::Ok);
+  REQUIRE(!boxes.empty());
+  for (const StaticBox& b : boxes) {
+    INFO("box at " << b.min_w.transpose());
+    CHECK(b.sigma_m == Approx(std::sqrt(expected_var)).epsilon(1e-6));
+  }
+}
+
 TEST_CASE("static map: structure_cells_around tells a wall's end from a pillar") {
   MapRig rig;
   sim::Scene scene;

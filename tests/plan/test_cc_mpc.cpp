@@ -581,6 +581,9 @@ TEST_CASE("static faces: no allocation, invalid boxes rejected with no change", 
   SECTION("a NaN corner") { bad[1].max_w.y() = std::numeric_limits<double>::quiet_NaN(); }
   SECTION("an infinite corner") { bad[0].min_w.x() = -std::numeric_limits<double>::infinity(); }
   SECTION("min above max") { bad[1].min_w.z() = 1.3; }
+  SECTION("a negative sigma") { bad[0].sigma_m = -0.01; }
+  SECTION("a NaN sigma") { bad[1].sigma_m = std::numeric_limits<double>::quiet_NaN(); }
+  SECTION("an infinite sigma") { bad[1].sigma_m = std::numeric_limits<double>::infinity(); }
   REQUIRE(validate_static_boxes(bad) == Status::InvalidInput);
   REQUIRE(mpc->prepare(s, g, {}, bad) == Status::InvalidInput);
   for (int k = 0; k <= p.num_stages; ++k) {

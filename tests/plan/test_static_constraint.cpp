@@ -73,12 +73,32 @@ TEST_CASE("the half-space toward one box: analytic values", "[unit]") {
   const double c = erfinv(1.0 - 2.0 * 0.03);
   const double clearance = 0.4 + 0.1;
   const StaticHalfSpace face =
-      static_half_space(box_closest_point(wall, p_bar), sigma, c, clearance);
+      static_half_space(box_closest_point(wall, p_bar), sigma, 0.0, c, clearance);
   const double offset = 2.0 - clearance - c * std::sqrt(2.0 * 0.01);
   CHECK(face.normal_w == Vec3(1, 0, 0));
   CHECK(face.offset_m == Approx(offset).epsilon(1e-15));
   CHECK(static_face_margin(face, p_bar) == Approx(offset).epsilon(1e-15));
   CHECK(static_face_margin(face, Vec3(1.4, 3.0, 0.2)) == Approx(offset - 1.4).epsilon(1e-14));
+
+  SECTION("the box's own sigma adds to the MAV's variance along the normal") {
+    // Mapped with a pose sigma of 0.05 m: n^T Sigma n + sigma_b^2 = 0.01 + 0.0025.
+    StaticBox mapped = wall;
+    mapped.sigma_m = 0.05;
+    const double wider = 2.0 - clearance - c * std::sqrt(2.0 * (0.01 + 0.0025));
+    CHECK(static_half_space(box_closest_point(mapped, p_bar), sigma, 0.0025, c, clearance)
+              .offset_m == Approx(wider).epsilon(1e-15));
+    StaticBoxList one;
+    one.push_back(mapped);
+    const StaticFaces with = static_free_region(one, p_bar, sigma, true, c, clearance, 3.0, 4);
+    const StaticFaces without = static_free_region(one, p_bar, sigma, false, c, clearance, 3.0, 4);
+    REQUIRE(with.count == 1);
+    REQUIRE(without.count == 1);
+    CHECK(with.face[0].offset_m == Approx(wider).epsilon(1e-15));
+    CHECK(without.face[0].offset_m == Approx(offset).epsilon(1e-15));
+    // No chance term (c = 0): neither uncertainty moves the face.
+    CHECK(static_free_region(one, p_bar, sigma, true, 0.0, clearance, 3.0, 4).face[0].offset_m ==
+          Approx(2.0 - clearance).epsilon(1e-15));
+  }
 
   SECTION("the free region of a plan's stage: one face per separating plane") {
     // A second wall segment behind the first (separated by its plane) and a pillar to the left.
@@ -87,7 +107,7 @@ TEST_CASE("the half-space toward one box: analytic values", "[unit]") {
     boxes.push_back(make_box(Vec3(2.5, -1.0, 0.0), Vec3(3.0, 1.0, 3.0), 8));
     boxes.push_back(make_box(Vec3(0.5, 1.0, 0.0), Vec3(1.0, 1.5, 3.0), 9));
     boxes.push_back(make_box(Vec3(-9.0, 0.0, 0.0), Vec3(-8.0, 1.0, 3.0), 10));  // beyond 3 m
-    const StaticFaces region = static_free_region(boxes, p_bar, sigma, c, clearance, 3.0, 4);
+    const StaticFaces region = static_free_region(boxes, p_bar, sigma, true, c, clearance, 3.0, 4);
     REQUIRE(region.count == 2);
     // Nearest first: the pillar (1.0 m to the left, its corner at (0.5, 1)), then the wall.
     CHECK(region.face[0].box_id == 9);
@@ -98,12 +118,12 @@ TEST_CASE("the half-space toward one box: analytic values", "[unit]") {
     CHECK(static_faces_margin(region, p_bar) ==
           Approx(std::sqrt(1.25) - clearance - c * std::sqrt(0.02)).epsilon(1e-14));
     SECTION("one face at most") {
-      const StaticFaces one = static_free_region(boxes, p_bar, sigma, c, clearance, 3.0, 1);
+      const StaticFaces one = static_free_region(boxes, p_bar, sigma, true, c, clearance, 3.0, 1);
       REQUIRE(one.count == 1);
       CHECK(one.face[0].box_id == 9);
     }
     SECTION("no box within the search radius") {
-      CHECK(static_free_region(boxes, Vec3(0.0, 20.0, 1.5), sigma, c, clearance, 3.0, 4).count ==
+      CHECK(static_free_region(boxes, Vec3(0.0, 20.0, 1.5), sigma, true, c, clearance, 3.0, 4).count ==
             0);
     }
   }
@@ -123,7 +143,7 @@ TEST_CASE("beside a box the face is its vertical plane, over or under it its hor
   CHECK(side.distance_m == Approx(0.6).epsilon(1e-15));
   StaticBoxList boxes;
   boxes.push_back(low);
-  const StaticFaces region = static_free_region(boxes, p_bar, sigma, c, clearance, 3.0, 4);
+  const StaticFaces region = static_free_region(boxes, p_bar, sigma, true, c, clearance, 3.0, 4);
   REQUIRE(region.count == 1);
   // The face toward its closest point (the top edge) would tilt up by 18 degrees and push the
   // plan over the box; the vertical plane keeps it beside.
@@ -140,7 +160,7 @@ TEST_CASE("beside a box the face is its vertical plane, over or under it its hor
   // p: where the plan is; beside: what box_side_point says; normal: the one face's expected normal.
   auto one_face = [&](const Vec3& p, bool beside, const Vec3& normal) {
     CHECK(box_side_point(low, p, &side) == beside);
-    const StaticFaces r = static_free_region(boxes, p, sigma, c, clearance, 3.0, 4);
+    const StaticFaces r = static_free_region(boxes, p, sigma, true, c, clearance, 3.0, 4);
     REQUIRE(r.count == 1);
     CHECK(r.face[0].normal_w.isApprox(normal, 1e-15));
     CHECK(static_face_margin(r.face[0], p) > 0.0);
@@ -189,7 +209,7 @@ TEST_CASE("static faces keep the inflated boxes out and a clear p_bar in", "[pro
   const double clearance = 0.5;
   const double search = 3.0;
   const int max_faces = face_count(rng);
-  const StaticFaces region = static_free_region(boxes, p_bar, sigma, c, clearance, search, max_faces);
+  const StaticFaces region = static_free_region(boxes, p_bar, sigma, true, c, clearance, search, max_faces);
   REQUIRE(region.count <= max_faces);
 
   // The separating plane of a face: n^T x = offset + clearance + c sqrt(2 n^T Sigma n).
@@ -282,7 +302,7 @@ TEST_CASE("a clear p_bar is never cut: placed outside every inflated box", "[pro
     found = nearest > needed;
   }
   REQUIRE(found);
-  const StaticFaces region = static_free_region(boxes, p_bar, sigma, c, 0.5, 3.0, kMaxStaticFacesPerStage);
+  const StaticFaces region = static_free_region(boxes, p_bar, sigma, true, c, 0.5, 3.0, kMaxStaticFacesPerStage);
   REQUIRE(static_faces_margin(region, p_bar) > 0.0);
 }
 

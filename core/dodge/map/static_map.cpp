@@ -66,6 +66,7 @@ StaticBox StaticMap::box_of(const StaticCell& cell, int slot) const {
   box.max_w = Vec3(std::fmin((cell.ix + 1) * s, cell.x_hi_m),
                    std::fmin((cell.iy + 1) * s, cell.y_hi_m), cell.z_max_m);
   box.id = slot;
+  box.sigma_m = std::sqrt(std::fmax(0.0, cell.pose_var_m2));
   return box;
 }
 
@@ -163,7 +164,8 @@ Status StaticMap::update(const DepthImageView& frame, const CameraIntrinsics& in
 
 void StaticMap::observe(double x_w, double y_w, double half_x_m, double half_y_m,
                         double z_lo_m, double z_hi_m, std::uint16_t slabs, bool whole_square,
-                        const Vec3& mav_p_w) {
+                        const PoseEstimate& pose) {
+  const Vec3& mav_p_w = pose.p_w;
   const double s = params_.cell_size_m;
   const auto ix = static_cast<std::int32_t>(std::floor(x_w / s));
   const auto iy = static_cast<std::int32_t>(std::floor(y_w / s));
@@ -205,12 +207,15 @@ void StaticMap::observe(double x_w, double y_w, double half_x_m, double half_y_m
     cell.frame_x_hi_m = x_hi;
     cell.frame_y_lo_m = y_lo;
     cell.frame_y_hi_m = y_hi;
+    const double pose_var = 0.5 * (pose.sigma_p_w(0, 0) + pose.sigma_p_w(1, 1));
     if (cell.hits == 0) {
+      cell.pose_var_m2 = pose_var;
       cell.x_lo_m = x_lo;
       cell.x_hi_m = x_hi;
       cell.y_lo_m = y_lo;
       cell.y_hi_m = y_hi;
     } else {
+      cell.pose_var_m2 += cell.frame_weight * (pose_var - cell.pose_var_m2);
       cell.x_lo_m += cell.frame_weight * (x_lo - cell.x_lo_m);
       cell.x_hi_m += cell.frame_weight * (x_hi - cell.x_hi_m);
       cell.y_lo_m += cell.frame_weight * (y_lo - cell.y_lo_m);

@@ -44,7 +44,8 @@
 //     detection marked on_mapped_structure the same way, into cells it finds occupied only);
 //     every Confirmed (matched this frame) Static track's footprint (its yawed box)
 //     rasterised by cell centre, z from its box. A cell seen again widens its z range
-//     (min / max), counts one hit per frame and takes the frame time.
+//     (min / max), counts one hit per frame, takes the frame time and the pose's horizontal
+//     variance into a running mean (its boxes' sigma_m: where it is in W is that uncertain).
 // Cells with min_hits hits, and hits in min_hit_fraction of the frames that had them in view,
 // are reported (boxes_near, num_reported): one frame's stray POI, or a cell the pose noise
 // spills a jamb's edge into now and then, is noise.
@@ -87,6 +88,9 @@ struct StaticCell {
   // The latest hit frame's own extent and its weight in the means.
   double frame_x_lo_m = 0.0, frame_x_hi_m = 0.0, frame_y_lo_m = 0.0, frame_y_hi_m = 0.0;
   double frame_weight = 1.0;
+  // The pose's horizontal variance (mean of Sigma_xx, Sigma_yy) over the frames that saw it,
+  // a running mean as the extent's: what its position in W is uncertain by (box_of's sigma_m).
+  double pose_var_m2 = 0.0;
   double last_seen_t_s = 0.0;   // latest frame that saw it occupied
   long last_hit_frame = -1;     // the map's frame counter at that frame (one hit per frame)
   int hits = 0;                 // frames that saw it occupied
@@ -216,9 +220,10 @@ class StaticMap {
                         const CameraIntrinsics& intrinsics, const PoseEstimate& pose, int col,
                         int image_height, const int* wanted, int n_wanted);
   // One observation of the cell holding point (x, y): [x -+ half_x] x [y -+ half_y] with
-  // heights [z_lo, z_hi]. whole_square: it covers the cell's square (a footprint) instead.
+  // heights [z_lo, z_hi], seen from `pose`. whole_square: it covers the cell's square (a
+  // footprint) instead.
   void observe(double x_w, double y_w, double half_x_m, double half_y_m, double z_lo_m,
-               double z_hi_m, std::uint16_t slabs, bool whole_square, const Vec3& mav_p_w);
+               double z_hi_m, std::uint16_t slabs, bool whole_square, const PoseEstimate& pose);
   // floor((z - slab_floor_m) / slab_height_m) within the slabs; inline, as the pixel passes
   // call it at every run of rows: for x = (z - floor) / h, floor(x) > 0 exactly when x >= 1,
   // and then it is x truncated.

@@ -136,7 +136,7 @@ void StaticMap::insert_structure_point(const CameraIntrinsics& k, const PoseEsti
     if (!(cell.occupied && cell.ix == ix && cell.iy == iy)) return;
   }
   observe(p_w.x(), p_w.y(), along * std::fabs(ray_x), along * std::fabs(ray_y), cell_lo, cell_hi,
-          slabs, false, pose.p_w);
+          slabs, false, pose);
   ++info_.num_structure_points;
 }
 
@@ -196,12 +196,12 @@ void StaticMap::column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
       const std::uint8_t* px = u_map.pixel_bins_row(v) + u_first;
       int counted[kWidth > 0 ? kWidth : kMaxColumnGroup];
       int any = 0;
+      const double t = -(v - k.cy);  // z_B = t d / fy, as z_b_at
       for (int j = 0; j < width; ++j) {
         counted[j] = bin_wanted_[px[j]];
         any |= counted[j];
       }
       if (any == 0) continue;
-      const double t = -(v - k.cy);  // z_B = t d / fy, as z_b_at
       for (int j = 0; j < width; ++j) {
         const int b = px[j];
         if (v > bin_run_end_[b]) {
@@ -260,13 +260,13 @@ void StaticMap::insert_static_tracks(const TrackList& tracks, const PoseEstimate
         const double along = c * (x - p.x()) + sn * (y - p.y());
         const double across = -sn * (x - p.x()) + c * (y - p.y());
         if (std::fabs(along) > half_l || std::fabs(across) > half_w) continue;
-        observe(x, y, 0.0, 0.0, p.z() - half_h, p.z() + half_h, slabs, true, pose.p_w);
+        observe(x, y, 0.0, 0.0, p.z() - half_h, p.z() + half_h, slabs, true, pose);
         ++info_.num_track_cells;
         any = true;
       }
     // A footprint smaller than a cell still occupies the cell of its centre.
     if (!any) {
-      observe(p.x(), p.y(), 0.0, 0.0, p.z() - half_h, p.z() + half_h, slabs, true, pose.p_w);
+      observe(p.x(), p.y(), 0.0, 0.0, p.z() - half_h, p.z() + half_h, slabs, true, pose);
       ++info_.num_track_cells;
     }
   }

@@ -90,7 +90,8 @@ void CcMpc::setup_static_faces(const StaticBoxList& statics) {
     const bool propagated = st.position_uncertainty == StaticFaceUncertainty::Propagated;
     const Mat3& sigma = propagated ? pb.sigma_mav[k] : pb.sigma_mav[0];
     const bool chance = st.position_uncertainty != StaticFaceUncertainty::Off;
-    faces = static_free_region(statics, reference, sigma, chance ? pb.chance_c : 0.0, clearance,
+    faces = static_free_region(statics, reference, sigma, st.box_uncertainty,
+                               chance ? pb.chance_c : 0.0, clearance,
                                st.search_radius_m, st.faces_per_stage);
     if (faces.count > pb.static_faces_per_stage) pb.static_faces_per_stage = faces.count;
   }

@@ -33,7 +33,9 @@ Status validate_obstacles(const PredictedObstacleList& obstacles, const MpcParam
 
 Status validate_static_boxes(const StaticBoxList& boxes) {
   for (const StaticBox& b : boxes)
-    if (!all_finite(b.min_w) || !all_finite(b.max_w) || !(b.min_w.array() <= b.max_w.array()).all())
+    if (!all_finite(b.min_w) || !all_finite(b.max_w) ||
+        !(b.min_w.array() <= b.max_w.array()).all() || !(b.sigma_m >= 0.0) ||
+        !std::isfinite(b.sigma_m))
       return Status::InvalidInput;
   return Status::Ok;
 }

@@ -88,10 +88,11 @@ bool box_beyond_plane(const StaticBox& box, const Vec3& normal_w, double thresho
 }
 
 StaticHalfSpace static_half_space(const BoxClosestPoint& closest, const Mat3& sigma_p_w,
-                                  double chance_c, double clearance_m) {
+                                  double box_variance_m2, double chance_c, double clearance_m) {
   StaticHalfSpace face;
   face.normal_w = -closest.outward_normal_w;
-  const double spread = std::sqrt(std::fmax(0.0, 2.0 * face.normal_w.dot(sigma_p_w * face.normal_w)));
+  const double variance = face.normal_w.dot(sigma_p_w * face.normal_w) + box_variance_m2;
+  const double spread = std::sqrt(std::fmax(0.0, 2.0 * variance));
   face.offset_m = face.normal_w.dot(closest.point_w) - clearance_m - chance_c * spread;
   return face;
 }
@@ -114,8 +115,8 @@ bool segment_crosses_box(const StaticBox& box, const Vec3& a_w, const Vec3& b_w)
 }
 
 StaticFaces static_free_region(const StaticBoxList& boxes, const Vec3& p_bar_w,
-                               const Mat3& sigma_p_w, double chance_c, double clearance_m,
-                               double search_radius_m, int max_faces) {
+                               const Mat3& sigma_p_w, bool box_uncertainty, double chance_c,
+                               double clearance_m, double search_radius_m, int max_faces) {
   StaticFaces out;
   const int n = boxes.size();
   bool excluded[kMaxStaticBoxes];
@@ -131,12 +132,14 @@ StaticFaces static_free_region(const StaticBoxList& boxes, const Vec3& p_bar_w,
       if (!excluded[i] && (nearest < 0 || distance[i] < distance[nearest])) nearest = i;
     if (nearest < 0) break;
     BoxClosestPoint closest = box_closest_point(boxes[nearest], p_bar_w);
-    StaticHalfSpace face = static_half_space(closest, sigma_p_w, chance_c, clearance_m);
+    const double box_sigma = box_uncertainty ? boxes[nearest].sigma_m : 0.0;
+    const double box_var = box_sigma * box_sigma;
+    StaticHalfSpace face = static_half_space(closest, sigma_p_w, box_var, chance_c, clearance_m);
     // The box's own vertical or horizontal plane instead, the one p_bar keeps to by more.
     double best_margin = -INFINITY;
     BoxClosestPoint axis_point;
     if (box_side_point(boxes[nearest], p_bar_w, &axis_point)) {
-      const StaticHalfSpace wall = static_half_space(axis_point, sigma_p_w, chance_c, clearance_m);
+      const StaticHalfSpace wall = static_half_space(axis_point, sigma_p_w, box_var, chance_c, clearance_m);
       const double margin = static_face_margin(wall, p_bar_w);
       if (margin >= 0.0) {
         best_margin = margin;
@@ -145,7 +148,7 @@ StaticFaces static_free_region(const StaticBoxList& boxes, const Vec3& p_bar_w,
       }
     }
     if (box_level_point(boxes[nearest], p_bar_w, &axis_point)) {
-      const StaticHalfSpace level = static_half_space(axis_point, sigma_p_w, chance_c, clearance_m);
+      const StaticHalfSpace level = static_half_space(axis_point, sigma_p_w, box_var, chance_c, clearance_m);
       const double margin = static_face_margin(level, p_bar_w);
       if (margin >= 0.0 && margin > best_margin) {
         closest = axis_point;

@@ -12,10 +12,13 @@
 // or of B's top or bottom with n vertical (box_level_point): faces along which the plan can
 // slide past a wall or under a lintel; the nearest point's face is tilted toward the plan.
 // The face keeps the MAV's ball of radius r (plus a margin) on the near side, with the MAV's
-// Gaussian position uncertainty Sigma handled as the moving obstacles' chance rows are:
-//   n^T p <= n^T q - (r + margin) - c sqrt(2 n^T Sigma n),   c = erfinv(1 - 2 delta)
+// Gaussian position uncertainty Sigma and the box's own (sigma_b, per axis: the pose's when the
+// map saw it; StaticObstacleParams::box_uncertainty) handled as the moving obstacles' chance
+// rows are (eq. 11 for a half-space):
+//   n^T p <= n^T q - (r + margin) - c sqrt(2 (n^T Sigma n + sigma_b^2)),   c = erfinv(1 - 2 delta)
 // (Sigma: StaticObstacleParams::position_uncertainty, the estimate's Sigma_0 by default)
-// which for a half-space is exact: P(n^T p > n^T q - (r + margin)) <= delta. p_bar itself
+// which for a half-space is exact: P(n^T p > n^T q - (r + margin)) <= delta, the two errors
+// independent. p_bar itself
 // satisfies it whenever B is farther than (r + margin) plus the chance term, so a clear plan is
 // not cut. Every other box lying entirely in n^T x >= n^T q is separated by the same face and
 // excluded; the next face comes from the nearest box left, up to faces_per_stage faces.
@@ -81,9 +84,10 @@ bool box_beyond_plane(const StaticBox& box, const Vec3& normal_w, double thresho
 
 // The face toward one box from the point closest was taken at (see the top of this file):
 // n = -closest.outward_normal_w, clearance_m = r + margin,
-// sigma_p_w the MAV's position covariance at the stage, chance_c = erfinv(1 - 2 delta).
+// sigma_p_w the MAV's position covariance at the stage, box_variance_m2 the box's sigma_b^2,
+// chance_c = erfinv(1 - 2 delta).
 StaticHalfSpace static_half_space(const BoxClosestPoint& closest, const Mat3& sigma_p_w,
-                                  double chance_c, double clearance_m);
+                                  double box_variance_m2, double chance_c, double clearance_m);
 
 // Whether the segment from a_w to b_w meets the box (slab method; touching counts).
 bool segment_crosses_box(const StaticBox& box, const Vec3& a_w, const Vec3& b_w);
@@ -97,8 +101,9 @@ bool segment_crosses_box(const StaticBox& box, const Vec3& a_w, const Vec3& b_w)
 // down around it), a lintel a ceiling to pass under rather than a slope that stops the plan in
 // front of a door, and a p_bar clear of every box by the clearance and the chance term is
 // never cut off.
+// box_uncertainty: each face adds its box's sigma_m^2 to the chance term.
 StaticFaces static_free_region(const StaticBoxList& boxes, const Vec3& p_bar_w,
-                               const Mat3& sigma_p_w, double chance_c, double clearance_m,
-                               double search_radius_m, int max_faces);
+                               const Mat3& sigma_p_w, bool box_uncertainty, double chance_c,
+                               double clearance_m, double search_radius_m, int max_faces);
 
 }  // namespace dodge::plan

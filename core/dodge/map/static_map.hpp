@@ -215,7 +215,7 @@ class StaticMap {
                               bool past_bottom, bool refresh_only);
   // For U-map column col: per depth bin of wanted[0 .. n_wanted), the pixels in each height
   // slab (at the bin's depth, through the pose), their number and the sum of their heights in
-  // B (summed pixel by pixel, rows top down).
+  // B (from their rows' sum).
   void column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
                         const CameraIntrinsics& intrinsics, const PoseEstimate& pose, int col,
                         int image_height, const int* wanted, int n_wanted);
@@ -248,9 +248,10 @@ class StaticMap {
   int bin_pixels_[kMaxDepthBins]{};
   int bin_top_pixels_[kMaxDepthBins]{};     // of them in the image's top rows
   int bin_bottom_pixels_[kMaxDepthBins]{};  // and in its bottom rows
-  // column_bin_slabs' scratch. Per bin (indexed by a pixel's bin byte): whether it is counted; its depth and the constant part
-  // of its pixels' z_W; its current run of rows in one slab (the run's slab, last row and
-  // pixels so far; kNoRun for a bin not counted); and the sum of its pixels' z_B.
+  // column_bin_slabs' scratch. Per bin (indexed by a pixel's bin byte): whether it is counted;
+  // its depth and the constant part of its pixels' z_W; its current run of rows in one slab
+  // (the run's slab, last row and pixels so far; kNoRun for a bin not counted); and the sum of
+  // its pixels' rows (z_B is linear in the row: their z_B sum follows from it and their count).
   static constexpr int kNoRun = 0x7fffffff;
   std::uint8_t bin_wanted_[256]{};
   double bin_depth_m_[256]{};
@@ -258,7 +259,8 @@ class StaticMap {
   int bin_run_slab_[kMaxDepthBins]{};
   int bin_run_end_[256]{};
   std::uint32_t bin_run_pixels_[256]{};  // unsigned: uncounted bins wrap harmlessly
-  double bin_z_b_sum_m_[256]{};
+  std::uint32_t bin_row_sum_[256]{};  // unsigned: uncounted bins wrap harmlessly
+  double bin_z_b_sum_m_[kMaxDepthBins]{};
 };
 
 }  // namespace dodge

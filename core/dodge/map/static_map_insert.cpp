@@ -156,7 +156,7 @@ void StaticMap::column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
     const int b = wanted[i];
     for (int s = 0; s < kStaticMapSlabs; ++s) bin_slab_pixels_[b][s] = 0;
     bin_pixels_[b] = u_map.count(col, b);  // the U-map counted the column's pixels per bin
-    bin_z_b_sum_m_[b] = 0.0;
+    bin_row_sum_[b] = 0;
     bin_top_pixels_[b] = 0;
     bin_bottom_pixels_[b] = 0;
     const double d = bins.center_m(b);
@@ -187,8 +187,8 @@ void StaticMap::column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
   // Rows after the wanted bins' last pixel add nothing; a row of none of them costs its loads
   // and one test. In the others every pixel takes the same steps, without a branch on its bin
   // (depth noise makes those unpredictable): the bins not wanted accumulate into their own
-  // entries, never read (their run never starts: bin_run_end_ is kNoRun), and each wanted
-  // bin's z_B still adds up pixel by pixel, rows top down.
+  // entries, never read (their run never starts: bin_run_end_ is kNoRun). A bin's z_B sum is
+  // d / fy (n cy - sum of rows) by eq. 3: one integer add per pixel.
   auto scan = [&](auto width_constant) {
     constexpr int kWidth = decltype(width_constant)::value;
     const int width = kWidth > 0 ? kWidth : u_last - u_first + 1;
@@ -196,7 +196,6 @@ void StaticMap::column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
       const std::uint8_t* px = u_map.pixel_bins_row(v) + u_first;
       int counted[kWidth > 0 ? kWidth : kMaxColumnGroup];
       int any = 0;
-      const double t = -(v - k.cy);  // z_B = t d / fy, as z_b_at
       for (int j = 0; j < width; ++j) {
         counted[j] = bin_wanted_[px[j]];
         any |= counted[j];
@@ -208,7 +207,7 @@ void StaticMap::column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
           if (bin_run_pixels_[b] > 0) end_run(b);
           start_run(b, v);
         }
-        bin_z_b_sum_m_[b] += t * bin_depth_m_[b] / k.fy;
+        bin_row_sum_[b] += static_cast<std::uint32_t>(v);
         ++bin_run_pixels_[b];
         remaining -= counted[j];
       }
@@ -228,6 +227,8 @@ void StaticMap::column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
   for (int i = 0; i < n_wanted; ++i) {
     const int b = wanted[i];
     if (bin_run_pixels_[b] > 0) end_run(b);
+    bin_z_b_sum_m_[b] = (bin_pixels_[b] * k.cy - static_cast<double>(bin_row_sum_[b])) *
+                        bin_depth_m_[b] / k.fy;
     bin_run_end_[b] = kNoRun;
     bin_wanted_[b] = 0;
   }

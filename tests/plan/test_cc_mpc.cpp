@@ -10,6 +10,7 @@
 #include "dodge/plan/discretization.hpp"
 #include "dodge/plan/chance_constraint.hpp"
 #include "dodge/plan/fallback.hpp"
+#include "dodge/math/erfinv.hpp"
 #include "dodge/plan/fov.hpp"
 #include "dodge/plan/merit.hpp"
 #include "dodge/plan/stage_cost.hpp"
@@ -487,17 +488,25 @@ TEST_CASE("static faces' chance term: the estimate's Sigma_0 at every stage, eq.
   MavState s = test::hover_state(Vec3(1.0, 0.0, 1.5));
   s.gamma = StateCovariance::Identity() * (0.04 * 0.04);
   const StaticBoxList statics = wall_across_path();
-  auto step = [&](StaticFaceUncertainty mode) {
+  // A fourth with the wall mapped at sigma_b 0.03 m and the faces' own delta 0.005: Sigma_0's
+  // term with sigma_b^2 added, scaled by erfinv(1 - 2 x 0.005).
+  StaticBoxList mapped = statics;
+  for (StaticBox& b : mapped) b.sigma_m = 0.03;
+  const double static_delta = 0.005;
+  auto step = [&](StaticFaceUncertainty mode, const StaticBoxList& boxes, double delta) {
     MpcParams params;
     params.static_obstacles.position_uncertainty = mode;
+    params.static_obstacles.collision_probability = delta;
     auto mpc = std::make_unique<CcMpc>(params);
     InputVector u;
-    REQUIRE(mpc->step(s, goal_beyond_wall(), {}, statics, &u) == Status::Ok);
+    REQUIRE(mpc->step(s, goal_beyond_wall(), {}, boxes, &u) == Status::Ok);
     return mpc;
   };
-  const auto off = step(StaticFaceUncertainty::Off);
-  const auto current = step(StaticFaceUncertainty::Current);
-  const auto propagated = step(StaticFaceUncertainty::Propagated);
+  const double delta = MpcParams{}.collision_probability;
+  const auto off = step(StaticFaceUncertainty::Off, statics, delta);
+  const auto current = step(StaticFaceUncertainty::Current, statics, delta);
+  const auto propagated = step(StaticFaceUncertainty::Propagated, statics, delta);
+  const auto with_map = step(StaticFaceUncertainty::Current, mapped, static_delta);
   const MpcProblem& pb = current->problem();
   REQUIRE(pb.sigma_mav[0].isApprox(Mat3::Identity() * 0.0016));
   REQUIRE(pb.sigma_mav[pb.num_stages].trace() > 2.0 * pb.sigma_mav[0].trace());
@@ -506,17 +515,24 @@ TEST_CASE("static faces' chance term: the estimate's Sigma_0 at every stage, eq.
     const StaticFaces& f0 = off->problem().static_faces[k];
     const StaticFaces& fc = pb.static_faces[k];
     const StaticFaces& fp = propagated->problem().static_faces[k];
+    const StaticFaces& fm = with_map->problem().static_faces[k];
     REQUIRE(f0.count == 1);
     REQUIRE(fc.count == 1);
     REQUIRE(fp.count == 1);
+    REQUIRE(fm.count == 1);
     const Vec3 n = f0.face[0].normal_w;
-    if (!(fc.face[0].normal_w == n && fp.face[0].normal_w == n)) continue;
+    if (!(fc.face[0].normal_w == n && fp.face[0].normal_w == n && fm.face[0].normal_w == n))
+      continue;
     ++compared;
-    const double c = pb.chance_c;
+    const double c = erfinv(1.0 - 2.0 * delta);
     CHECK(f0.face[0].offset_m - fc.face[0].offset_m ==
           Approx(c * std::sqrt(2.0 * n.dot(pb.sigma_mav[0] * n))).epsilon(1e-12));
     CHECK(f0.face[0].offset_m - fp.face[0].offset_m ==
           Approx(c * std::sqrt(2.0 * n.dot(pb.sigma_mav[k] * n))).epsilon(1e-12));
+    CHECK(f0.face[0].offset_m - fm.face[0].offset_m ==
+          Approx(erfinv(1.0 - 2.0 * static_delta) *
+                 std::sqrt(2.0 * (n.dot(pb.sigma_mav[0] * n) + 0.03 * 0.03)))
+              .epsilon(1e-12));
   }
   CHECK(compared >= pb.num_stages / 2);
 }
@@ -610,5 +626,8 @@ TEST_CASE("static obstacle parameters out of range are rejected", "[plan]") {
   SECTION("a zero search radius") { p.static_obstacles.search_radius_m = 0.0; }
   SECTION("a NaN L1 weight") { p.static_obstacles.slack_l1 = std::nan(""); }
   SECTION("a zero quadratic weight") { p.static_obstacles.slack_quadratic = 0.0; }
+  SECTION("a zero delta") { p.static_obstacles.collision_probability = 0.0; }
+  SECTION("a delta of one half") { p.static_obstacles.collision_probability = 0.5; }
+  SECTION("a NaN delta") { p.static_obstacles.collision_probability = std::nan(""); }
   REQUIRE(validate(p) == Status::InvalidInput);
 }

@@ -42,6 +42,7 @@ CcMpc::CcMpc(const MpcParams& params) : params_(params) {
     params_ = MpcParams{};
   }
   chance_c_ = erfinv(1.0 - 2.0 * params_.collision_probability);
+  static_chance_c_ = erfinv(1.0 - 2.0 * params_.static_obstacles.collision_probability);
   process_noise_ = process_noise(params_);
   solver_.settings().max_iterations = params_.qp_max_iterations;
   reset();
@@ -91,7 +92,7 @@ void CcMpc::setup_static_faces(const StaticBoxList& statics) {
     const Mat3& sigma = propagated ? pb.sigma_mav[k] : pb.sigma_mav[0];
     const bool chance = st.position_uncertainty != StaticFaceUncertainty::Off;
     faces = static_free_region(statics, reference, sigma, st.box_uncertainty,
-                               chance ? pb.chance_c : 0.0, clearance,
+                               chance ? static_chance_c_ : 0.0, clearance,
                                st.search_radius_m, st.faces_per_stage);
     if (faces.count > pb.static_faces_per_stage) pb.static_faces_per_stage = faces.count;
   }

@@ -93,7 +93,8 @@ class CcMpc {
 
   MpcParams params_;
   Status params_status_ = Status::Ok;
-  double chance_c_ = 0.0;
+  double chance_c_ = 0.0;         // erfinv(1 - 2 delta), the moving obstacles' rows
+  double static_chance_c_ = 0.0;  // the same for the static faces' delta
   StateCovariance process_noise_ = StateCovariance::Zero();
 
   QpSolverType solver_;

@@ -35,6 +35,7 @@ class UDepthMap {
   // The bin each pixel was counted in, bins() (the spare cell, see column_cells()) for no data,
   // out of range or ground.
   const std::uint8_t* pixel_bins_row(int v) const { return pixel_bin_ + v * image_width_; }
+  int pixel_bins_stride() const { return image_width_; }  // from one row of them to the next
   int pixels_in_range() const { return pixels_in_range_; }
   // Image column u -> the first cell of its U-map column in a layout of bins() + 1 cells a
   // column, the last one for pixels of no bin (index min(bin, bins())).

@@ -192,15 +192,13 @@ void StaticMap::column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
   auto scan = [&](auto width_constant) {
     constexpr int kWidth = decltype(width_constant)::value;
     const int width = kWidth > 0 ? kWidth : u_last - u_first + 1;
-    for (int v = 0; v < image_height && remaining > 0; ++v) {
-      const std::uint8_t* px = u_map.pixel_bins_row(v) + u_first;
-      int counted[kWidth > 0 ? kWidth : kMaxColumnGroup];
-      int any = 0;
-      for (int j = 0; j < width; ++j) {
-        counted[j] = bin_wanted_[px[j]];
-        any |= counted[j];
-      }
-      if (any == 0) continue;
+    const int stride = u_map.pixel_bins_stride();
+    const std::uint8_t* px = u_map.pixel_bins_row(0) + u_first;
+    for (int v = 0; v < image_height && remaining > 0; ++v, px += stride) {
+      int counted = 0;  // the row's pixels of wanted bins
+      for (int j = 0; j < width; ++j) counted += bin_wanted_[px[j]];
+      if (counted == 0) continue;
+      remaining -= counted;
       for (int j = 0; j < width; ++j) {
         const int b = px[j];
         if (v > bin_run_end_[b]) {
@@ -209,7 +207,6 @@ void StaticMap::column_bin_slabs(const UDepthMap& u_map, const DepthBins& bins,
         }
         bin_row_sum_[b] += static_cast<std::uint32_t>(v);
         ++bin_run_pixels_[b];
-        remaining -= counted[j];
       }
     }
   };

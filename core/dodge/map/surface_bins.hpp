@@ -5,9 +5,9 @@
 // A surface is a run of adjacent candidate cells (U-map is_candidate: above
 // candidate_fraction x T_POI, eq. 1) with bin centres in the detection's depth range, kept
 // when it holds a POI or when its counts together exceed T_POI of its nearest bin. The second
-// case is a wall seen at grazing incidence by a pitched or rolled camera (an MAV accelerating
-// at 1-2 m/s^2 pitches 5-12 degrees): the column's rows meet the wall at distances spread
-// over half a metre or more, so its pixels fill several bins, none of them to T_POI.
+// case is a wall seen at grazing incidence by a tilted camera (an MAV accelerating or turning
+// at 1-2 m/s^2 pitches or rolls 5-12 degrees): the column's rows meet the wall at distances
+// spread over half a metre or more, so its pixels fill several bins, none of them to T_POI.
 #include <cstdint>
 
 #include "dodge/detect/depth_bins.hpp"

@@ -20,7 +20,7 @@
 // One update(), at the pose's time t:
 //  1. forget: cells not seen occupied for keep_time_s are dropped;
 //  2. clear: a cell whose occupied part's middle projects into a U-map column whose rows at
-//     the cell's heights hold min_return_pixels pixels with data more than clear_margin_m
+//     the cell's occupied slabs' heights hold min_return_pixels pixels with data more than clear_margin_m
 //     beyond the cell's far side (beyond the detector's range too: they prove the ray free)
 //     and fewer obstacle pixels at or before it, was seen through and is dropped, when those
 //     rows are all inside the image or at least half its slabs pass the test below (a lintel

@@ -100,6 +100,12 @@ std::uint16_t StaticMap::slabs_seen_through_at(const StaticCell& cell, double x_
       const int end = map_detail::slab_run_end(v, slab, cell.z_max_m - v_top * dz_dv, dz_dv,
                                                row_last, params_.slab_floor_m,
                                                params_.slab_height_m, slab_at);
+      // Only the slabs the cell occupies: the rows above a table or below a lintel see the
+      // room beyond and judge nothing of the cell (half the pixels the probes read were there).
+      if (!(cell.slabs & (1u << slab))) {
+        v = end + 1;
+        continue;
+      }
       int run_beyond = 0, run_nearer = 0;
       for (; v <= end; ++v) {
         const std::uint16_t* row = frame.data + static_cast<long>(v) * frame.stride + u_first;
@@ -125,10 +131,10 @@ std::uint16_t StaticMap::slabs_seen_through_at(const StaticCell& cell, double x_
     else if (beyond[slab] >= params_.min_return_pixels)
       through = static_cast<std::uint16_t>(through | (1u << slab));
   }
-  // Nothing at or before the cell in any of its rows, and free space beyond: all of it, also
-  // the slabs the view does not judge (the floor just behind them, or above or below the
-  // image) when its rows are all in the image or the slabs seen through are at least half of
-  // its slabs. The door's rows under a lintel seen from close by are not the lintel's.
+  // Nothing at or before the cell in any of its occupied slabs' rows, and free space beyond:
+  // all of it, also the slabs the view does not judge (the floor just behind them, or above or
+  // below the image) when its rows are all in the image or the slabs seen through are at least
+  // half of its slabs. The door's rows under a lintel seen from close by are not the lintel's.
   const bool rows_in_image = v_lo >= -0.5 && v_hi <= frame.height - 0.5;
   const bool most_seen = 2 * __builtin_popcount(static_cast<unsigned>(through & cell.slabs)) >=
                          __builtin_popcount(static_cast<unsigned>(cell.slabs));

@@ -20,11 +20,12 @@
 // One update(), at the pose's time t:
 //  1. forget: cells not seen occupied for keep_time_s are dropped;
 //  2. clear: a cell whose occupied part's middle projects into a U-map column whose rows at
-//     the cell's occupied slabs' heights hold min_return_pixels pixels with data more than clear_margin_m
-//     beyond the cell's far side (beyond the detector's range too: they prove the ray free)
-//     and fewer obstacle pixels at or before it, was seen through and is dropped, when those
-//     rows are all inside the image or at least half its slabs pass the test below (a lintel
-//     seen from close by, the door's rows under it in view, is not). Else it is looked through slab
+//     the cell's occupied slabs' heights hold min_return_pixels pixels with data more than
+//     clear_margin_m beyond the cell's far side (beyond the detector's range too: they prove
+//     the ray free) and fewer obstacle pixels at or before it, was seen through and is
+//     dropped, when those rows are all inside the image or at least half its slabs pass the
+//     test below (a lintel seen from close by, the door's rows under it in view, is not).
+//     Else it is looked through slab
 //     by slab: an occupied height slab whose own rows pass that test is dropped (a lintel's
 //     slabs stay, the door's below it go), and a cell left without slabs is dropped. Out of
 //     view, nearer than the bins, or without data in its rows: kept. A slab whose rows in the

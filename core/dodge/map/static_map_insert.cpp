@@ -37,24 +37,23 @@ void StaticMap::insert_structures(const CameraIntrinsics& k, int image_height,
       std::uint8_t surface[kMaxDepthBins];
       if (map_detail::surface_bins(u_map, bins, c, d.d_top_m, d.d_bottom_m, surface) == 0)
         continue;
-      auto in_structure = [&](int b) { return surface[b] != 0; };
       // The column's pixels are counted for these bins only: no other bin's counts are read.
       int wanted[kMaxDepthBins];
       int n_wanted = 0;
       for (int b = 0; b < u_map.bins(); ++b)
-        if (in_structure(b)) wanted[n_wanted++] = b;
+        if (surface[b]) wanted[n_wanted++] = b;
       column_bin_slabs(u_map, bins, k, pose, c, image_height, wanted, n_wanted);
       for (int b = 0; b < u_map.bins(); ++b) {
-        if (!in_structure(b)) continue;
+        if (!surface[b]) continue;
         // A run of adjacent surface bins in one column: a vertical surface seen through the depth
         // noise (one point at the run's count-weighted depth, so the noise does not thicken a
         // wall toward the MAV), or, wider than surface_run_m, an object with depth (a table
         // top): each bin a point.
         int last = b;
-        while (last + 1 < u_map.bins() && in_structure(last + 1)) ++last;
-        const bool surface = bins.upper_m(last) - bins.lower_m(b) <= params_.surface_run_m;
-        for (int first = b; first <= last; first = surface ? last + 1 : first + 1) {
-          const int end = surface ? last : first;
+        while (last + 1 < u_map.bins() && surface[last + 1]) ++last;
+        const bool one_surface = bins.upper_m(last) - bins.lower_m(b) <= params_.surface_run_m;
+        for (int first = b; first <= last; first = one_surface ? last + 1 : first + 1) {
+          const int end = one_surface ? last : first;
           // The pixels' mean position: depth, and height in B (a pitched camera sees a
           // vertical wall's rows at different depths and heights; with the detection's centre
           // height for all of them the wall's points would smear toward and away from the MAV).
